@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(coif VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Modeling realistic 3D hairstyles from photos")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(COIF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(COIF_BUILD_BENCH "Build the benchmarks under tests/bench" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CoifWarnings)
+include(CoifShaders)
+
+# Every dependency is a Debian 12 package (scripts/install-deps.sh).
+# OpenMesh first: CGAL ships a FindOpenMesh.cmake that would shadow OpenMesh's own config.
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(CGAL CONFIG REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(glfw3 CONFIG REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+find_program(GLSLC glslc REQUIRED)
+
+set(COIF_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+configure_file(cmake/version.h.in ${COIF_GENERATED_DIR}/coif/version.h @ONLY)
+
+add_subdirectory(shaders)
+add_subdirectory(src)
+
+if(COIF_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,25 @@
+#pragma once
+// Each `coif` subcommand lives in its own file and registers itself with CLI11 through one
+// add_*_command function; the callback it installs returns the process exit status.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+#include "coif/core/result.h"
+
+namespace coif::cli {
+
+/// Exit statuses of the `coif` command.
+enum ExitStatus : int { kExitOk = 0, kExitBadInput = 1, kExitInternal = 2 };
+
+/// Maps an error to its exit status and prints it on stderr for the user.
+int report(const Error& error);
+
+/// What a subcommand does once its arguments parsed; returns an exit status.
+using Action = std::function<int()>;
+
+void add_head_command(CLI::App& app, Action& r_action);
+void add_check_command(CLI::App& app, Action& r_action);
+void add_info_command(CLI::App& app, Action& r_action);
+
+}  // namespace coif::cli

@@ -1,0 +1,26 @@
+# GoogleTest suites under ctest, mirroring src/. Every test runs with Mesa lavapipe as the only
+# Vulkan driver and OpenMP's passive wait policy (see ARCHITECTURE.md).
+include(GoogleTest)
+
+set(COIF_TEST_ENV
+  "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+  "OMP_WAIT_POLICY=passive"
+  "COIF_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+)
+if(TARGET coif)
+  list(APPEND COIF_TEST_ENV "COIF_BINARY=$<TARGET_FILE:coif>")
+endif()
+
+# coif_add_test(NAME SOURCES... LIBS...): one GoogleTest executable, its tests discovered by ctest.
+function(coif_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE COIF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  coif_target_warnings(${name})
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "${COIF_TEST_ENV}")
+endfunction()
+
+add_subdirectory(core)
