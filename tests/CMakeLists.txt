@@ -5,8 +5,7 @@ include(GoogleTest)
 set(COIF_TEST_ENV
   "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
   "OMP_WAIT_POLICY=passive"
-  "COIF_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-)
+  "COIF_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 if(TARGET coif)
   list(APPEND COIF_TEST_ENV "COIF_BINARY=$<TARGET_FILE:coif>")
 endif()
@@ -23,4 +22,11 @@ function(coif_add_test name)
     PROPERTIES ENVIRONMENT "${COIF_TEST_ENV}")
 endfunction()
 
-add_subdirectory(core)
+foreach(stage ${COIF_STAGES})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()
+if(COIF_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
