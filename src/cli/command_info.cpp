@@ -1,5 +1,6 @@
 // `coif info`: versions of the libraries Coif was built with, and the Vulkan devices it finds.
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include <CGAL/version.h>
@@ -26,7 +27,7 @@ std::string vk_version(std::uint32_t v) {
                      VK_API_VERSION_PATCH(v));
 }
 
-int run_info() {
+int run_info(bool require_vulkan) {
   int glfw_major = 0, glfw_minor = 0, glfw_rev = 0;
   glfwGetVersion(&glfw_major, &glfw_minor, &glfw_rev);
   fmt::print("coif {}\n", COIF_VERSION_STRING);
@@ -47,14 +48,21 @@ int run_info() {
   fmt::print("vulkan:\n");
   if (!devices) {
     fmt::print("  no usable Vulkan: {}\n", devices.error().message);
-    return kExitOk;  // info reports; a missing GPU is not a failure of `coif info` itself
+    // Reporting is the job of `coif info`; only a caller that needs Vulkan (a CI script before
+    // rendering) asks for the environment failure to show in the exit status.
+    if (require_vulkan) return report(internal_error(devices.error().message));
+    return kExitOk;
   }
   fmt::print("  instance      {}\n", vk_version(devices->instance_version));
   for (const auto& d : devices->devices) {
     fmt::print("  device        {} ({}), Vulkan {}, driver {}\n", d.name, d.type,
                vk_version(d.api_version), d.driver);
   }
-  if (devices->devices.empty()) fmt::print("  no devices\n");
+  if (devices->devices.empty()) {
+    fmt::print("  no devices\n");
+    if (require_vulkan)
+      return report(internal_error("the Vulkan loader found no device: check VK_ICD_FILENAMES"));
+  }
   return kExitOk;
 }
 
@@ -62,7 +70,12 @@ int run_info() {
 
 void add_info_command(CLI::App& app, Action& r_action) {
   CLI::App* cmd = app.add_subcommand("info", "Print library versions and the Vulkan devices found");
-  cmd->callback([&r_action] { r_action = run_info; });
+  auto require_vulkan = std::make_shared<bool>(false);
+  cmd->add_flag("--require-vulkan", *require_vulkan,
+                "Exit with status 2 when no Vulkan device can be used");
+  cmd->callback([&r_action, require_vulkan] {
+    r_action = [require_vulkan] { return run_info(*require_vulkan); };
+  });
 }
 
 }  // namespace coif::cli

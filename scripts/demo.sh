@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The README's first command: installs what is missing, builds Coif in Release and runs the main
+# job on the bundled example, writing everything under out/.
+set -euo pipefail
+source "$(dirname "$0")/env.sh"
+bash "$COIF_ROOT/scripts/install-deps.sh"
+bash "$COIF_ROOT/scripts/build.sh" "$COIF_ROOT/build" -DCOIF_BUILD_TESTS=OFF
+
+COIF="$COIF_ROOT/build/bin/coif"
+EXAMPLE="$COIF_ROOT/assets/examples/long_straight/long_straight.coif"
+OUT="$COIF_ROOT/out"
+mkdir -p "$OUT"
+
+"$COIF" check "$EXAMPLE"
+"$COIF" head --out "$OUT/head.obj"
+
+echo
+echo "coif: results are in $OUT:"
+ls -l "$OUT"

@@ -1,0 +1,158 @@
+// The `coif` command's contract: every subcommand has --help, and the exit status is 0 on
+// success, 1 for bad input and 2 for an internal or environment failure.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "run_command.h"
+
+namespace coif::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("coif-cli-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A small valid project with one front view whose photo exists next to it.
+std::string minimal_project(const std::string& photo) {
+  return R"({
+  "format": "coif-project",
+  "version": "1.0",
+  "views": [
+    {
+      "side": "front",
+      "photo": ")" + photo + R"(",
+      "strokes": [
+        {"kind": "catmull-rom", "points": [[500, 300], [520, 500], [540, 700]]}
+      ]
+    }
+  ]
+})";
+}
+
+TEST(Cli, HelpForEverySubcommandExitsZero) {
+  for (const std::string sub : {"", "head", "check", "info"}) {
+    std::vector<std::string> args;
+    if (!sub.empty()) args.push_back(sub);
+    args.push_back("--help");
+    const CommandResult r = run_coif(args);
+    EXPECT_EQ(r.status, 0) << "coif " << sub << " --help\n" << r.err;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+}
+
+TEST(Cli, NoOrUnknownSubcommandIsBadInput) {
+  EXPECT_EQ(run_coif({}).status, 1);
+  const CommandResult r = run_coif({"frobnicate"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_FALSE(r.err.empty());
+  EXPECT_EQ(run_coif({"head", "--no-such-flag"}).status, 1);
+  EXPECT_EQ(run_coif({"--log-level", "loud", "info"}).status, 1);
+}
+
+TEST(Cli, HeadWritesAClosedTriangleMesh) {
+  const fs::path dir = temp_dir("head");
+  const fs::path out = dir / "head.obj";
+  const CommandResult r = run_coif({"head", "--out", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string obj = read_file(out);
+  size_t vertices = 0, faces = 0;
+  std::istringstream lines(obj);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("v ", 0) == 0) ++vertices;
+    if (line.rfind("f ", 0) == 0) ++faces;
+  }
+  EXPECT_GT(vertices, 1000u);
+  // A closed triangle mesh of genus 0 has F = 2V - 4.
+  EXPECT_EQ(faces, 2 * vertices - 4);
+  EXPECT_NE(r.out.find(out.string()), std::string::npos) << "says where it wrote: " << r.out;
+  // Other formats OpenMesh writes.
+  EXPECT_EQ(run_coif({"head", "--out", (dir / "head.ply").string()}).status, 0);
+  EXPECT_TRUE(fs::file_size(dir / "head.ply") > 0);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, HeadRefusesBadOutputPaths) {
+  const fs::path dir = temp_dir("head-bad");
+  CommandResult r = run_coif({"head", "--out", (dir / "no" / "such" / "dir" / "head.obj").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("head.obj"), std::string::npos) << r.err;
+  r = run_coif({"head", "--out", (dir / "head.xyz").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(".xyz"), std::string::npos) << r.err;
+  EXPECT_EQ(run_coif({"head"}).status, 1) << "--out is required";
+  fs::remove_all(dir);
+}
+
+TEST(Cli, CheckAcceptsAValidProject) {
+  const fs::path dir = temp_dir("check-ok");
+  write_file(dir / "front.png", "not decoded by check, only looked for");
+  write_file(dir / "ok.coif", minimal_project("front.png"));
+  const CommandResult r = run_coif({"check", (dir / "ok.coif").string()});
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, CheckReportsTheBadFieldByItsPath) {
+  const fs::path dir = temp_dir("check-bad");
+  write_file(dir / "front.png", "x");
+  std::string text = minimal_project("front.png");
+  text.replace(text.find("[500, 300]"), 10, "[500]");
+  write_file(dir / "bad.coif", text);
+  CommandResult r = run_coif({"check", (dir / "bad.coif").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE((r.out + r.err).find("views[0].strokes[0].points[0]"), std::string::npos)
+      << r.out << r.err;
+
+  write_file(dir / "missing-photo.coif", minimal_project("nowhere.png"));
+  r = run_coif({"check", (dir / "missing-photo.coif").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE((r.out + r.err).find("nowhere.png"), std::string::npos) << r.out << r.err;
+
+  write_file(dir / "truncated.coif", text.substr(0, text.size() / 2));
+  EXPECT_EQ(run_coif({"check", (dir / "truncated.coif").string()}).status, 1);
+
+  r = run_coif({"check", (dir / "does-not-exist.coif").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("does-not-exist.coif"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, InfoListsLibrariesAndTheLavapipeDevice) {
+  const CommandResult r = run_coif({"info"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("CGAL"), std::string::npos);
+  EXPECT_NE(r.out.find("OpenMesh"), std::string::npos);
+  EXPECT_NE(r.out.find("llvmpipe"), std::string::npos) << r.out;
+}
+
+TEST(Cli, MissingVulkanIsAnInternalErrorWhenRequired) {
+  const std::vector<std::string> no_driver{"VK_ICD_FILENAMES=/nonexistent/icd.json"};
+  const CommandResult plain = run_coif({"info"}, no_driver);
+  EXPECT_EQ(plain.status, 0) << "info reports a missing driver without failing";
+  const CommandResult required = run_coif({"info", "--require-vulkan"}, no_driver);
+  EXPECT_EQ(required.status, 2) << required.out << required.err;
+  EXPECT_NE(required.err.find("VK_ICD_FILENAMES"), std::string::npos) << required.err;
+}
+
+}  // namespace
+}  // namespace coif::test
