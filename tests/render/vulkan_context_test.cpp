@@ -1,6 +1,7 @@
 // The headless context: the messenger really counts (so zero-message assertions can fail),
 // what it counts, and the user-facing errors for a missing driver, layer or device.
 #include <filesystem>
+#include <unistd.h>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -116,12 +117,17 @@ TEST(VulkanContext, CountsValidationWarningsAndErrorsOfAnyTypeOnly) {
 }
 
 TEST(VulkanContext, MissingValidationLayerSaysWhatToInstall) {
-  const auto empty = std::filesystem::temp_directory_path() / "coif-no-layers";
-  std::filesystem::create_directories(empty);
-  ScopedEnv layers("VK_LAYER_PATH", empty.string());
-  ContextOptions options;
-  options.validation = true;
-  auto ctx = create_vulkan_context(options);
+  // VK_LAYER_PATH replaces the loader's explicit-layer search folders: an empty one hides the
+  // installed validation layer.
+  std::string empty = (std::filesystem::temp_directory_path() / "coif-no-layers-XXXXXX").string();
+  ASSERT_NE(mkdtemp(empty.data()), nullptr);
+  auto ctx = [&] {
+    ScopedEnv layers("VK_LAYER_PATH", empty);
+    ContextOptions options;
+    options.validation = true;
+    return create_vulkan_context(options);
+  }();
+  std::filesystem::remove_all(empty);
   ASSERT_FALSE(ctx);
   EXPECT_TRUE(contains(ctx.error().message, "install vulkan-validationlayers")) << ctx.error().message;
   EXPECT_TRUE(contains(ctx.error().message, "VK_LAYER_KHRONOS_validation"));
