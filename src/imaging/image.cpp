@@ -1,0 +1,283 @@
+#include "coif/imaging/image.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include "coif/core/log.h"
+#include "oiio_write.h"
+
+namespace coif::imaging {
+
+Image make_image(int width, int height, int channels, ColorEncoding encoding) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.channels = channels;
+  image.encoding = encoding;
+  image.pixels.assign(static_cast<std::size_t>(width) * height * channels, 0.0f);
+  return image;
+}
+
+Image luminance(const Image& image) {
+  Image gray = make_image(image.width, image.height, 1, image.encoding);
+  const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
+  const int c = image.channels;
+  const float* src = image.pixels.data();
+  float* dst = gray.pixels.data();
+  if (c >= 3) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const float* p = src + i * c;
+      dst[i] = 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) dst[i] = src[i * c];
+  }
+  return gray;
+}
+
+std::string_view to_string(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::Png: return "PNG";
+    case ImageFormat::Jpeg: return "JPEG";
+    case ImageFormat::Tiff: return "TIFF";
+    case ImageFormat::OpenExr: return "OpenEXR";
+    case ImageFormat::Bmp: return "BMP";
+    case ImageFormat::Gif: return "GIF";
+    case ImageFormat::Webp: return "WebP";
+    case ImageFormat::Unknown: break;
+  }
+  return "unknown";
+}
+
+ImageFormat detect_image_format(std::span<const std::uint8_t> h) {
+  auto starts = [&](std::initializer_list<std::uint8_t> magic) {
+    if (h.size() < magic.size()) return false;
+    return std::equal(magic.begin(), magic.end(), h.begin());
+  };
+  if (starts({0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A})) return ImageFormat::Png;
+  if (starts({0xFF, 0xD8, 0xFF})) return ImageFormat::Jpeg;
+  if (starts({'I', 'I', 0x2A, 0x00}) || starts({'M', 'M', 0x00, 0x2A}) ||
+      starts({'I', 'I', 0x2B, 0x00}) || starts({'M', 'M', 0x00, 0x2B}))
+    return ImageFormat::Tiff;
+  if (starts({0x76, 0x2F, 0x31, 0x01})) return ImageFormat::OpenExr;
+  if (starts({'G', 'I', 'F', '8'})) return ImageFormat::Gif;
+  if (starts({'B', 'M'})) return ImageFormat::Bmp;
+  if (h.size() >= 12 && starts({'R', 'I', 'F', 'F'}) && std::memcmp(h.data() + 8, "WEBP", 4) == 0)
+    return ImageFormat::Webp;
+  return ImageFormat::Unknown;
+}
+
+namespace {
+
+ImageFormat format_from_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  if (ext == ".png") return ImageFormat::Png;
+  if (ext == ".jpg" || ext == ".jpeg" || ext == ".jpe") return ImageFormat::Jpeg;
+  if (ext == ".tif" || ext == ".tiff") return ImageFormat::Tiff;
+  if (ext == ".exr") return ImageFormat::OpenExr;
+  if (ext == ".bmp") return ImageFormat::Bmp;
+  if (ext == ".gif") return ImageFormat::Gif;
+  if (ext == ".webp") return ImageFormat::Webp;
+  return ImageFormat::Unknown;
+}
+
+// OpenImageIO's plugin name for each format we decode.
+const char* oiio_format_name(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::Png: return "png";
+    case ImageFormat::Jpeg: return "jpeg";
+    case ImageFormat::Tiff: return "tiff";
+    case ImageFormat::OpenExr: return "openexr";
+    default: return nullptr;
+  }
+}
+
+std::string oiio_error_text(std::string text) {
+  // OIIO messages sometimes end with newlines or are empty; keep them one readable clause.
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text.empty() ? std::string("no details from the decoder") : text;
+}
+
+}  // namespace
+
+Result<Image> load_image(const std::filesystem::path& path, const LoadImageOptions& options) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    return not_found(fmt::format("{}: no such file; check the path of the reference photo", name));
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    return bad_input(fmt::format("{}: is a folder, not an image file", name));
+  }
+
+  std::array<std::uint8_t, 16> head{};
+  std::size_t head_size = 0;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return io_error(fmt::format("{}: cannot be opened for reading (permissions?)", name));
+    in.read(reinterpret_cast<char*>(head.data()), head.size());
+    head_size = static_cast<std::size_t>(in.gcount());
+  }
+  const ImageFormat format = detect_image_format(std::span(head.data(), head_size));
+  const ImageFormat by_extension = format_from_extension(path);
+  const char* plugin = oiio_format_name(format);
+  if (!plugin) {
+    if (format != ImageFormat::Unknown) {
+      return bad_input(fmt::format(
+          "{}: is a {} image, which Coif does not read; convert it to PNG, JPEG, TIFF or OpenEXR",
+          name, to_string(format)));
+    }
+    if (oiio_format_name(by_extension)) {
+      return bad_input(fmt::format(
+          "{}: is not a valid {} file (its first bytes are not a {} signature); the file is "
+          "corrupt or misnamed, re-export it",
+          name, to_string(by_extension), to_string(by_extension)));
+    }
+    return bad_input(fmt::format(
+        "{}: is not a PNG, JPEG, TIFF or OpenEXR image (unrecognised first bytes); convert it to "
+        "one of those formats",
+        name));
+  }
+  if (by_extension != ImageFormat::Unknown && by_extension != format) {
+    log::warning("{}: named like a {} file but holds {} data; reading it as {}", name,
+                 to_string(by_extension), to_string(format), to_string(format));
+  }
+
+  // A second line of defence inside OIIO's readers that honour it: no image buffer above what
+  // our own limits allow (float pixels, all channels), plus a margin.
+  const std::int64_t limit_mb =
+      options.max_pixels * std::max(options.max_channels, 4) * 4 / (1024 * 1024) + 64;
+  OIIO::attribute("limits:imagesize_MB", static_cast<int>(std::min<std::int64_t>(limit_mb, 1 << 30)));
+  OIIO::attribute("limits:channels", 64);
+
+  // Only the plugin of the detected format: never let OIIO probe every reader it has.
+  auto input = OIIO::ImageInput::create(plugin);
+  if (!input) {
+    return internal_error(fmt::format("{}: OpenImageIO has no {} reader: {}", name,
+                                      to_string(format), oiio_error_text(OIIO::geterror())));
+  }
+  OIIO::ImageSpec config;
+  OIIO::ImageSpec spec;
+  if (!input->open(name, spec, config)) {
+    return bad_input(fmt::format("{}: cannot read the {} header ({}); the file is truncated or "
+                                 "corrupt, re-export it",
+                                 name, to_string(format), oiio_error_text(input->geterror())));
+  }
+
+  // Every check on the declared shape happens here, before a single pixel is decoded.
+  const std::int64_t w = spec.width, h = spec.height;
+  if (w <= 0 || h <= 0 || spec.depth > 1) {
+    return bad_input(fmt::format("{}: declares an invalid size {} x {} x {}; the file is corrupt",
+                                 name, w, h, spec.depth));
+  }
+  if (w * h > options.max_pixels) {
+    return bad_input(fmt::format(
+        "{}: declares {} x {} pixels ({:.1f} megapixels); Coif reads reference photos of at most "
+        "{:.0f} megapixels: downscale it first",
+        name, w, h, static_cast<double>(w * h) / 1e6,
+        static_cast<double>(options.max_pixels) / (1024.0 * 1024.0)));
+  }
+  if (spec.nchannels < 1 || spec.nchannels > options.max_channels) {
+    return bad_input(fmt::format(
+        "{}: has {} channels; Coif reads gray, gray + alpha, RGB or RGBA photos (at most {} "
+        "channels): flatten the extra channels first",
+        name, spec.nchannels, options.max_channels));
+  }
+  if (spec.deep) {
+    return bad_input(fmt::format("{}: is a deep image; save a flat (non-deep) image instead", name));
+  }
+
+  Image image = make_image(static_cast<int>(w), static_cast<int>(h), spec.nchannels,
+                           spec.format.is_floating_point() ? ColorEncoding::Linear
+                                                           : ColorEncoding::AsStored);
+  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
+    return bad_input(fmt::format("{}: cannot decode the {} pixels ({}); the file is truncated "
+                                 "or corrupt, re-export it",
+                                 name, to_string(format), oiio_error_text(input->geterror())));
+  }
+  // Some decoders (libjpeg on a premature end of data) only warn and fill the rest; OIIO
+  // records that as a pending error, which is as fatal for us as a failed read.
+  if (input->has_error()) {
+    return bad_input(fmt::format("{}: the {} data is damaged ({}); the file is truncated or "
+                                 "corrupt, re-export it",
+                                 name, to_string(format), oiio_error_text(input->geterror())));
+  }
+  input->close();
+
+  for (float v : image.pixels) {
+    if (!std::isfinite(v)) {
+      return bad_input(fmt::format("{}: holds NaN or infinite pixel values; fix them in the "
+                                   "image editor (e.g. clamp) and save again",
+                                   name));
+    }
+  }
+
+  const int orientation = spec.get_int_attribute("Orientation", 1);
+  if (options.apply_orientation && orientation > 1 && orientation <= 8) {
+    OIIO::ImageSpec fspec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
+    fspec.attribute("Orientation", orientation);
+    OIIO::ImageBuf src(fspec, image.pixels.data());
+    OIIO::ImageBuf upright = OIIO::ImageBufAlgo::reorient(src);
+    if (upright.has_error()) {
+      return internal_error(fmt::format("{}: cannot apply EXIF orientation {}: {}", name,
+                                        orientation, oiio_error_text(upright.geterror())));
+    }
+    const OIIO::ROI roi = upright.roi();
+    Image rotated = make_image(roi.width(), roi.height(), image.channels, image.encoding);
+    upright.get_pixels(roi, OIIO::TypeDesc::FLOAT, rotated.pixels.data());
+    image = std::move(rotated);
+  } else if (orientation < 1 || orientation > 8) {
+    log::warning("{}: ignores an invalid EXIF orientation {}", name, orientation);
+  }
+  return image;
+}
+
+Status write_image(const Image& image, const std::filesystem::path& path,
+                   const WriteImageOptions& options) {
+  const std::string name = path.string();
+  if (image.empty() || image.channels < 1 || image.channels > 4 ||
+      image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * image.channels) {
+    return bad_input(fmt::format("{}: cannot write a malformed image ({} x {} x {})", name,
+                                 image.width, image.height, image.channels));
+  }
+  const ImageFormat format = format_from_extension(path);
+  const char* plugin = oiio_format_name(format);
+  if (!plugin) {
+    return bad_input(fmt::format("{}: unsupported extension; write .png, .jpg, .tif or .exr", name));
+  }
+  if (options.bits != 8 && options.bits != 16) {
+    return bad_input(fmt::format("{}: {} bits per channel; use 8 or 16", name, options.bits));
+  }
+  OIIO::TypeDesc type = options.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  if (format == ImageFormat::OpenExr) type = OIIO::TypeDesc::FLOAT;
+  if (format == ImageFormat::Jpeg) {
+    type = OIIO::TypeDesc::UINT8;
+    if (image.channels != 1 && image.channels != 3) {
+      return bad_input(fmt::format("{}: JPEG holds gray or RGB, not {} channels; write PNG", name,
+                                   image.channels));
+    }
+  }
+  OIIO::ImageSpec spec(image.width, image.height, image.channels, type);
+  if (format == ImageFormat::Jpeg) {
+    const int q = std::clamp(options.jpeg_quality, 1, 100);
+    spec.attribute("Compression", fmt::format("jpeg:{}", q));
+    spec.attribute("CompressionQuality", q);
+  }
+  if (options.orientation != 1) spec.attribute("Orientation", options.orientation);
+  return detail::write_atomically(path, plugin, spec, image.pixels.data());
+}
+
+}  // namespace coif::imaging
