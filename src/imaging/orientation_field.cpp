@@ -8,7 +8,6 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "coif/core/parallel.h"
 
 namespace coif::imaging {
 namespace {
@@ -129,51 +128,94 @@ Result<OrientationField> compute_orientation_field(const Image& image,
 
   Image storage;
   const cv::Mat gray = gray_mat(image, storage);
-  cv::Mat gx, gy;
-  gradients(gray, params, gx, gy);
-
-  cv::Mat jxx, jyy, jxy;
-  cv::multiply(gx, gx, jxx);
-  cv::multiply(gy, gy, jyy);
-  cv::multiply(gx, gy, jxy);
+  const int w = image.width, h = image.height;
 
   OrientationField field;
-  field.width = image.width;
-  field.height = image.height;
-  const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
-  field.angle.assign(n, 0.0f);
-  field.confidence.assign(n, -1.0f);  // any scale's confidence (>= 0) beats it
+  field.width = w;
+  field.height = h;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  field.angle.resize(n);
+  field.confidence.resize(n);
 
-  cv::Mat sxx, syy, sxy;
+  std::vector<cv::Size> windows;
+  int box_radius = 0;
   for (float scale : params.scales) {
-    const cv::Size window(odd_window(params.window_x * scale), odd_window(params.window_y * scale));
-    // The box filter is the paper's M x N neighbourhood, O(1) per pixel whatever its size.
-    cv::boxFilter(jxx, sxx, CV_32F, window, cv::Point(-1, -1), true, cv::BORDER_REFLECT);
-    cv::boxFilter(jyy, syy, CV_32F, window, cv::Point(-1, -1), true, cv::BORDER_REFLECT);
-    cv::boxFilter(jxy, sxy, CV_32F, window, cv::Point(-1, -1), true, cv::BORDER_REFLECT);
-    const float floor = params.energy_floor;
-    const int w = image.width;
-    parallel_for(0, image.height, [&](std::int64_t y) {
-      const float* a = sxx.ptr<float>(static_cast<int>(y));
-      const float* b = syy.ptr<float>(static_cast<int>(y));
-      const float* c = sxy.ptr<float>(static_cast<int>(y));
-      float* angle = field.angle.data() + y * w;
-      float* conf = field.confidence.data() + y * w;
-      for (int x = 0; x < w; ++x) {
-        const float trace = a[x] + b[x];
-        const float d = a[x] - b[x];
-        const float gap = std::sqrt(d * d + 4.0f * c[x] * c[x]);  // l1 - l2
-        float coherence = trace > floor ? gap / trace : 0.0f;
-        coherence = std::min(coherence, 1.0f);
-        // Dominant gradient orientation, turned by 90 degrees to lie along the strands.
-        float theta = 0.5f * fast_atan2(2.0f * c[x], d) + 0.5f * kPi;  // in [0, pi]
-        theta = theta >= kPi ? theta - kPi : theta;
-        const bool better = coherence > conf[x];
-        conf[x] = better ? coherence : conf[x];
-        angle[x] = better ? theta : angle[x];
-      }
-    });
+    windows.emplace_back(odd_window(params.window_x * scale), odd_window(params.window_y * scale));
+    box_radius = std::max(box_radius, windows.back().height / 2);
   }
+  cv::Mat g, dg;
+  if (params.gradient_filter == GradientFilter::DerivativeOfGaussian) {
+    gaussian_kernels(params.gradient_sigma, g, dg);
+  }
+  const int gradient_radius =
+      params.gradient_filter == GradientFilter::DerivativeOfGaussian
+          ? g.rows / 2
+          : 1 + static_cast<int>(std::ceil(4.0f * params.gradient_sigma));
+  // Rows of context a strip needs so its own rows come out as if the image were whole.
+  const int margin = gradient_radius + box_radius;
+
+  // The image is processed in strips of rows so the gradients, the tensor and its smoothed
+  // copy stay in cache: whole-image passes were memory-bound (each plane is 16 MB at 4 MP).
+  // Strips run on OpenCV's pool: the OpenCV filters inside a strip then run serially
+  // (OpenCV serialises nested parallel regions) instead of oversubscribing the cores. The strip
+  // height depends only on the parameters (at least 4x the context, so context rows cost at
+  // most half again), never on the thread count, so results are the same on any machine load.
+  const int kStrip = std::max(64, 4 * margin);
+  const int strips = (h + kStrip - 1) / kStrip;
+  const float floor = params.energy_floor;
+  cv::parallel_for_(cv::Range(0, strips), [&](const cv::Range& range) {
+    cv::Mat gx, gy, tensor, smoothed;
+    for (int strip = range.start; strip < range.end; ++strip) {
+      const int y0 = strip * kStrip, y1 = std::min(h, y0 + kStrip);
+      const int a = std::max(0, y0 - margin), b = std::min(h, y1 + margin);
+      // A view of the rows with context; OpenCV's filters read real pixels beyond a view's
+      // rows where the parent has them and reflect only at the true image edge.
+      const cv::Mat rows = gray.rowRange(a, b);
+      if (params.gradient_filter == GradientFilter::DerivativeOfGaussian) {
+        cv::sepFilter2D(rows, gx, CV_32F, dg, g, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT);
+        cv::sepFilter2D(rows, gy, CV_32F, g, dg, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT);
+      } else {
+        gradients(rows, params, gx, gy);
+      }
+      tensor.create(b - a, w, CV_32FC3);  // (gx gx, gy gy, gx gy) per pixel
+      for (int r = 0; r < b - a; ++r) {
+        const float* px = gx.ptr<float>(r);
+        const float* py = gy.ptr<float>(r);
+        float* j = tensor.ptr<float>(r);
+        for (int x = 0; x < w; ++x) {
+          j[3 * x] = px[x] * px[x];
+          j[3 * x + 1] = py[x] * py[x];
+          j[3 * x + 2] = px[x] * py[x];
+        }
+      }
+      for (std::size_t k = 0; k < windows.size(); ++k) {
+        // The box filter is the paper's M x N neighbourhood, O(1) per pixel whatever its size.
+        // At the strip's own edges it reflects, but those rows are context, never output.
+        cv::boxFilter(tensor, smoothed, CV_32F, windows[k], cv::Point(-1, -1), true,
+                      cv::BORDER_REFLECT);
+        const bool first = k == 0;
+        for (int y = y0; y < y1; ++y) {
+          const float* j = smoothed.ptr<float>(y - a);
+          float* angle = field.angle.data() + static_cast<std::size_t>(y) * w;
+          float* conf = field.confidence.data() + static_cast<std::size_t>(y) * w;
+          for (int x = 0; x < w; ++x) {
+            const float jxx = j[3 * x], jyy = j[3 * x + 1], jxy = j[3 * x + 2];
+            const float trace = jxx + jyy;
+            const float d = jxx - jyy;
+            const float gap = std::sqrt(d * d + 4.0f * jxy * jxy);  // l1 - l2
+            float coherence = trace > floor ? gap / trace : 0.0f;
+            coherence = std::min(coherence, 1.0f);
+            // Dominant gradient orientation, turned by 90 degrees to lie along the strands.
+            float theta = 0.5f * fast_atan2(2.0f * jxy, d) + 0.5f * kPi;  // in [0, pi]
+            theta = theta >= kPi ? theta - kPi : theta;
+            const bool better = first || coherence > conf[x];
+            conf[x] = better ? coherence : conf[x];
+            angle[x] = better ? theta : angle[x];
+          }
+        }
+      }
+    }
+  });
   return field;
 }
 

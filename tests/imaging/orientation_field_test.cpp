@@ -127,6 +127,37 @@ TEST(OrientationFieldTest, TransposingTheImageReflectsTheAngle) {
   }
 }
 
+TEST(OrientationFieldTest, FlippingTheRowsNegatesTheAngle) {
+  // Mirroring y maps (cos t, sin t) to (cos t, -sin t): t -> pi - t. The image is tall enough to
+  // be processed in several strips of rows, whose boundaries fall on different content in the
+  // two images, so a strip that lacked context rows would show here.
+  SyntheticHairParams sp;
+  sp.width = 70;
+  sp.height = 300;
+  sp.flow = HairFlow::Curly;
+  sp.jpeg_quality = 0;
+  auto hair = generate_synthetic_hair(sp);
+  ASSERT_TRUE(hair);
+  const Image gray = luminance(hair->image);
+  Image flipped = make_image(gray.width, gray.height, 1);
+  for (int y = 0; y < gray.height; ++y)
+    for (int x = 0; x < gray.width; ++x) flipped.at(x, gray.height - 1 - y) = gray.at(x, y);
+  OrientationParams params;
+  params.scales = {1.0f, 2.5f};
+  auto a = compute_orientation_field(gray, params);
+  auto b = compute_orientation_field(flipped, params);
+  ASSERT_TRUE(a && b);
+  for (int y = 0; y < gray.height; ++y) {
+    for (int x = 0; x < gray.width; ++x) {
+      const std::size_t i = a->index(x, y), j = b->index(x, gray.height - 1 - y);
+      ASSERT_NEAR(a->confidence[i], b->confidence[j], 1e-3) << x << "," << y;
+      if (a->confidence[i] > 0.2f) {
+        ASSERT_LT(angle_difference(b->angle[j], kPi - a->angle[i]), 1e-3) << x << "," << y;
+      }
+    }
+  }
+}
+
 TEST(OrientationFieldTest, MultiScaleKeepsTheMostConfidentScale) {
   SyntheticHairParams sp;
   sp.width = 128;

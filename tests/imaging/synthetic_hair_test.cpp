@@ -1,21 +1,30 @@
 #include "coif/imaging/synthetic_hair.h"
 
 #include <cstdio>
+#include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
 namespace coif::imaging {
 namespace {
 
-class SyntheticHairAccuracy : public ::testing::TestWithParam<HairFlow> {};
+// (flow, harsh): harsh images have 3x the noise, stronger blur and JPEG quality 60.
+class SyntheticHairAccuracy : public ::testing::TestWithParam<std::tuple<HairFlow, bool>> {};
 
 // The paper's claim (section 3): the windowed structure tensor follows hair strands closely,
 // while a plain Sobel operator "leads to large errors" on high-frequency strands. Every image
 // is blurred, noisy and JPEG-compressed.
 TEST_P(SyntheticHairAccuracy, StructureTensorWithin3DegreesAndSobelAtLeastTwiceWorse) {
   SyntheticHairParams sp;
-  sp.flow = GetParam();
+  sp.flow = std::get<0>(GetParam());
   sp.seed = 7;
+  const bool harsh = std::get<1>(GetParam());
+  if (harsh) {
+    sp.noise_sigma = 0.06f;
+    sp.blur_sigma = 1.0f;
+    sp.jpeg_quality = 60;
+  }
   auto hair = generate_synthetic_hair(sp);
   ASSERT_TRUE(hair) << hair.error().message;
 
@@ -26,18 +35,23 @@ TEST_P(SyntheticHairAccuracy, StructureTensorWithin3DegreesAndSobelAtLeastTwiceW
   const int border = params.window_x;  // where windows reach past the image edge
   const AngularError tensor = angular_error(*field, hair->true_angle, hair->strand_mask, border);
   const AngularError plain = angular_error(sobel, hair->true_angle, hair->strand_mask, border);
-  std::printf("%s: structure tensor mean %.2f median %.2f p90 %.2f deg; Sobel mean %.2f deg "
+  std::printf("%s%s: structure tensor mean %.2f median %.2f p90 %.2f deg; Sobel mean %.2f deg "
               "(%zu strand pixels)\n",
-              std::string(to_string(sp.flow)).c_str(), tensor.mean_deg, tensor.median_deg,
+              std::string(to_string(sp.flow)).c_str(), harsh ? " (harsh)" : "", tensor.mean_deg, tensor.median_deg,
               tensor.p90_deg, plain.mean_deg, tensor.pixels);
   ASSERT_GT(tensor.pixels, 20000u);
   EXPECT_LE(tensor.mean_deg, 3.0);
   EXPECT_GE(plain.mean_deg, 2.0 * tensor.mean_deg);
 }
 
-INSTANTIATE_TEST_SUITE_P(Flows, SyntheticHairAccuracy,
-                         ::testing::Values(HairFlow::Straight, HairFlow::Wavy, HairFlow::Curly),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+INSTANTIATE_TEST_SUITE_P(
+    Flows, SyntheticHairAccuracy,
+    ::testing::Combine(::testing::Values(HairFlow::Straight, HairFlow::Wavy, HairFlow::Curly),
+                       ::testing::Bool()),
+    [](const auto& param_info) {
+      return std::string(to_string(std::get<0>(param_info.param))) +
+             (std::get<1>(param_info.param) ? "Harsh" : "Clean");
+    });
 
 TEST(SyntheticHairTest, DeterministicForASeed) {
   SyntheticHairParams sp;
