@@ -2,6 +2,8 @@
 
 #include <cctype>
 #include <chrono>
+#include <filesystem>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -30,6 +32,15 @@ Result<OrientSummary> run_orient(const OrientCommandArgs& args, Progress& progre
   if (args.preview && lower_ext(*args.preview) != ".png") {
     return bad_input(fmt::format("--preview {}: the preview is a PNG; use the .png extension",
                                  args.preview->string()));
+  }
+  for (const auto* target : {&args.out, args.preview ? &*args.preview : nullptr}) {
+    if (!target) continue;
+    const std::filesystem::path folder = target->has_parent_path() ? target->parent_path() : ".";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) {
+      return not_found(fmt::format("{}: the folder {} does not exist; create it first",
+                                   target->string(), folder.string()));
+    }
   }
   if (Status valid = validate(args.params); !valid) {
     return valid.error().prepend("--window/--scales");

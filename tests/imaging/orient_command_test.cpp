@@ -63,6 +63,12 @@ TEST(OrientCommandTest, ChecksArgumentsBeforeReadingThePhoto) {
   EXPECT_NE(bad_window.error().message.find("window"), std::string::npos);
 
   args.params = {};
+  args.preview = dir / "no-such-folder" / "preview.png";
+  auto bad_folder = run_orient(args);
+  ASSERT_FALSE(bad_folder);
+  EXPECT_NE(bad_folder.error().message.find("no-such-folder"), std::string::npos);
+
+  args.preview.reset();
   auto missing = run_orient(args);
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.error().kind, ErrorKind::NotFound);
