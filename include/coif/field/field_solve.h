@@ -1,0 +1,95 @@
+#pragma once
+// The masked Poisson solve for the orientation field (paper section 4, "3D Orientation Field
+// Estimation"). Smoothness is the 7-point Laplacian over the free cells; constrained cells
+// (surface, scalp, skin) are Dirichlet values; removed cells and the box walls are no-flux
+// (Neumann) walls. That is one symmetric positive definite matrix and three right-hand sides,
+// one per component, each solved by CGAL's OpenNL preconditioned conjugate gradient to a relative
+// residual |b - A x| / |b| <= tolerance. The result is normalised and holes are filled (see
+// OrientationField).
+//
+// Preconditioners: Multigrid (default) is a symmetric geometric V-cycle over the voxel grid
+// with a matrix-free operator; Jacobi is OpenNL's own Jacobi preconditioner on OpenNL's
+// SparseMatrix, the baseline (about 50x slower at 100^3).
+//
+// Free cells that no constraint can reach through free cells (pockets sealed by removed cells)
+// are not solved; they are filled like removed cells.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "coif/core/progress.h"
+#include "coif/core/result.h"
+#include "coif/field/orientation_field.h"
+#include "coif/volume/volume.h"
+
+namespace coif::field {
+
+enum class Preconditioner : std::uint8_t { Multigrid, Jacobi };
+
+struct FieldOptions {
+  Preconditioner preconditioner = Preconditioner::Multigrid;
+  double tolerance = 1e-6;      ///< relative residual per component
+  int max_iterations = 2000;    ///< per component; more is reported as not converged
+  /// Multigrid tuning: red-black Gauss-Seidel sweep pairs before and after each coarse
+  /// correction, and the scale of the Galerkin coarse operators (see src/field/multigrid.h;
+  /// the defaults took the fewest iterations on the benchmark scene).
+  int smoothing = 1;
+  double coarse_scale = 0.6;
+  int cycle_gamma = 2;          ///< coarse corrections per coarse level: 1 V-cycle, 2 W-cycle
+  /// FieldSolver only: start from the previous solution when the grid is the same.
+  bool warm_start = true;
+};
+
+struct FieldStats {
+  int iterations[3] = {0, 0, 0};          ///< CG iterations per component
+  double residual[3] = {0, 0, 0};         ///< true relative residual |b - A x| / |b| at the end
+  bool converged = false;
+  std::int64_t unknowns = 0;              ///< cells solved for
+  std::int64_t unreached = 0;             ///< free cells sealed off from every constraint
+  std::int64_t filled = 0;                ///< cells given a neighbour's direction
+  int levels = 0;                         ///< multigrid levels (1 for Jacobi)
+  bool reused_setup = false;              ///< FieldSolver reused the previous hierarchy
+  bool warm = false;                      ///< started from the previous solution
+  double setup_seconds = 0;               ///< system assembly + hierarchy
+  double solve_seconds = 0;               ///< the three CG solves
+  double total_seconds = 0;               ///< including normalisation and fill
+  std::uint64_t solver_bytes = 0;         ///< memory the solver held at its peak (accounted)
+};
+
+/// A one-off solve. Refuses a volume with no constrained cell (nothing to interpolate) and
+/// out-of-range options; a solve that stops at max_iterations returns its field with
+/// stats.converged false and a warning. Cancellation through `progress` returns Cancelled.
+Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOptions& options = {},
+                                     FieldStats* r_stats = nullptr,
+                                     Progress& progress = null_progress());
+
+/// For repeated solves (the GUI after each stroke edit): keeps the multigrid hierarchy, reused
+/// while the cells' kinds stay the same, and the last solution, used as the starting guess of
+/// the next solve on the same grid, so a small edit re-solves in a fraction of a cold solve.
+class FieldSolver {
+ public:
+  explicit FieldSolver(FieldOptions options = {});
+  ~FieldSolver();
+  FieldSolver(FieldSolver&&) noexcept;
+  FieldSolver& operator=(FieldSolver&&) noexcept;
+
+  Result<OrientationField> solve(const volume::Volume& volume,
+                                 Progress& progress = null_progress());
+  /// The last solve's unnormalised solution, grid.count() vectors: the solved value at every
+  /// unknown cell, 0 elsewhere (constrained cells hold their Dirichlet value in the volume).
+  /// Its length is a confidence: short where differing constraints meet. Empty before a solve.
+  std::vector<glm::dvec3> unnormalised() const;
+  /// Statistics of the last solve.
+  const FieldStats& stats() const;
+  const FieldOptions& options() const;
+  /// Changes the options; the hierarchy is rebuilt on the next solve, the solution is kept.
+  void set_options(const FieldOptions& options);
+  /// Drops the hierarchy and the last solution (the next solve is cold).
+  void clear();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace coif::field

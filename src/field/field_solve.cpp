@@ -1,0 +1,238 @@
+#include "coif/field/field_solve.h"
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+
+#include <glm/geometric.hpp>
+
+#include "coif/core/log.h"
+#include "fill.h"
+#include "multigrid.h"
+#include "opennl_solve.h"
+#include "problem.h"
+
+namespace coif::field {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+struct CancelledSolve {};
+
+Status validate(const FieldOptions& o) {
+  if (!(o.tolerance > 0 && o.tolerance < 1))
+    return bad_input(fmt::format("field solve: tolerance {} is outside (0, 1); use a relative "
+                                 "residual such as 1e-6", o.tolerance));
+  if (o.max_iterations < 1)
+    return bad_input(fmt::format("field solve: max_iterations {} must be at least 1",
+                                 o.max_iterations));
+  if (o.smoothing < 1 || o.smoothing > 8)
+    return bad_input(fmt::format("field solve: smoothing {} is outside [1, 8]; 1 or 2 sweeps "
+                                 "work best", o.smoothing));
+  if (!(o.coarse_scale > 0 && o.coarse_scale <= 1))
+    return bad_input(fmt::format("field solve: coarse_scale {} is outside (0, 1]; use 0.5",
+                                 o.coarse_scale));
+  if (o.cycle_gamma < 1 || o.cycle_gamma > 3)
+    return bad_input(fmt::format("field solve: cycle_gamma {} is outside [1, 3]; use 1 (V-cycle) "
+                                 "or 2 (W-cycle)", o.cycle_gamma));
+  return {};
+}
+
+double norm(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s);
+}
+
+}  // namespace
+
+struct FieldSolver::Impl {
+  FieldOptions options;
+  FieldStats stats;
+  detail::Problem problem;                       // the last system (its diag keys the hierarchy)
+  std::unique_ptr<detail::Multigrid> multigrid;
+  std::vector<double> solution[3];               // last padded solution, for warm starts
+  glm::ivec3 solution_dims{-1};
+
+  Result<OrientationField> solve(const volume::Volume& volume, Progress& progress);
+};
+
+Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
+                                                  Progress& progress) {
+  COIF_TRY(validate(options));
+  const auto t0 = Clock::now();
+  ProgressStage stage(progress, "field: solving the orientation field");
+  FieldStats st;
+  const std::int64_t n = volume.grid.count();
+  std::int64_t constrained = 0;
+  for (std::int64_t i = 0; i < n; ++i) constrained += volume.constrained(i) ? 1 : 0;
+  if (constrained == 0)
+    return bad_input("field solve: the volume has no constrained cell, so there is nothing to "
+                     "interpolate; draw a guide surface or give the volume a head (scalp "
+                     "constraints)");
+
+  detail::Problem next = detail::build_problem(volume);
+  const bool same_cells = multigrid && next.grid.dims == problem.grid.dims &&
+                          next.diag == problem.diag;
+  if (same_cells) {
+    for (int c = 0; c < 3; ++c) problem.rhs[c].swap(next.rhs[c]);
+    problem.unknowns = next.unknowns;
+    problem.unreached = next.unreached;
+  } else {
+    multigrid.reset();
+    problem = std::move(next);
+  }
+  next = detail::Problem{};
+  const detail::Problem& p = problem;
+  st.unknowns = p.unknowns;
+  st.unreached = p.unreached;
+  if (options.preconditioner == Preconditioner::Multigrid && !multigrid && p.unknowns > 0) {
+    detail::MultigridOptions mo;
+    mo.smoothing = options.smoothing;
+    mo.coarse_scale = options.coarse_scale;
+    mo.gamma = options.cycle_gamma;
+    multigrid = std::make_unique<detail::Multigrid>(p, mo);
+  }
+  st.reused_setup = same_cells && multigrid != nullptr;
+  st.levels = options.preconditioner == Preconditioner::Multigrid && multigrid
+                  ? multigrid->levels() : 1;
+  st.setup_seconds = seconds_since(t0);
+
+  const auto t1 = Clock::now();
+  const bool warm = options.warm_start && solution_dims == volume.grid.dims;
+  st.warm = warm && p.unknowns > 0;
+  std::uint64_t jacobi_bytes = 0;
+  st.converged = true;
+  auto hook = [&]() {
+    if (progress.cancelled()) throw CancelledSolve{};
+  };
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double>& x = solution[c];
+    if (!warm) x.assign(size_t(p.grid.count), 0.0);
+    // Every vector of the solve is 0 at non-unknowns (see problem.h); the previous solution
+    // had values at cells that are no longer unknowns.
+    for (std::int64_t i = 0; i < p.grid.count; ++i)
+      if (!p.diag[i]) x[i] = 0.0;
+    const double bnorm = norm(p.rhs[c]);
+    if (p.unknowns == 0 || bnorm == 0) {
+      // x = 0 solves it exactly; CG's relative test could never be met from another guess.
+      std::fill(x.begin(), x.end(), 0.0);
+      continue;
+    }
+    detail::CgResult r;
+    try {
+      if (options.preconditioner == Preconditioner::Multigrid)
+        r = detail::solve_multigrid_cg(p, *multigrid, p.rhs[c], x, options.tolerance,
+                                       options.max_iterations, hook);
+      else
+        r = detail::solve_jacobi_cg(p, p.rhs[c], x, options.tolerance, options.max_iterations,
+                                    hook, &jacobi_bytes);
+    } catch (const CancelledSolve&) {
+      solution_dims = glm::ivec3(-1);
+      return cancelled("field solve cancelled by the user");
+    }
+    st.iterations[c] = r.iterations;
+    std::vector<double> res(size_t(p.grid.count));
+    detail::residual(p, p.rhs[c].data(), x.data(), res.data());
+    st.residual[c] = norm(res) / bnorm;
+    // OpenNL stops on its recursive residual; accept a true residual a little above it.
+    st.converged = st.converged && r.converged && st.residual[c] <= 10 * options.tolerance;
+    stage.update((c + 1) / 3.0);
+  }
+  solution_dims = volume.grid.dims;
+  st.solve_seconds = seconds_since(t1);
+
+  // Accounted peak: the volume-sized system and solution, OpenNL's four work vectors, the
+  // hierarchy (or Jacobi's sparse matrix).
+  const std::uint64_t pc = std::uint64_t(p.grid.count);
+  st.solver_bytes = pc * (1 + 3 * 8 + 3 * 8 + 5 * 8) +
+                    (multigrid ? multigrid->memory_bytes() : 0) + jacobi_bytes;
+
+  OrientationField field;
+  field.grid = volume.grid;
+  field.own.assign(size_t(n), 0);
+  std::vector<glm::dvec3> raw(size_t(n), glm::dvec3(0.0));
+  const volume::Grid& g = volume.grid;
+  for (int k = 0; k < g.dims.z; ++k)
+    for (int j = 0; j < g.dims.y; ++j)
+      for (int i = 0; i < g.dims.x; ++i) {
+        const std::int64_t idx = g.index(i, j, k);
+        if (volume.constrained(idx)) {
+          raw[idx] = glm::dvec3(volume.direction[idx]);
+          field.own[idx] = 1;
+        } else {
+          const std::int64_t pi = p.grid.at(i, j, k);
+          if (p.diag[pi]) {
+            raw[idx] = {solution[0][pi], solution[1][pi], solution[2][pi]};
+            field.own[idx] = 1;
+          }
+        }
+      }
+  // Values are convex combinations of unit constraints: below 1e-4 the direction is noise.
+  st.filled = detail::normalise_and_fill(raw, 1e-4, field);
+  st.total_seconds = seconds_since(t0);
+  if (!st.converged)
+    log::warning("field solve: stopped after {} iterations at relative residuals {:.2g}, {:.2g}, "
+                 "{:.2g} (target {:.2g}); raise max_iterations or check the constraints",
+                 options.max_iterations, st.residual[0], st.residual[1], st.residual[2],
+                 options.tolerance);
+  if (st.unreached > 0)
+    log::info("field solve: {} free cells are sealed off from every constraint and take their "
+              "neighbours' direction", st.unreached);
+  stats = st;
+  return field;
+}
+
+FieldSolver::FieldSolver(FieldOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+}
+FieldSolver::~FieldSolver() = default;
+FieldSolver::FieldSolver(FieldSolver&&) noexcept = default;
+FieldSolver& FieldSolver::operator=(FieldSolver&&) noexcept = default;
+
+Result<OrientationField> FieldSolver::solve(const volume::Volume& volume, Progress& progress) {
+  return impl_->solve(volume, progress);
+}
+std::vector<glm::dvec3> FieldSolver::unnormalised() const {
+  const detail::Problem& p = impl_->problem;
+  if (impl_->solution_dims != p.grid.dims || impl_->solution[0].empty()) return {};
+  const glm::ivec3 d = p.grid.dims;
+  std::vector<glm::dvec3> out(size_t(std::int64_t(d.x) * d.y * d.z), glm::dvec3(0.0));
+  std::int64_t idx = 0;
+  for (int k = 0; k < d.z; ++k)
+    for (int j = 0; j < d.y; ++j)
+      for (int i = 0; i < d.x; ++i, ++idx) {
+        const std::int64_t pi = p.grid.at(i, j, k);
+        if (p.diag[pi])
+          out[idx] = {impl_->solution[0][pi], impl_->solution[1][pi], impl_->solution[2][pi]};
+      }
+  return out;
+}
+
+const FieldStats& FieldSolver::stats() const { return impl_->stats; }
+const FieldOptions& FieldSolver::options() const { return impl_->options; }
+void FieldSolver::set_options(const FieldOptions& options) {
+  impl_->options = options;
+  impl_->multigrid.reset();
+}
+void FieldSolver::clear() {
+  impl_->multigrid.reset();
+  impl_->problem = detail::Problem{};
+  for (auto& s : impl_->solution) s = {};
+  impl_->solution_dims = glm::ivec3(-1);
+}
+
+Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOptions& options,
+                                     FieldStats* r_stats, Progress& progress) {
+  FieldOptions o = options;
+  o.warm_start = false;
+  FieldSolver solver(o);
+  auto result = solver.solve(volume, progress);
+  if (r_stats != nullptr) *r_stats = solver.stats();
+  return result;
+}
+
+}  // namespace coif::field

@@ -1,0 +1,367 @@
+#include "multigrid.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "coif/core/log.h"
+#include "coif/core/parallel.h"
+
+namespace coif::field::detail {
+
+struct Multigrid::Level {
+  Padded grid;
+  // Per padded cell: face weights to the +x, +y, +z neighbour, lumped Dirichlet term, diagonal
+  // and its inverse (0 at inactive cells, which keeps them at 0 through every sweep).
+  std::vector<float> wx, wy, wz, dir, diag, inv;
+  mutable std::vector<float> x, b;
+  bool parallel = false;
+};
+
+namespace {
+
+// 1/d for the fine level's small integer diagonals; 1/0 := 0 keeps non-unknowns at zero.
+constexpr double kInv[8] = {0.0, 1.0, 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5, 1.0 / 6, 1.0 / 7};
+
+template <class F>
+void slabs(bool parallel, std::int64_t k0, std::int64_t k1, F&& f) {
+  if (parallel) parallel_for(k0, k1, f);
+  else for (std::int64_t k = k0; k < k1; ++k) f(k);
+}
+
+// First i in row (j, k) of colour `colour` (padded coordinates).
+inline int first_of_colour(std::int64_t j, std::int64_t k, int colour) {
+  return 1 + int(((1 + j + k) ^ colour) & 1);
+}
+
+// Builds coarse level `c` (dims already set) from a finer level given by accessors for its +x,
+// +y, +z face weights and lumped Dirichlet term at a padded index: the Galerkin product with
+// piecewise-constant transfer, scaled by `scale`.
+template <class WX, class WY, class WZ, class DIR>
+void galerkin(const Padded& f, WX&& wx, WY&& wy, WZ&& wz, DIR&& dir, double scale,
+              bool parallel, std::vector<float>& cwx, std::vector<float>& cwy,
+              std::vector<float>& cwz, std::vector<float>& cdir, std::vector<float>& cdiag,
+              std::vector<float>& cinv, const Padded& c) {
+  for (auto* v : {&cwx, &cwy, &cwz, &cdir, &cdiag, &cinv}) v->assign(c.count, 0.0f);
+  slabs(parallel, 0, c.dims.z, [&](std::int64_t K) {
+    for (int J = 0; J < c.dims.y; ++J)
+      for (int I = 0; I < c.dims.x; ++I) {
+        double sx = 0, sy = 0, sz = 0, sd = 0;
+        for (int dz = 0; dz < 2; ++dz)
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) {
+              const int i = 2 * I + dx, j = 2 * J + dy, k = 2 * int(K) + dz;
+              if (i >= f.dims.x || j >= f.dims.y || k >= f.dims.z) continue;
+              const std::int64_t fi = f.at(i, j, k);
+              sd += dir(fi);
+              // Only the +face of the upper child crosses into the next coarse cell.
+              if (dx == 1) sx += wx(fi);
+              if (dy == 1) sy += wy(fi);
+              if (dz == 1) sz += wz(fi);
+            }
+        const std::int64_t ci = c.at(I, J, int(K));
+        cwx[ci] = float(scale * sx);
+        cwy[ci] = float(scale * sy);
+        cwz[ci] = float(scale * sz);
+        cdir[ci] = float(scale * sd);
+      }
+  });
+  // Edge case: a fine axis of one cell stays one cell, and the child's +face (to the ghost) is 0.
+  slabs(parallel, 1, c.dims.z + 1, [&](std::int64_t k) {
+    for (int j = 1; j <= c.dims.y; ++j)
+      for (int i = 1; i <= c.dims.x; ++i) {
+        const std::int64_t ci = i + c.sy * j + c.sz * k;
+        const double d = double(cdir[ci]) + cwx[ci] + cwx[ci - 1] + cwy[ci] + cwy[ci - c.sy] +
+                         cwz[ci] + cwz[ci - c.sz];
+        cdiag[ci] = float(d);
+        cinv[ci] = d > 0 ? float(1.0 / d) : 0.0f;
+      }
+  });
+}
+
+}  // namespace
+
+Multigrid::~Multigrid() = default;
+
+Multigrid::Multigrid(const Problem& problem, const MultigridOptions& options)
+    : fine_(problem), options_(options) {
+  const Padded& F = problem.grid;
+  const std::uint8_t* d = problem.diag.data();
+  const std::int64_t fsy = F.sy, fsz = F.sz;
+  glm::ivec3 dims = F.dims;
+  auto cells = [](glm::ivec3 v) { return std::int64_t(v.x) * v.y * v.z; };
+  while ((cells(dims) > options.coarsest_cells || coarse_.empty()) &&
+         (dims.x > 1 || dims.y > 1 || dims.z > 1)) {
+    dims = (dims + 1) / 2;
+    auto level = std::make_unique<Level>();
+    level->grid = Padded(dims);
+    level->parallel = cells(dims) >= options.parallel_cells;
+    const bool par_src = coarse_.empty() ? cells(F.dims) >= options.parallel_cells
+                                         : coarse_.back()->parallel;
+    Level& c = *level;
+    if (coarse_.empty()) {
+      auto wx = [&](std::int64_t i) { return (d[i] && d[i + 1]) ? 1.0 : 0.0; };
+      auto wy = [&](std::int64_t i) { return (d[i] && d[i + fsy]) ? 1.0 : 0.0; };
+      auto wz = [&](std::int64_t i) { return (d[i] && d[i + fsz]) ? 1.0 : 0.0; };
+      auto dir = [&](std::int64_t i) {
+        if (!d[i]) return 0.0;
+        const int nb = (d[i - 1] != 0) + (d[i + 1] != 0) + (d[i - fsy] != 0) +
+                       (d[i + fsy] != 0) + (d[i - fsz] != 0) + (d[i + fsz] != 0);
+        return double(d[i] - nb);
+      };
+      galerkin(F, wx, wy, wz, dir, options.coarse_scale, par_src || c.parallel, c.wx, c.wy, c.wz,
+               c.dir, c.diag, c.inv, c.grid);
+    } else {
+      const Level& f = *coarse_.back();
+      galerkin(f.grid, [&](std::int64_t i) { return double(f.wx[i]); },
+               [&](std::int64_t i) { return double(f.wy[i]); },
+               [&](std::int64_t i) { return double(f.wz[i]); },
+               [&](std::int64_t i) { return double(f.dir[i]); }, options.coarse_scale,
+               f.parallel, c.wx, c.wy, c.wz, c.dir, c.diag, c.inv, c.grid);
+    }
+    c.x.assign(c.grid.count, 0.0f);
+    c.b.assign(c.grid.count, 0.0f);
+    coarse_.push_back(std::move(level));
+  }
+  if (coarse_.empty()) return;
+  // The coarsest level is solved exactly: the symmetric V-cycle needs an exact (or symmetric)
+  // coarse solve, and a few hundred cells factor in microseconds.
+  const Level& L = *coarse_.back();
+  const Padded& G = L.grid;
+  std::vector<int> active(G.count, -1);
+  for (std::int64_t i = 0; i < G.count; ++i)
+    if (L.inv[i] > 0) {
+      active[i] = int(coarsest_cells_.size());
+      coarsest_cells_.push_back(i);
+    }
+  const size_t n = coarsest_cells_.size();
+  std::vector<double> a(n * n, 0.0);
+  for (size_t r = 0; r < n; ++r) {
+    const std::int64_t i = coarsest_cells_[r];
+    a[r * n + r] = L.diag[i];
+    const std::int64_t nbs[6] = {i + 1, i - 1, i + G.sy, i - G.sy, i + G.sz, i - G.sz};
+    const float ws[6] = {L.wx[i], L.wx[i - 1], L.wy[i], L.wy[i - G.sy], L.wz[i], L.wz[i - G.sz]};
+    for (int q = 0; q < 6; ++q)
+      if (ws[q] != 0 && active[nbs[q]] >= 0) a[r * n + size_t(active[nbs[q]])] -= ws[q];
+  }
+  for (size_t j = 0; j < n; ++j) {
+    double s = a[j * n + j];
+    for (size_t k = 0; k < j; ++k) s -= a[j * n + k] * a[j * n + k];
+    if (!(s > 0)) {
+      // Cannot happen for a reached problem (every aggregate touches a constraint); keep going
+      // with a tiny pivot rather than produce NaNs.
+      log::warning("field solve: coarsest multigrid level is singular at row {}", j);
+      s = 1e-12;
+    }
+    const double l = std::sqrt(s);
+    a[j * n + j] = l;
+    for (size_t i = j + 1; i < n; ++i) {
+      double t = a[i * n + j];
+      for (size_t k = 0; k < j; ++k) t -= a[i * n + k] * a[j * n + k];
+      a[i * n + j] = t / l;
+    }
+  }
+  cholesky_ = std::move(a);
+  coarsest_work_.assign(n, 0.0);
+}
+
+std::uint64_t Multigrid::memory_bytes() const {
+  std::uint64_t bytes = cholesky_.size() * sizeof(double);
+  for (const auto& l : coarse_) bytes += std::uint64_t(l->grid.count) * 8 * sizeof(float);
+  return bytes;
+}
+
+void Multigrid::smooth_fine(const double* r, double* z, int colour, bool from_zero) const {
+  const Padded& P = fine_.grid;
+  const std::uint8_t* d = fine_.diag.data();
+  const std::int64_t sy = P.sy, sz = P.sz;
+  slabs(P.dims.x * std::int64_t(P.dims.y) * P.dims.z >= options_.parallel_cells, 1,
+        P.dims.z + 1, [&](std::int64_t k) {
+          for (std::int64_t j = 1; j <= P.dims.y; ++j) {
+            const std::int64_t row = j * sy + k * sz;
+            const std::int64_t i0 = first_of_colour(j, k, colour);
+            if (from_zero) {
+              // The other colour is still zero: nothing to gather.
+              for (std::int64_t i = i0; i <= P.dims.x; i += 2) z[row + i] = kInv[d[row + i]] * r[row + i];
+              continue;
+            }
+            for (std::int64_t i = i0; i <= P.dims.x; i += 2) {
+              const std::int64_t c = row + i;
+              z[c] = kInv[d[c]] * (r[c] + z[c - 1] + z[c + 1] + z[c - sy] + z[c + sy] +
+                                   z[c - sz] + z[c + sz]);
+            }
+          }
+        });
+}
+
+void Multigrid::smooth_coarse(const Level& l, int colour) const {
+  const Padded& P = l.grid;
+  const std::int64_t sy = P.sy, sz = P.sz;
+  float* x = l.x.data();
+  const float* b = l.b.data();
+  const float *wx = l.wx.data(), *wy = l.wy.data(), *wz = l.wz.data(), *inv = l.inv.data();
+  slabs(l.parallel, 1, P.dims.z + 1, [&](std::int64_t k) {
+    for (std::int64_t j = 1; j <= P.dims.y; ++j) {
+      const std::int64_t row = j * sy + k * sz;
+      for (std::int64_t i = first_of_colour(j, k, colour); i <= P.dims.x; i += 2) {
+        const std::int64_t c = row + i;
+        x[c] = inv[c] * (b[c] + wx[c] * x[c + 1] + wx[c - 1] * x[c - 1] + wy[c] * x[c + sy] +
+                         wy[c - sy] * x[c - sy] + wz[c] * x[c + sz] + wz[c - sz] * x[c - sz]);
+      }
+    }
+  });
+}
+
+void Multigrid::restrict_fine(const double* r, const double* z, Level& c) const {
+  const Padded& F = fine_.grid;
+  const Padded& C = c.grid;
+  const std::uint8_t* d = fine_.diag.data();
+  const std::int64_t sy = F.sy, sz = F.sz;
+  float* cb = c.b.data();
+  // Called right after a black sweep, which leaves a zero residual at every black cell (each was
+  // just solved for with its red neighbours fixed): only red residuals are summed. Streams whole
+  // fine rows (the four under one coarse row); each pair of fine cells, one red and one black,
+  // maps to one coarse cell. A red cell past an odd row's end is a ghost (diag 0).
+  slabs(c.parallel || F.count >= options_.parallel_cells, 0, C.dims.z, [&](std::int64_t K) {
+    for (int J = 0; J < C.dims.y; ++J) {
+      float* out = cb + C.at(0, J, int(K));
+      bool first = true;
+      for (int dz = 0; dz < 2; ++dz)
+        for (int dy = 0; dy < 2; ++dy) {
+          const int j = 2 * J + dy, k = 2 * int(K) + dz;
+          if (j >= F.dims.y || k >= F.dims.z) continue;
+          const std::int64_t row = F.at(0, j, k);
+          // Of each pair of fine cells one is red: (i + j + k) even in padded coordinates.
+          const int red = int(((1 + j + 1 + k + 1) & 1));
+          for (int I = 0; I < C.dims.x; ++I) {
+            const std::int64_t f = row + 2 * I + red;
+            const double res = r[f] - (d[f] * z[f] - (z[f - 1] + z[f + 1] + z[f - sy] +
+                                                       z[f + sy] + z[f - sz] + z[f + sz]));
+            const float s = d[f] ? float(res) : 0.0f;
+            out[I] = first ? s : out[I] + s;
+          }
+          first = false;
+        }
+    }
+  });
+}
+
+void Multigrid::restrict_coarse(const Level& f, Level& c) const {
+  const Padded& F = f.grid;
+  const Padded& C = c.grid;
+  const std::int64_t sy = F.sy, sz = F.sz;
+  const float *x = f.x.data(), *b = f.b.data(), *wx = f.wx.data(), *wy = f.wy.data(),
+              *wz = f.wz.data(), *diag = f.diag.data();
+  float* cb = c.b.data();
+  slabs(f.parallel, 0, C.dims.z, [&](std::int64_t K) {
+    for (int J = 0; J < C.dims.y; ++J)
+      for (int I = 0; I < C.dims.x; ++I) {
+        double s = 0;
+        for (int dz = 0; dz < 2; ++dz)
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) {
+              const int i = 2 * I + dx, j = 2 * J + dy, k = 2 * int(K) + dz;
+              if (i >= F.dims.x || j >= F.dims.y || k >= F.dims.z) continue;
+              const std::int64_t q = F.at(i, j, k);
+              s += b[q] - diag[q] * x[q] + wx[q] * x[q + 1] + wx[q - 1] * x[q - 1] +
+                   wy[q] * x[q + sy] + wy[q - sy] * x[q - sy] + wz[q] * x[q + sz] +
+                   wz[q - sz] * x[q - sz];
+            }
+        cb[C.at(I, J, int(K))] = float(s);
+      }
+  });
+}
+
+void Multigrid::prolong_fine(const Level& c, double* z) const {
+  const Padded& F = fine_.grid;
+  const Padded& C = c.grid;
+  const std::uint8_t* d = fine_.diag.data();
+  const float* cx = c.x.data();
+  slabs(F.count >= options_.parallel_cells, 0, F.dims.z, [&](std::int64_t k) {
+    for (int j = 0; j < F.dims.y; ++j) {
+      const std::int64_t row = F.at(0, j, int(k));
+      const std::int64_t crow = C.at(0, j / 2, int(k) / 2);
+      for (int i = 0; i < F.dims.x; ++i)
+        if (d[row + i]) z[row + i] += cx[crow + i / 2];
+    }
+  });
+}
+
+void Multigrid::prolong_coarse(const Level& c, Level& f) const {
+  const Padded& F = f.grid;
+  const Padded& C = c.grid;
+  const float* cx = c.x.data();
+  float* x = f.x.data();
+  const float* inv = f.inv.data();
+  slabs(f.parallel, 0, F.dims.z, [&](std::int64_t k) {
+    for (int j = 0; j < F.dims.y; ++j) {
+      const std::int64_t row = F.at(0, j, int(k));
+      const std::int64_t crow = C.at(0, j / 2, int(k) / 2);
+      for (int i = 0; i < F.dims.x; ++i)
+        if (inv[row + i] > 0) x[row + i] += cx[crow + i / 2];
+    }
+  });
+}
+
+void Multigrid::solve_coarsest(Level& l) const {
+  const size_t n = coarsest_cells_.size();
+  const double* a = cholesky_.data();
+  std::vector<double>& y = coarsest_work_;
+  std::fill(l.x.begin(), l.x.end(), 0.0f);
+  for (size_t i = 0; i < n; ++i) {
+    double s = l.b[coarsest_cells_[i]];
+    for (size_t k = 0; k < i; ++k) s -= a[i * n + k] * y[k];
+    y[i] = s / a[i * n + i];
+  }
+  for (size_t ii = n; ii-- > 0;) {
+    double s = y[ii];
+    for (size_t k = ii + 1; k < n; ++k) s -= a[k * n + ii] * y[k];
+    y[ii] = s / a[ii * n + ii];
+  }
+  for (size_t i = 0; i < n; ++i) l.x[coarsest_cells_[i]] = float(y[i]);
+}
+
+void Multigrid::cycle(int level) const {
+  Level& l = *coarse_[size_t(level - 1)];
+  if (size_t(level) == coarse_.size()) {
+    solve_coarsest(l);
+    return;
+  }
+  std::fill(l.x.begin(), l.x.end(), 0.0f);
+  for (int s = 0; s < options_.smoothing; ++s) {
+    smooth_coarse(l, 0);
+    smooth_coarse(l, 1);
+  }
+  Level& c = *coarse_[size_t(level)];
+  // gamma coarse corrections, each from the residual left by the previous one (gamma = 2 is a
+  // W-cycle). Each is A-self-adjoint, so their product is too and M stays symmetric.
+  for (int g = 0; g < options_.gamma; ++g) {
+    restrict_coarse(l, c);
+    cycle(level + 1);
+    prolong_coarse(c, l);
+  }
+  for (int s = 0; s < options_.smoothing; ++s) {
+    smooth_coarse(l, 1);
+    smooth_coarse(l, 0);
+  }
+}
+
+void Multigrid::apply(const double* r, double* z) const {
+  // No fill of z: the first red sweep from zero overwrites every red cell without reading its
+  // neighbours, the black sweep then every black cell; ghosts are never written and stay 0.
+  const int nu = std::max(1, options_.smoothing);
+  for (int s = 0; s < nu; ++s) {
+    smooth_fine(r, z, 0, s == 0);
+    smooth_fine(r, z, 1, false);
+  }
+  if (!coarse_.empty()) {
+    restrict_fine(r, z, *coarse_[0]);
+    cycle(1);
+    prolong_fine(*coarse_[0], z);
+  }
+  for (int s = 0; s < nu; ++s) {
+    smooth_fine(r, z, 1, false);
+    smooth_fine(r, z, 0, false);
+  }
+}
+
+}  // namespace coif::field::detail

@@ -1,0 +1,73 @@
+#pragma once
+// Geometric multigrid V-cycle on the voxel grid, used as the preconditioner of OpenNL's CG
+// (internal to coif::field).
+//
+// Coarsening: cell-centred, 2x2x2 children per coarse cell, piecewise-constant prolongation P and
+// restriction R = P^T. The coarse operator is the Galerkin product P^T A P, which for a 7-point
+// operator is again 7-point: a coarse face weight is the number of fine unknown-unknown faces
+// crossing it, and a coarse cell's lumped Dirichlet term is the sum of its children's. Carrying
+// that Dirichlet term down is what keeps interior constraints (guide surfaces, scalp) visible on
+// coarse grids; dropping it costs 2-3x the iterations. Piecewise-constant Galerkin operators are
+// about twice too stiff for the Laplacian, so each level is scaled by `coarse_scale` (0.5
+// rediscretises the Laplacian exactly in the interior; 0.6 with a W-cycle took the fewest
+// iterations on the benchmark scene: 11 per component at 100^3, against 14-18 for the other
+// combinations of 0.5-0.8, V or W, 1 or 2 sweeps except 2 sweeps, which take 9-10 at ~1.5x the
+// cost per iteration).
+//
+// Symmetry (PCG needs a symmetric positive definite preconditioner): the pre-smoother is
+// red-black Gauss-Seidel (red then black), the post-smoother the same sweeps in reverse order
+// (black then red), the coarsest level is solved exactly by dense Cholesky, so the V-cycle is
+// M = M^T. Fine levels run over OpenMP (coif::parallel_for over z slabs), coarse levels serially.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "problem.h"
+
+namespace coif::field::detail {
+
+struct MultigridOptions {
+  int smoothing = 1;              ///< red-black sweep pairs before and after the coarse correction
+  double coarse_scale = 0.6;      ///< scale of each Galerkin coarse operator (see above)
+  /// Coarse corrections per coarse level (1: V-cycle, 2: W-cycle below the finest level, which
+  /// piecewise-constant aggregation needs for a level-independent rate; coarse levels are cheap).
+  int gamma = 2;
+  std::int64_t coarsest_cells = 512;   ///< coarsen until a level has at most this many cells
+  std::int64_t parallel_cells = 32768; ///< levels with fewer cells run serially
+};
+
+class Multigrid {
+ public:
+  Multigrid(const Problem& problem, const MultigridOptions& options);
+  ~Multigrid();
+  Multigrid(const Multigrid&) = delete;
+  Multigrid& operator=(const Multigrid&) = delete;
+
+  /// z = M^-1 r: one symmetric V-cycle from a zero guess. r and z are padded fine vectors; z's
+  /// interior is overwritten (zero at non-unknowns), its ghost cells must be 0 and stay 0.
+  void apply(const double* r, double* z) const;
+
+  int levels() const { return int(coarse_.size()) + 1; }
+  std::uint64_t memory_bytes() const;
+
+ private:
+  struct Level;
+  const Problem& fine_;
+  MultigridOptions options_;
+  std::vector<std::unique_ptr<Level>> coarse_;
+  // Dense Cholesky factor of the coarsest level (row-major lower triangle) over its active cells.
+  std::vector<std::int64_t> coarsest_cells_;
+  std::vector<double> cholesky_;
+  mutable std::vector<double> coarsest_work_;
+
+  void smooth_fine(const double* r, double* z, int colour, bool from_zero) const;
+  void smooth_coarse(const Level& l, int colour) const;
+  void restrict_fine(const double* r, const double* z, Level& c) const;
+  void restrict_coarse(const Level& f, Level& c) const;
+  void prolong_fine(const Level& c, double* z) const;
+  void prolong_coarse(const Level& c, Level& f) const;
+  void solve_coarsest(Level& l) const;
+  void cycle(int level) const;   // coarse levels, level >= 1 -> coarse_[level - 1]
+};
+
+}  // namespace coif::field::detail

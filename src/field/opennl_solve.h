@@ -1,0 +1,34 @@
+#pragma once
+// The one place OpenNL's templates are instantiated (opennl_solve.cpp), behind plain functions
+// (internal to coif::field).
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "multigrid.h"
+#include "problem.h"
+
+namespace coif::field::detail {
+
+struct CgResult {
+  int iterations = 0;
+  bool converged = false;
+};
+
+/// Called once per CG iteration; throwing from it stops the solve (used for cancellation).
+using IterationHook = std::function<void()>;
+
+/// Solves A x = b (padded vectors) with OpenNL's Solver_preconditioned_CG, the matrix-free
+/// 7-point operator as the matrix and the multigrid V-cycle as the preconditioner. x is the
+/// starting guess on entry.
+CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, const std::vector<double>& b,
+                            std::vector<double>& x, double tolerance, int max_iterations,
+                            const IterationHook& hook);
+
+/// The baseline: OpenNL's SparseMatrix over the unknowns and its Jacobi_Preconditioner. x is the
+/// starting guess on entry (padded, like b).
+CgResult solve_jacobi_cg(const Problem& p, const std::vector<double>& b, std::vector<double>& x,
+                         double tolerance, int max_iterations, const IterationHook& hook,
+                         std::uint64_t* r_bytes);
+
+}  // namespace coif::field::detail
