@@ -1,0 +1,106 @@
+#pragma once
+// Edits of a project document as plain values: the GUI builds one, History::apply validates and
+// applies it (history.h), dirty_stages tells the Pipeline what it invalidates (dirty.h).
+// Indices are 0-based like the file's JSON paths; labels for people count from 1.
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "coif/core/result.h"
+#include "coif/project/document.h"
+
+namespace coif::project {
+
+/// Appends a view (photo, side, alignment, strokes).
+struct AddView { View view; };
+/// Removes a view; surfaces that use one of its strokes lose that reference (a surface left with
+/// fewer than two strokes is removed), depth overrides set in it are dropped, and later view
+/// indices shift down.
+struct RemoveView { int view = 0; };
+struct SetViewPhoto { int view = 0; std::string photo; };
+struct SetViewSide { int view = 0; ViewSide side = ViewSide::Front; double yaw = 0.0; };
+struct SetAlignment { int view = 0; Alignment alignment; };
+
+/// Inserts a stroke at `index` (-1 = append); surface references to later strokes shift up.
+struct AddStroke { int view = 0; Stroke stroke; int index = -1; };
+/// Removes a stroke; surfaces referring to it lose the reference (and are removed when fewer
+/// than two strokes remain), later stroke indices shift down.
+struct RemoveStroke { int view = 0; int stroke = 0; };
+
+/// What a SetStrokePoints did, for the label, for merging and to keep depth overrides attached
+/// to the right control points.
+enum class PointEdit {
+  Replace,  ///< new polyline; overrides of points past the new end are dropped
+  Move,     ///< point `point` moved (same count); consecutive moves of one point merge
+  Insert,   ///< a point inserted at `point` (count + 1); later overrides shift up
+  Delete,   ///< point `point` deleted (count - 1); its override dropped, later ones shift down
+};
+/// Sets all control points of a stroke (photo pixels).
+struct SetStrokePoints {
+  int view = 0;
+  int stroke = 0;
+  std::vector<glm::dvec2> points;
+  PointEdit edit = PointEdit::Replace;
+  int point = -1;  ///< the point moved / inserted / deleted (ignored for Replace)
+};
+struct SetStrokeKind { int view = 0; int stroke = 0; SplineKind kind = SplineKind::Hermite; };
+struct SetStrokeSnap { int view = 0; int stroke = 0; bool snap = true; };
+/// Sets (depth given) or clears (no depth) the depth override of one control point, as dragged
+/// in view `set_in_view`.
+struct SetPointDepth {
+  int view = 0;
+  int stroke = 0;
+  int point = 0;
+  int set_in_view = 0;
+  std::optional<double> depth;  ///< cm along the stroke's view depth axis; nullopt clears
+};
+
+struct AddSurface { Surface surface; };
+struct RemoveSurface { int surface = 0; };
+struct SetSurface { int surface = 0; Surface value; };
+
+struct AddTemplate { Template value; };
+struct SetTemplateTransform { int template_index = 0; TemplateTransform transform; };
+struct SetTemplateParams { int template_index = 0; Params params; };
+struct RemoveTemplate { int template_index = 0; };
+
+struct SetHead { Head head; };
+struct SetVolumeSettings { double cell_size = 1.0; Bounds bounds; };
+struct AddVolumeEdit { VolumeEdit edit; };
+
+/// Inserts a styling step at `index` (-1 = append).
+struct AddStylingStep { StylingStep step; int index = -1; };
+struct RemoveStylingStep { int step = 0; };
+struct SetStylingStep { int step = 0; StylingStep value; };
+/// Moves step `from` so that it ends up at index `to`.
+struct MoveStylingStep { int from = 0; int to = 0; };
+
+/// The parameters of one stage.
+using StageParams = std::variant<ImagingParams, FieldParams, GrowthParams, RenderParams>;
+struct SetParameters { StageParams params; };
+struct SetSeeds { Seeds seeds; };
+struct SetName { std::string name; };
+
+using Command = std::variant<AddView, RemoveView, SetViewPhoto, SetViewSide, SetAlignment,
+                             AddStroke, RemoveStroke, SetStrokePoints, SetStrokeKind,
+                             SetStrokeSnap, SetPointDepth, AddSurface, RemoveSurface, SetSurface,
+                             AddTemplate, SetTemplateTransform, SetTemplateParams, RemoveTemplate,
+                             SetHead, SetVolumeSettings, AddVolumeEdit, AddStylingStep,
+                             RemoveStylingStep, SetStylingStep, MoveStylingStep, SetParameters,
+                             SetSeeds, SetName>;
+
+/// Label for the Edit menu, e.g. "Move point 3 of stroke 2 (front view)"; `doc` is the document
+/// the command applies to (for view names), indices out of range are shown as given.
+std::string describe(const Command& command, const Document& doc);
+
+/// Commands with the same non-empty key, applied one after another, coalesce into one undo step
+/// (dragging a control point, an alignment handle, a parameter slider). Only commands that set
+/// an absolute value have a key.
+std::string merge_key(const Command& command);
+
+/// Applies a command to the document without history: validates indices and the resulting
+/// document (validate.h); on error the document is unchanged.
+Status apply_command(Document& doc, const Command& command);
+
+}  // namespace coif::project

@@ -1,0 +1,423 @@
+#pragma once
+// The project document: everything an artist authors, as plain structs that mirror the `*.coif`
+// JSON file one to one (every struct below is one JSON object; the JSON key of each field is
+// given in its comment). Reading, writing and checking live in project_io.h / validate.h; edits
+// with undo in history.h. This header deliberately includes no JSON library: keys this build
+// does not know are kept as raw JSON text in `Extras` so they survive a load/save round trip.
+//
+// Units: centimetres for world and head-view coordinates, pixels for photo coordinates, degrees
+// for angles. World axes: +y up, +z out of the face, +x to the subject's left.
+//
+// Head-view coordinates (u, v), cm: the orthographic view of the head from one side.
+//   v = world y for every side;
+//   u = world x (front: camera at +z looking down -z), -x (back), -z (left: camera at +x, on
+//   the subject's left), +z (right: camera at -x); `other`: the front view turned by `yaw`
+//   degrees about +y (yaw 90 = the left view).
+//   depth d = distance towards that view's camera (front: world z).
+//
+// File format 1.0 (the current one), with defaults; keys marked (req) are required:
+//   {
+//     "format": "coif-project",                       (req)
+//     "version": "1.0",                               (req) "MAJOR.MINOR" string
+//     "name": "",
+//     "head": {"kind": "canonical"} | {"kind": "mesh", "mesh": "head.obj",
+//              "scalp": {"vertices": [i, ...]} | {"uv_range": [u0, v0, u1, v1]}},
+//     "views": [ {"photo": "front.png" (req), "side": "front" (req), "yaw": 0,
+//                 "alignment": {"scale": 1, "rotation": 0, "translation": [0, 0],
+//                               "landmarks": [{"photo": [x, y], "head": [u, v]}, ...]},
+//                 "strokes": [ {"points": [[x, y], ...] (req), "kind": "hermite",
+//                               "snap": true,
+//                               "depths": [{"point": i, "view": j, "depth": d}, ...]} ]} ],
+//     "surfaces": [ {"strokes": [{"view": i, "stroke": j}, ...] (req), "samples": 16} ],
+//     "templates": [ {"name": "bun" (req), "transform": {"translate": [0,0,0],
+//                     "rotate": [0,0,0], "scale": [1,1,1]}, "params": {}} ],
+//     "volume": {"cell_size": 1.0, "bounds": {"mode": "auto", "margin": 2.0} |
+//                {"mode": "explicit", "min": [x,y,z], "max": [x,y,z]}, "edits": [...]},
+//     "parameters": {"imaging": {...}, "field": {...}, "growth": {...}, "render": {...}},
+//     "seeds": {"project": 1, "growth": n (optional)},
+//     "styling": [ {"tool": "cut" (req), "params": {}, "seed": n (optional),
+//                   "selection": {"kind": "all"}} ]
+//   }
+// Every object may carry keys this build does not know; they are kept (see Extras).
+//
+// Format 0.9 (read and migrated, never written) differs from 1.0 only in these names:
+//   "photos" for "views"; in a photo "file" for "photo" and "align" for "alignment", with
+//   "rotation" in radians instead of degrees; in a stroke "ctrl" for "points"; a top-level
+//   "seed" for "seeds": {"project": ...}; a top-level "cell_size" for "volume": {"cell_size": ...}.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace coif::project {
+
+/// The format this build writes; it reads 0.9 (migrated) and every 1.x (newer minors with a
+/// warning, their unknown keys kept).
+inline constexpr int kFormatMajor = 1;
+inline constexpr int kFormatMinor = 0;
+inline constexpr std::string_view kFormatName = "coif-project";
+inline constexpr std::string_view kFileExtension = ".coif";
+
+/// Keys of one JSON object that this build does not know: key -> the value as compact JSON
+/// text. Written back after the known keys, in key order, so they survive a round trip.
+using Extras = std::map<std::string, std::string>;
+
+/// A free-form tool or template parameter: a JSON number, boolean, string or array of numbers.
+using ParamValue = std::variant<bool, double, std::string, std::vector<double>>;
+/// JSON object of parameters, key -> value. Nested objects are not allowed (keeps the GUI's
+/// parameter editor and the tools simple).
+using Params = std::map<std::string, ParamValue>;
+
+// ---------------------------------------------------------------------------------------------
+// Reference views
+
+/// Which side of the head a photo shows ("front", "back", "left", "right", "other").
+enum class ViewSide { Front, Back, Left, Right, Other };
+
+/// One correspondence used to fit (or check) an alignment.
+struct Landmark {
+  glm::dvec2 photo{0.0};  ///< "photo": [x, y] pixels, origin top-left, y down
+  glm::dvec2 head{0.0};   ///< "head": [u, v] head-view cm
+  Extras extras;
+  bool operator==(const Landmark&) const = default;
+};
+
+/// The 2D similarity that aligns a photo to the head's orthographic view of its side:
+///   [u, v] = scale * R(rotation) * [x, -y] + translation
+/// for a photo pixel (x, y) (origin top-left, y down: the y flip is part of the convention, so a
+/// plain photo needs rotation 0) giving head-view (u, v) cm. R turns counter-clockwise.
+struct Alignment {
+  double scale = 1.0;                 ///< "scale": cm per photo pixel, > 0
+  double rotation = 0.0;              ///< "rotation": degrees, [-360, 360]
+  glm::dvec2 translation{0.0};        ///< "translation": [u, v] cm
+  std::vector<Landmark> landmarks;    ///< "landmarks": none, or 2-4 pairs
+  Extras extras;
+  bool operator==(const Alignment&) const = default;
+};
+
+/// Photo pixel -> head-view cm by the alignment above.
+glm::dvec2 photo_to_head(const Alignment& a, glm::dvec2 photo_px);
+/// Head-view cm -> photo pixel (the inverse of photo_to_head).
+glm::dvec2 head_to_photo(const Alignment& a, glm::dvec2 head_cm);
+
+enum class SplineKind {
+  Hermite,     ///< "hermite": tangents from the photo's orientation field (snapping strokes)
+  CatmullRom,  ///< "catmull-rom": tangents from neighbouring control points
+};
+
+/// A control point's depth chosen by the user in another view (the stroke is drawn in one view,
+/// which fixes (u, v); the depth along that view's axis is normally found by casting onto the
+/// head, and this overrides it).
+struct DepthOverride {
+  int point = 0;       ///< "point": control point index in the stroke
+  int view = 0;        ///< "view": index of the view it was set in (not the stroke's own view)
+  double depth = 0.0;  ///< "depth": cm along the stroke's own view's depth axis, |d| <= 1000
+  Extras extras;
+  bool operator==(const DepthOverride&) const = default;
+};
+
+struct Stroke {
+  std::vector<glm::dvec2> points;      ///< "points": #P >= 2 control points, photo pixels [x, y]
+  SplineKind kind = SplineKind::Hermite;  ///< "kind"
+  bool snap = true;                    ///< "snap": snap the curve to the hair flow in the photo
+  std::vector<DepthOverride> depths;   ///< "depths": at most one per point, sorted by point
+  Extras extras;
+  bool operator==(const Stroke&) const = default;
+};
+
+struct View {
+  std::string photo;                   ///< "photo": image path, relative to the project file
+  ViewSide side = ViewSide::Front;     ///< "side"
+  double yaw = 0.0;                    ///< "yaw": degrees about +y, used by side `other` only
+  Alignment alignment;                 ///< "alignment"
+  std::vector<Stroke> strokes;         ///< "strokes"
+  Extras extras;
+  bool operator==(const View&) const = default;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Guide surfaces and templates
+
+struct StrokeRef {
+  int view = 0;    ///< "view": index into Document::views
+  int stroke = 0;  ///< "stroke": index into that view's strokes
+  Extras extras;
+  bool operator==(const StrokeRef&) const = default;
+};
+
+/// A guide surface woven through neighbouring strokes, in order (paper Sec. 4.2).
+struct Surface {
+  std::vector<StrokeRef> strokes;  ///< "strokes": >= 2 distinct strokes, ordered across the surface
+  int samples = 16;                ///< "samples": points per spline when tessellating, 2..1000
+  Extras extras;
+  bool operator==(const Surface&) const = default;
+};
+
+struct TemplateTransform {
+  glm::dvec3 translate{0.0};  ///< "translate": cm
+  glm::dvec3 rotate{0.0};     ///< "rotate": Euler degrees, applied X then Y then Z
+  glm::dvec3 scale{1.0};      ///< "scale": per axis, each > 0
+  Extras extras;
+  bool operator==(const TemplateTransform&) const = default;
+};
+
+/// A predefined guide-surface shape (bun, ponytail...) placed by hand; the names and their
+/// params are defined by the surfaces stage, which reports an unknown name.
+struct Template {
+  std::string name;             ///< "name": non-empty
+  TemplateTransform transform;  ///< "transform"
+  Params params;                ///< "params"
+  Extras extras;
+  bool operator==(const Template&) const = default;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Head
+
+enum class HeadKind { Canonical, Mesh };  ///< "canonical", "mesh"
+
+/// How a user mesh marks its scalp: exactly one of the two is given.
+struct Scalp {
+  std::vector<int> vertices;                ///< "vertices": >= 3 distinct vertex indices
+  std::optional<glm::dvec4> uv_range;       ///< "uv_range": [u0, v0, u1, v1], 0 <= u0 < u1 <= 1
+  Extras extras;
+  bool operator==(const Scalp&) const = default;
+};
+
+struct Head {
+  HeadKind kind = HeadKind::Canonical;  ///< "kind"
+  std::string mesh;                     ///< "mesh": mesh path relative to the project (kind mesh)
+  Scalp scalp;                          ///< "scalp" (kind mesh)
+  Extras extras;
+  bool operator==(const Head&) const = default;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Volume
+
+enum class BoundsMode { Auto, Explicit };  ///< "auto", "explicit"
+
+struct Bounds {
+  BoundsMode mode = BoundsMode::Auto;  ///< "mode"
+  double margin = 2.0;                 ///< "margin": cm around head + surfaces (auto), [0, 100]
+  glm::dvec3 min{-20.0};               ///< "min": cm (explicit), min < max on every axis
+  glm::dvec3 max{20.0};                ///< "max": cm (explicit)
+  Extras extras;
+  bool operator==(const Bounds&) const = default;
+};
+
+/// One voxel-volume edit; the volume stage replays the list in order (paper Sec. 4.3).
+enum class VolumeOp {
+  SelectBox,         ///< "select_box": min, max, mode
+  SelectSphere,      ///< "select_sphere": center, radius, mode
+  Unselect,          ///< "unselect": clears the selection (no shape) or deselects a box/sphere
+  Hide,              ///< "hide": hides the selected cells from display (they stay in the grid)
+  UnhideAll,         ///< "unhide_all"
+  DeleteSelected,    ///< "delete_selected": prunes the selected cells
+  DeleteUnselected,  ///< "delete_unselected": prunes every cell not selected
+  Undo,              ///< "undo": cancels the previous effective edit of the list
+  Reset,             ///< "reset": back to the unedited volume
+};
+/// How a select op combines with the current selection.
+enum class SelectMode { Add, Remove };  ///< "add" (union), "remove" (difference)
+/// Region of select ops and of an optional unselect.
+enum class RegionShape { None, Box, Sphere };  ///< "shape" of unselect: "box", "sphere"
+
+struct VolumeEdit {
+  VolumeOp op = VolumeOp::Reset;       ///< "op"
+  SelectMode mode = SelectMode::Add;   ///< "mode": select_box / select_sphere only
+  RegionShape shape = RegionShape::None;  ///< implied by select_box/sphere; "shape" of unselect
+  glm::dvec3 min{0.0};                 ///< "min": cm (box)
+  glm::dvec3 max{0.0};                 ///< "max": cm (box), min <= max
+  glm::dvec3 center{0.0};              ///< "center": cm (sphere)
+  double radius = 0.0;                 ///< "radius": cm (sphere), > 0
+  Extras extras;
+  bool operator==(const VolumeEdit&) const = default;
+};
+
+struct Volume {
+  double cell_size = 1.0;          ///< "cell_size": voxel edge, cm, [0.05, 50]
+  Bounds bounds;                   ///< "bounds"
+  std::vector<VolumeEdit> edits;   ///< "edits"
+  Extras extras;
+  bool operator==(const Volume&) const = default;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Per-stage parameters (JSON "parameters": {"imaging", "field", "growth", "render"})
+
+/// 2D orientation field of the photos (structure tensor, paper Sec. 3).
+struct ImagingParams {
+  double window = 4.0;                     ///< "window": tensor smoothing sigma, px, (0, 100]
+  std::vector<double> scales{1.0, 2.0, 4.0};  ///< "scales": gradient sigmas, px, 1-8 of (0, 64]
+  Extras extras;
+  bool operator==(const ImagingParams&) const = default;
+};
+
+enum class SolverKind { Multigrid, Jacobi };  ///< "multigrid", "jacobi" (preconditioner of CG)
+
+/// 3D orientation field solve.
+struct FieldParams {
+  SolverKind solver = SolverKind::Multigrid;  ///< "solver"
+  double tolerance = 1e-6;                    ///< "tolerance": relative residual, (0, 1)
+  int max_iterations = 1000;                  ///< "max_iterations": 1..1000000
+  Extras extras;
+  bool operator==(const FieldParams&) const = default;
+};
+
+enum class Sampling { Uniform, Random, Jittered };  ///< "uniform", "random", "jittered"
+
+inline constexpr int kMaxStrandCount = 2'000'000;
+
+struct GrowthParams {
+  int strand_count = 20000;             ///< "strand_count": 1..kMaxStrandCount
+  Sampling sampling = Sampling::Jittered;  ///< "sampling": follicles on the scalp uv square
+  double length = 25.0;                 ///< "length": strand length, cm, (0, 500]
+  std::string length_map;               ///< "length_map": grey image over scalp uv scaling
+                                        ///< length by 0..1; "" = none; path relative to project
+  std::string density_map;              ///< "density_map": grey image over scalp uv, 0..1 keep
+                                        ///< probability of a follicle; "" = none
+  int points_per_strand = 32;           ///< "points_per_strand": 2..1000
+  double root_radius = 0.006;           ///< "root_radius": cm, (0, 1]
+  double tip_radius = 0.002;            ///< "tip_radius": cm, (0, 1]
+  Extras extras;
+  bool operator==(const GrowthParams&) const = default;
+};
+
+struct Light {
+  glm::dvec3 position{0.0};      ///< "position": cm, world
+  glm::dvec3 color{1.0};         ///< "color": linear RGB, each in [0, 1]
+  double intensity = 1.0;        ///< "intensity": [0, 1000]
+  Extras extras;
+  bool operator==(const Light&) const = default;
+};
+
+struct RenderParams {
+  Light key_light{{40.0, 60.0, 60.0}, {1.0, 0.97, 0.92}, 1.0, {}};   ///< "key_light"
+  Light fill_light{{-60.0, 20.0, 40.0}, {0.8, 0.85, 1.0}, 0.35, {}};  ///< "fill_light"
+  glm::dvec3 hair_color{0.28, 0.17, 0.09};  ///< "hair_color": linear RGB in [0, 1] (brown)
+  Extras extras;
+  bool operator==(const RenderParams&) const = default;
+};
+
+struct Parameters {
+  ImagingParams imaging;  ///< "imaging"
+  FieldParams field;      ///< "field"
+  GrowthParams growth;    ///< "growth"
+  RenderParams render;    ///< "render"
+  Extras extras;
+  bool operator==(const Parameters&) const = default;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Seeds and styling
+
+/// Every random operation takes its seed from here (ARCHITECTURE.md: same file, same hair).
+struct Seeds {
+  std::uint64_t project = 1;            ///< "project": any unsigned 64-bit integer
+  std::optional<std::uint64_t> growth;  ///< "growth": overrides the seed derived for growth
+  Extras extras;
+  bool operator==(const Seeds&) const = default;
+};
+
+/// Which strands a styling step acts on.
+enum class SelectionKind {
+  All,      ///< "all"
+  Box,      ///< "box": strands with a point inside [min, max]
+  Sphere,   ///< "sphere": strands with a point inside the ball
+  Strands,  ///< "strands": the listed strand indices
+};
+
+struct Selection {
+  SelectionKind kind = SelectionKind::All;  ///< "kind"
+  glm::dvec3 min{0.0};                      ///< "min": cm (box)
+  glm::dvec3 max{0.0};                      ///< "max": cm (box), min <= max
+  glm::dvec3 center{0.0};                   ///< "center": cm (sphere)
+  double radius = 0.0;                      ///< "radius": cm (sphere), > 0
+  std::vector<int> strands;                 ///< "strands": indices >= 0 (strands)
+  bool invert = false;                      ///< "invert": act on the complement
+  Extras extras;
+  bool operator==(const Selection&) const = default;
+};
+
+struct StylingStep {
+  std::string tool;                   ///< "tool": lower-case name, e.g. "cut", "wisps", "curl"
+  Params params;                      ///< "params": the tool's own parameters
+  std::optional<std::uint64_t> seed;  ///< "seed": overrides the seed derived for this step
+  Selection selection;                ///< "selection"
+  Extras extras;
+  bool operator==(const StylingStep&) const = default;
+};
+
+// ---------------------------------------------------------------------------------------------
+
+struct Document {
+  std::string name;                 ///< "name": free text for the title bar
+  Head head;                        ///< "head"
+  std::vector<View> views;          ///< "views"
+  std::vector<Surface> surfaces;    ///< "surfaces"
+  std::vector<Template> templates;  ///< "templates"
+  Volume volume;                    ///< "volume"
+  Parameters parameters;            ///< "parameters"
+  Seeds seeds;                      ///< "seeds"
+  std::vector<StylingStep> styling; ///< "styling": applied in order
+  Extras extras;                    ///< unknown top-level keys
+
+  /// Not saved: the folder relative paths are resolved against (the project file's folder when
+  /// loaded; empty = the working directory).
+  std::filesystem::path base_dir;
+
+  /// Equality of the saved content (base_dir is not compared).
+  bool operator==(const Document& o) const;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Names of enum values as written in the file, and their parsers (false for an unknown name).
+
+std::string_view to_string(ViewSide v);
+std::string_view to_string(SplineKind v);
+std::string_view to_string(HeadKind v);
+std::string_view to_string(BoundsMode v);
+std::string_view to_string(VolumeOp v);
+std::string_view to_string(SelectMode v);
+std::string_view to_string(RegionShape v);
+std::string_view to_string(SolverKind v);
+std::string_view to_string(Sampling v);
+std::string_view to_string(SelectionKind v);
+bool parse_enum(std::string_view text, ViewSide& r);
+bool parse_enum(std::string_view text, SplineKind& r);
+bool parse_enum(std::string_view text, HeadKind& r);
+bool parse_enum(std::string_view text, BoundsMode& r);
+bool parse_enum(std::string_view text, VolumeOp& r);
+bool parse_enum(std::string_view text, SelectMode& r);
+bool parse_enum(std::string_view text, RegionShape& r);
+bool parse_enum(std::string_view text, SolverKind& r);
+bool parse_enum(std::string_view text, Sampling& r);
+bool parse_enum(std::string_view text, SelectionKind& r);
+
+/// A path from the document (photo, mesh, map) resolved against doc.base_dir; absolute paths
+/// are returned as they are.
+std::filesystem::path resolve_path(const Document& doc, std::string_view relative);
+
+/// Rewrites every relative path in the document so it still names the same file from
+/// `new_base_dir` (for "Save As" into another folder), then sets doc.base_dir.
+void rebase_paths(Document& doc, const std::filesystem::path& new_base_dir);
+
+/// Seed of the growth stage: seeds.growth if set, else derived from seeds.project.
+std::uint64_t growth_seed(const Document& doc);
+/// Seed of styling step `step`: its own seed if set, else derived from seeds.project and the
+/// step's index (so inserting a step with its own seed does not reshuffle the others' noise
+/// only when they carry explicit seeds; the GUI writes explicit seeds for that reason).
+std::uint64_t styling_seed(const Document& doc, std::size_t step);
+/// Mixes a seed with a stream name (splitmix64 of an FNV-1a hash): stable across builds.
+std::uint64_t derive_seed(std::uint64_t seed, std::string_view stream, std::uint64_t index = 0);
+
+}  // namespace coif::project

@@ -1,0 +1,392 @@
+// Value checks of a document (ranges, counts, references), in the order the file lists them.
+#include "coif/project/validate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "limits.h"
+
+namespace coif::project {
+
+std::string Problem::text() const { return path.empty() ? message : path + ": " + message; }
+
+namespace {
+
+std::string key(std::string_view parent, std::string_view k) {
+  return parent.empty() ? std::string(k) : std::string(parent) + "." + std::string(k);
+}
+std::string idx(std::string_view parent, std::size_t i) {
+  return std::string(parent) + "[" + std::to_string(i) + "]";
+}
+
+std::string range_text(const limits::RealRange& r) {
+  if (!r.lo_open && !r.hi_open) return fmt::format("from {} to {}{}", r.lo, r.hi, r.unit);
+  if (r.lo_open && !r.hi_open) return fmt::format("greater than {} and at most {}{}", r.lo, r.hi, r.unit);
+  if (!r.lo_open && r.hi_open) return fmt::format("at least {} and less than {}{}", r.lo, r.hi, r.unit);
+  return fmt::format("between {} and {}{} (both excluded)", r.lo, r.hi, r.unit);
+}
+
+bool in_range(double v, const limits::RealRange& r) {
+  if (!std::isfinite(v)) return false;
+  if (r.lo_open ? v <= r.lo : v < r.lo) return false;
+  if (r.hi_open ? v >= r.hi : v > r.hi) return false;
+  return true;
+}
+
+class Checker {
+ public:
+  std::vector<Problem> out;
+
+  void fail(std::string path, std::string message) {
+    out.push_back({Severity::Error, ErrorKind::BadInput, std::move(path), std::move(message)});
+  }
+  bool real(const std::string& path, double v, const limits::RealRange& r) {
+    if (in_range(v, r)) return true;
+    fail(path, fmt::format("expected {} {}, found {}", r.what, range_text(r), v));
+    return false;
+  }
+  bool integer(const std::string& path, long long v, const limits::IntRange& r) {
+    if (v >= r.lo && v <= r.hi) return true;
+    fail(path, fmt::format("expected {}, a whole number from {} to {}, found {}", r.what, r.lo,
+                           r.hi, v));
+    return false;
+  }
+  template <int N>
+  bool vec(const std::string& path, const glm::vec<N, double>& v, const limits::RealRange& r,
+           std::string_view shape) {
+    bool ok = true;
+    for (int i = 0; i < N; ++i) ok = ok && in_range(v[i], r);
+    if (ok) return true;
+    std::string text = "[";
+    for (int i = 0; i < N; ++i) text += fmt::format("{}{}", i ? ", " : "", v[i]);
+    fail(path, fmt::format("expected {} with every element {}, found {}]", shape, range_text(r),
+                           text));
+    return false;
+  }
+  void box(const std::string& path, const glm::dvec3& lo, const glm::dvec3& hi, bool strict) {
+    const bool a = vec(key(path, "min"), lo, limits::kWorld, "[x, y, z]");
+    const bool b = vec(key(path, "max"), hi, limits::kWorld, "[x, y, z]");
+    if (!a || !b) return;
+    for (int i = 0; i < 3; ++i)
+      if (strict ? !(lo[i] < hi[i]) : !(lo[i] <= hi[i])) {
+        fail(key(path, "max"),
+             fmt::format("expected max {} min on every axis, found min [{}, {}, {}] and max "
+                         "[{}, {}, {}]; swap the values that are the wrong way round",
+                         strict ? ">" : ">=", lo.x, lo.y, lo.z, hi.x, hi.y, hi.z));
+        return;
+      }
+  }
+  void sphere(const std::string& path, const glm::dvec3& center, double radius) {
+    vec(key(path, "center"), center, limits::kWorld, "[x, y, z]");
+    real(key(path, "radius"), radius, limits::kRadius);
+  }
+  void params(const std::string& path, const Params& params) {
+    for (const auto& [name, value] : params) {
+      const std::string p = path + "." + name;
+      if (const double* d = std::get_if<double>(&value)) {
+        if (!std::isfinite(*d)) fail(p, fmt::format("expected a finite number, found {}", *d));
+      } else if (const auto* a = std::get_if<std::vector<double>>(&value)) {
+        for (std::size_t i = 0; i < a->size(); ++i)
+          if (!std::isfinite((*a)[i]))
+            fail(idx(p, i), fmt::format("expected a finite number, found {}", (*a)[i]));
+      }
+    }
+  }
+};
+
+void check_head(Checker& c, const Head& h) {
+  if (h.kind == HeadKind::Canonical) {
+    if (!h.mesh.empty())
+      c.fail("head.mesh", "a head of kind \"canonical\" takes no mesh; set \"kind\": \"mesh\" "
+                          "to use " + h.mesh + ", or clear the mesh");
+    return;
+  }
+  if (h.mesh.empty())
+    c.fail("head.mesh", "expected the mesh file's path for a head of kind \"mesh\", found an "
+                        "empty string");
+  const Scalp& s = h.scalp;
+  const bool has_vertices = !s.vertices.empty();
+  if (has_vertices == s.uv_range.has_value()) {
+    c.fail("head.scalp", has_vertices
+        ? "expected either \"vertices\" or \"uv_range\", found both: keep one"
+        : "expected either \"vertices\": [i, ...] or \"uv_range\": [u0, v0, u1, v1], found "
+          "neither");
+  }
+  if (has_vertices) {
+    if (s.vertices.size() < 3)
+      c.fail("head.scalp.vertices", fmt::format("expected at least 3 scalp vertices, found {}",
+                                                s.vertices.size()));
+    std::set<int> seen;
+    for (std::size_t i = 0; i < s.vertices.size(); ++i) {
+      if (s.vertices[i] < 0)
+        c.fail(idx("head.scalp.vertices", i),
+               fmt::format("expected a vertex index >= 0, found {}", s.vertices[i]));
+      else if (!seen.insert(s.vertices[i]).second)
+        c.fail(idx("head.scalp.vertices", i),
+               fmt::format("vertex {} is listed twice; remove the duplicate", s.vertices[i]));
+    }
+  }
+  if (s.uv_range) {
+    const glm::dvec4 r = *s.uv_range;
+    const bool ok = std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) &&
+                    std::isfinite(r.w) && 0 <= r.x && r.x < r.z && r.z <= 1 && 0 <= r.y &&
+                    r.y < r.w && r.w <= 1;
+    if (!ok)
+      c.fail("head.scalp.uv_range",
+             fmt::format("expected [u0, v0, u1, v1] with 0 <= u0 < u1 <= 1 and 0 <= v0 < v1 "
+                         "<= 1, found [{}, {}, {}, {}]", r.x, r.y, r.z, r.w));
+  }
+}
+
+void check_views(Checker& c, const Document& d) {
+  const std::size_t nviews = d.views.size();
+  for (std::size_t vi = 0; vi < nviews; ++vi) {
+    const View& v = d.views[vi];
+    const std::string vp = idx("views", vi);
+    if (v.photo.empty())
+      c.fail(key(vp, "photo"), "expected the photo's path, relative to the project file, found "
+                               "an empty string");
+    if (v.side == ViewSide::Other) {
+      c.real(key(vp, "yaw"), v.yaw, limits::kYaw);
+    } else if (v.yaw != 0.0) {
+      c.fail(key(vp, "yaw"), fmt::format("yaw is used only with side \"other\", found {} with "
+                                         "side \"{}\"; set it to 0 or the side to \"other\"",
+                                         v.yaw, to_string(v.side)));
+    }
+    const std::string ap = key(vp, "alignment");
+    c.real(key(ap, "scale"), v.alignment.scale, limits::kScale);
+    c.real(key(ap, "rotation"), v.alignment.rotation, limits::kRotation);
+    c.vec(key(ap, "translation"), v.alignment.translation, limits::kWorld, "[u, v]");
+    const auto& lm = v.alignment.landmarks;
+    if (lm.size() == 1 || lm.size() > 4)
+      c.fail(key(ap, "landmarks"),
+             fmt::format("expected none or 2 to 4 landmark pairs, found {}", lm.size()));
+    for (std::size_t i = 0; i < lm.size(); ++i) {
+      const std::string lp = idx(key(ap, "landmarks"), i);
+      c.vec(key(lp, "photo"), lm[i].photo, limits::kPixel, "[x, y]");
+      c.vec(key(lp, "head"), lm[i].head, limits::kWorld, "[u, v]");
+    }
+    for (std::size_t si = 0; si < v.strokes.size(); ++si) {
+      const Stroke& s = v.strokes[si];
+      const std::string sp = idx(key(vp, "strokes"), si);
+      const std::string pp = key(sp, "points");
+      if (s.points.size() < 2 || s.points.size() > limits::kMaxStrokePoints)
+        c.fail(pp, fmt::format("expected 2 to {} control points, found {}",
+                               limits::kMaxStrokePoints, s.points.size()));
+      for (std::size_t pi = 0; pi < s.points.size(); ++pi)
+        c.vec(idx(pp, pi), s.points[pi], limits::kPixel, "[x, y]");
+      int previous = -1;
+      for (std::size_t di = 0; di < s.depths.size(); ++di) {
+        const DepthOverride& o = s.depths[di];
+        const std::string dp = idx(key(sp, "depths"), di);
+        if (o.point < 0 || static_cast<std::size_t>(o.point) >= s.points.size())
+          c.fail(key(dp, "point"), fmt::format("expected a control point index from 0 to {}, "
+                                               "found {}", static_cast<long>(s.points.size()) - 1, o.point));
+        else if (o.point <= previous)
+          c.fail(key(dp, "point"), fmt::format("expected overrides sorted by point, one per "
+                                               "point, found point {} after point {}",
+                                               o.point, previous));
+        previous = std::max(previous, o.point);
+        if (o.view < 0 || static_cast<std::size_t>(o.view) >= nviews)
+          c.fail(key(dp, "view"), fmt::format("expected a view index from 0 to {}, found {}",
+                                              nviews - 1, o.view));
+        else if (static_cast<std::size_t>(o.view) == vi)
+          c.fail(key(dp, "view"), fmt::format("expected another view than the stroke's own "
+                                              "(depth cannot be seen in view {}), found {}",
+                                              vi, o.view));
+        c.real(key(dp, "depth"), o.depth, limits::kDepth);
+      }
+    }
+  }
+}
+
+void check_surfaces(Checker& c, const Document& d) {
+  for (std::size_t i = 0; i < d.surfaces.size(); ++i) {
+    const Surface& s = d.surfaces[i];
+    const std::string sp = idx("surfaces", i);
+    if (s.strokes.size() < 2)
+      c.fail(key(sp, "strokes"), fmt::format("expected at least 2 strokes to span a surface, "
+                                             "found {}", s.strokes.size()));
+    std::set<std::pair<int, int>> seen;
+    for (std::size_t k = 0; k < s.strokes.size(); ++k) {
+      const StrokeRef& r = s.strokes[k];
+      const std::string rp = idx(key(sp, "strokes"), k);
+      if (r.view < 0 || static_cast<std::size_t>(r.view) >= d.views.size()) {
+        c.fail(key(rp, "view"), fmt::format("expected a view index from 0 to {}, found {}",
+                                            static_cast<long>(d.views.size()) - 1, r.view));
+        continue;
+      }
+      const std::size_t n = d.views[r.view].strokes.size();
+      if (r.stroke < 0 || static_cast<std::size_t>(r.stroke) >= n) {
+        c.fail(key(rp, "stroke"), fmt::format("expected a stroke index of view {} from 0 to {}, "
+                                              "found {}", r.view, static_cast<long>(n) - 1,
+                                              r.stroke));
+        continue;
+      }
+      if (!seen.insert({r.view, r.stroke}).second)
+        c.fail(rp, fmt::format("stroke {} of view {} is listed twice; remove the duplicate",
+                               r.stroke, r.view));
+    }
+    c.integer(key(sp, "samples"), s.samples, limits::kSurfaceSamples);
+  }
+}
+
+void check_templates(Checker& c, const Document& d) {
+  for (std::size_t i = 0; i < d.templates.size(); ++i) {
+    const Template& t = d.templates[i];
+    const std::string tp = idx("templates", i);
+    if (t.name.empty())
+      c.fail(key(tp, "name"), "expected the template's name, e.g. \"bun\", found an empty string");
+    const std::string xp = key(tp, "transform");
+    c.vec(key(xp, "translate"), t.transform.translate, limits::kWorld, "[x, y, z]");
+    c.vec(key(xp, "rotate"), t.transform.rotate, limits::kRotation, "[x, y, z]");
+    c.vec(key(xp, "scale"), t.transform.scale, limits::kTemplateScale, "[x, y, z]");
+    c.params(key(tp, "params"), t.params);
+  }
+}
+
+void check_volume(Checker& c, const Volume& v) {
+  const bool cell_ok = c.real("volume.cell_size", v.cell_size, limits::kCellSize);
+  if (v.bounds.mode == BoundsMode::Auto) {
+    c.real("volume.bounds.margin", v.bounds.margin, limits::kMargin);
+  } else {
+    const std::size_t before = c.out.size();
+    c.box("volume.bounds", v.bounds.min, v.bounds.max, true);
+    if (cell_ok && c.out.size() == before) {
+      // The grid must fit in memory: refuse absurd resolutions here, with the numbers.
+      const glm::dvec3 e = (v.bounds.max - v.bounds.min) / v.cell_size;
+      const glm::dvec3 n{std::ceil(e.x), std::ceil(e.y), std::ceil(e.z)};
+      const double cells = n.x * n.y * n.z;
+      if (cells > static_cast<double>(limits::kMaxCells))
+        c.fail("volume.cell_size",
+               fmt::format("{} cm cells over the explicit bounds make {}x{}x{} = {:.3g} cells, "
+                           "more than the limit of {}; use larger cells or smaller bounds",
+                           v.cell_size, n.x, n.y, n.z, cells, limits::kMaxCells));
+    }
+  }
+  for (std::size_t i = 0; i < v.edits.size(); ++i) {
+    const VolumeEdit& e = v.edits[i];
+    const std::string ep = idx("volume.edits", i);
+    const bool select = e.op == VolumeOp::SelectBox || e.op == VolumeOp::SelectSphere;
+    if ((e.op == VolumeOp::SelectBox && e.shape != RegionShape::Box) ||
+        (e.op == VolumeOp::SelectSphere && e.shape != RegionShape::Sphere) ||
+        (!select && e.op != VolumeOp::Unselect && e.shape != RegionShape::None)) {
+      c.fail(ep, fmt::format("op \"{}\" does not take the shape \"{}\"", to_string(e.op),
+                             to_string(e.shape)));
+      continue;
+    }
+    if (e.shape == RegionShape::Box) c.box(ep, e.min, e.max, false);
+    if (e.shape == RegionShape::Sphere) c.sphere(ep, e.center, e.radius);
+  }
+}
+
+void check_parameters(Checker& c, const Parameters& p) {
+  c.real("parameters.imaging.window", p.imaging.window, limits::kWindow);
+  const auto& scales = p.imaging.scales;
+  if (scales.empty() || scales.size() > limits::kMaxImageScales)
+    c.fail("parameters.imaging.scales", fmt::format("expected 1 to {} scales, found {}",
+                                                    limits::kMaxImageScales, scales.size()));
+  for (std::size_t i = 0; i < scales.size(); ++i)
+    c.real(idx("parameters.imaging.scales", i), scales[i], limits::kImageScale);
+
+  c.real("parameters.field.tolerance", p.field.tolerance, limits::kTolerance);
+  c.integer("parameters.field.max_iterations", p.field.max_iterations, limits::kMaxIterations);
+
+  const GrowthParams& g = p.growth;
+  c.integer("parameters.growth.strand_count", g.strand_count, limits::kStrandCount);
+  c.real("parameters.growth.length", g.length, limits::kLength);
+  c.integer("parameters.growth.points_per_strand", g.points_per_strand,
+            limits::kPointsPerStrand);
+  c.real("parameters.growth.root_radius", g.root_radius, limits::kStrandRadius);
+  c.real("parameters.growth.tip_radius", g.tip_radius, limits::kStrandRadius);
+
+  auto light = [&](const std::string& lp, const Light& l) {
+    c.vec(key(lp, "position"), l.position, limits::kWorld, "[x, y, z]");
+    c.vec(key(lp, "color"), l.color, limits::kColor, "[r, g, b]");
+    c.real(key(lp, "intensity"), l.intensity, limits::kIntensity);
+  };
+  light("parameters.render.key_light", p.render.key_light);
+  light("parameters.render.fill_light", p.render.fill_light);
+  c.vec("parameters.render.hair_color", p.render.hair_color, limits::kColor, "[r, g, b]");
+}
+
+void check_styling(Checker& c, const Document& d) {
+  for (std::size_t i = 0; i < d.styling.size(); ++i) {
+    const StylingStep& s = d.styling[i];
+    const std::string sp = idx("styling", i);
+    const bool name_ok = !s.tool.empty() && std::all_of(s.tool.begin(), s.tool.end(), [](char ch) {
+      return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
+    });
+    if (!name_ok)
+      c.fail(key(sp, "tool"), fmt::format("expected a tool name of lower-case letters, digits, "
+                                          "'_' or '-', e.g. \"cut\", found \"{}\"", s.tool));
+    c.params(key(sp, "params"), s.params);
+    const Selection& sel = s.selection;
+    const std::string selp = key(sp, "selection");
+    if (sel.kind == SelectionKind::Box) c.box(selp, sel.min, sel.max, false);
+    if (sel.kind == SelectionKind::Sphere) c.sphere(selp, sel.center, sel.radius);
+    if (sel.kind == SelectionKind::Strands) {
+      if (sel.strands.empty())
+        c.fail(key(selp, "strands"), "expected at least one strand index, found an empty list; "
+                                     "use \"kind\": \"all\" to select every strand");
+      for (std::size_t k = 0; k < sel.strands.size(); ++k)
+        if (sel.strands[k] < 0)
+          c.fail(idx(key(selp, "strands"), k),
+                 fmt::format("expected a strand index >= 0, found {}", sel.strands[k]));
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Problem> validate_all(const Document& doc) {
+  Checker c;
+  check_head(c, doc.head);
+  check_views(c, doc);
+  check_surfaces(c, doc);
+  check_templates(c, doc);
+  check_volume(c, doc.volume);
+  check_parameters(c, doc.parameters);
+  check_styling(c, doc);
+  return std::move(c.out);
+}
+
+Status validate(const Document& doc) {
+  std::vector<Problem> problems = validate_all(doc);
+  if (problems.empty()) return {};
+  return bad_input(problems.front().text());
+}
+
+std::vector<Problem> check_files(const Document& doc) {
+  namespace fs = std::filesystem;
+  std::vector<Problem> out;
+  const std::string base =
+      doc.base_dir.empty() ? fs::current_path().string() : fs::absolute(doc.base_dir).string();
+  auto check = [&](const std::string& path, const std::string& file, std::string_view what) {
+    if (file.empty()) return;
+    const fs::path resolved = fs::absolute(resolve_path(doc, file)).lexically_normal();
+    std::error_code ec;
+    const auto st = fs::status(resolved, ec);
+    std::string message;
+    if (!fs::exists(st))
+      message = fmt::format("{} not found: {} (relative paths start at the project file's "
+                            "folder {}; move the file there or correct the path)",
+                            what, resolved.string(), base);
+    else if (!fs::is_regular_file(st))
+      message = fmt::format("{} is not a regular file: {}", what, resolved.string());
+    else
+      return;
+    out.push_back({Severity::Error, ErrorKind::NotFound, path, std::move(message)});
+  };
+  if (doc.head.kind == HeadKind::Mesh) check("head.mesh", doc.head.mesh, "head mesh");
+  for (std::size_t i = 0; i < doc.views.size(); ++i)
+    check(idx("views", i) + ".photo", doc.views[i].photo, "photo");
+  check("parameters.growth.length_map", doc.parameters.growth.length_map, "length map");
+  check("parameters.growth.density_map", doc.parameters.growth.density_map, "density map");
+  return out;
+}
+
+}  // namespace coif::project
