@@ -1,3 +1,14 @@
 coif_add_test(render_tests
   SOURCES vulkan_test_env.cpp vulkan_context_test.cpp vulkan_compute_test.cpp vulkan_info_test.cpp
   LIBS coif::render)
+coif_add_test(render_camera_tests
+  SOURCES camera_test.cpp
+  LIBS coif::render)
+coif_add_test(render_hair_tests
+  SOURCES vulkan_test_env.cpp hair_test_scenes.cpp hair_renderer_test.cpp
+  LIBS coif::render)
+coif_add_test(render_regression_tests
+  SOURCES vulkan_test_env.cpp hair_test_scenes.cpp render_regression_test.cpp
+  LIBS coif::render fmt::fmt)
+target_compile_definitions(render_regression_tests PRIVATE
+  COIF_RENDER_REGRESSION_OUT="${CMAKE_CURRENT_BINARY_DIR}/render_regression_out")

@@ -1,0 +1,161 @@
+#pragma once
+// The offscreen hair renderer (issue 5): strands as camera-facing ribbons with analytic
+// coverage (anti-aliasing), order-independent transparency through a per-pixel linked list
+// resolved into a K-buffer of the K nearest fragments plus a cheaply blended tail, approximated
+// deep shadows from a key light (the head casts and receives them), Kajiya-Kay shading with two
+// shifted specular lobes, and a Lambert-shaded head mesh.
+//
+// Passes of one frame, all in one command buffer:
+//   1. shadow: depth of the head and, separately, of the hair from the key light (orthographic);
+//   2. head: the opaque head mesh into colour + depth (background where there is no head);
+//   3. hair fill: ribbons with early depth test against the head, no depth writes; every
+//      fragment is shaded and appended to its pixel's list;
+//   4. resolve (compute): K nearest sorted and blended, tail averaged, head image behind.
+// The node pool never drops fragments silently: when the frame needed more nodes than the pool
+// holds, the renderer grows the pool and renders again (up to maxStorageBufferRange), and
+// reports what it could not keep (RenderStats::dropped_fragments and a warning) past that.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "coif/core/result.h"
+#include "coif/growth/strands.h"
+#include "coif/render/camera.h"
+#include "coif/render/vulkan_context.h"
+
+namespace coif::render {
+
+/// What to draw. Non-owning views: the arrays must outlive the render() call.
+struct Scene {
+  /// Hair, or null for none. Validated with coif::validate(Strands); per-point colours used
+  /// when present (linear RGB), else HairShading::base_color.
+  const Strands* strands = nullptr;
+  /// Head (or any opaque) triangle mesh: #V positions (cm), #V unit normals (or empty: the
+  /// renderer computes area-weighted vertex normals), #T*3 vertex indices. Empty: no head.
+  /// Both sides of every triangle are drawn, so winding does not matter.
+  std::span<const glm::vec3> head_positions;
+  std::span<const glm::vec3> head_normals;
+  std::span<const std::uint32_t> head_indices;
+};
+
+struct Light {
+  glm::vec3 position;  ///< cm. The key light's shadows treat it as directional from here to
+                       ///< the scene centre; shading uses the direction from each point.
+  glm::vec3 color;     ///< linear RGB
+  float intensity;     ///< multiplies color
+};
+
+struct HairShading {
+  glm::vec3 base_color{0.11f, 0.055f, 0.028f};  ///< linear RGB (medium brown)
+  float opacity = 0.75f;           ///< alpha of one fibre covering a whole pixel, (0, 1]
+  float diffuse = 0.8f;            ///< Kajiya-Kay diffuse weight
+  glm::vec3 primary_specular{0.30f, 0.28f, 0.26f};  ///< R lobe colour (not tinted)
+  float primary_exponent = 120.0f;
+  /// Tangent shifts along the fibre normal, T' = normalize(T + shift * N) with T root->tip:
+  /// positive moves the highlight toward the root (R), negative toward the tip (TRT).
+  float primary_shift = 0.08f;
+  glm::vec3 secondary_specular{0.9f, 0.8f, 0.7f};  ///< TRT lobe colour, times base_color
+  float secondary_exponent = 24.0f;
+  float secondary_shift = -0.12f;
+  float color_variation = 0.15f;  ///< per-strand brightness variation, fraction in [0, 1)
+};
+
+struct ShadowSettings {
+  bool enabled = true;
+  std::uint32_t map_size = 1024;   ///< texels per side of the two light depth maps
+  /// Approximated deep shadows: (depth behind the first fibre) / fibre_spacing_cm fibres, each
+  /// transmitting exp(-absorption) of the key light.
+  float fibre_spacing_cm = 0.08f;
+  float absorption = 0.35f;
+  std::uint32_t pcf_radius = 1;    ///< (2r+1)^2 texel taps
+  float head_bias_cm = 0.05f;      ///< keeps the head from shadowing itself (acne)
+};
+
+struct RenderSettings {
+  std::uint32_t width = 512;   ///< pixels
+  std::uint32_t height = 512;
+  glm::vec4 background{0.045f, 0.05f, 0.06f, 1.0f};  ///< linear RGB + alpha
+  Light key{{25.0f, 45.0f, 55.0f}, {1.0f, 0.96f, 0.9f}, 2.2f};
+  Light fill{{-45.0f, 5.0f, 30.0f}, {0.55f, 0.65f, 1.0f}, 0.35f};
+  glm::vec3 ambient{0.05f, 0.05f, 0.06f};
+  HairShading hair;
+  glm::vec3 skin_color{0.50f, 0.33f, 0.26f};  ///< linear RGB of the head mesh
+  ShadowSettings shadow;
+  std::uint32_t k_nearest = 8;        ///< fragments sorted and blended exactly, 1..32
+  float min_ribbon_width_px = 1.0f;   ///< thinner fibres are drawn this wide with less alpha
+  /// Nodes in the first pool; 0: 4 per pixel. Grows on overflow up to max_node_bytes.
+  std::uint32_t initial_node_capacity = 0;
+  /// Largest node pool in bytes; 0: the device's maxStorageBufferRange (128 MiB on lavapipe).
+  std::uint64_t max_node_bytes = 0;
+  bool orientation_aov = false;  ///< fill Image::orientation
+  float exposure = 1.0f;         ///< multiplies linear colour before the 8-bit sRGB encoding
+  /// Compresses highlights with the ACES filmic curve (Narkowicz's fit) before the sRGB
+  /// encoding, instead of clipping at 1. Image::linear is never tone-mapped.
+  bool tonemap = true;
+};
+
+struct RenderStats {
+  std::uint32_t fragments = 0;          ///< hair fragments the last attempt produced
+  std::uint32_t node_capacity = 0;      ///< pool size of the last attempt, nodes
+  std::uint32_t dropped_fragments = 0;  ///< fragments that did not fit the largest pool
+  std::uint32_t attempts = 0;           ///< renders needed (more than 1 after pool growth)
+  /// GPU time of the last attempt's passes, ms (0 without timestamps).
+  double shadow_ms = 0.0, head_ms = 0.0, hair_fill_ms = 0.0, resolve_ms = 0.0, total_ms = 0.0;
+};
+
+/// A rendered frame, rows top to bottom.
+struct Image {
+  std::uint32_t width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  ///< width*height*4, sRGB-encoded colour, linear alpha
+  std::vector<float> linear;       ///< width*height*4, linear RGB (before exposure) and alpha
+  /// Empty, or (with RenderSettings::orientation_aov) width*height*2: ch0 the nearest hair
+  /// fragment's strand direction, radians in [0, pi) from +x toward +y (down the rows);
+  /// ch1 the pixel's hair coverage in [0, 1] (0: no hair, and then ch0 is 0).
+  std::vector<float> orientation;
+  RenderStats stats;
+};
+
+/// Bad input naming the field for out-of-range settings (size 0, k_nearest outside 1..32,
+/// opacity outside (0, 1], non-positive fibre spacing, ...).
+Status validate(const RenderSettings& settings);
+
+/// Stateful renderer: owns its Vulkan context, pipelines and buffers, and reuses them across
+/// frames (buffers and images grow or are recreated only when a frame needs other sizes).
+class HairRenderer {
+ public:
+  /// Creates the context (fragmentStoresAndAtomics is added to the required features) and the
+  /// pipelines. Errors as create_vulkan_context().
+  static Result<HairRenderer> create(ContextOptions options = {});
+
+  HairRenderer(HairRenderer&&) noexcept;
+  HairRenderer& operator=(HairRenderer&&) noexcept;
+  ~HairRenderer();
+
+  /// Renders one frame. Bad input for invalid strands, head arrays (sizes, indices out of
+  /// range), camera or settings.
+  Result<Image> render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+
+  const VulkanContext& context() const;
+
+ private:
+  struct Impl;
+  explicit HairRenderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The whole headless render for `coif render`: creates a renderer, renders, writes the PNG
+/// (atomically, see write_png) and, when `orientation_exr` is not empty, the AOV as EXR (and
+/// turns settings.orientation_aov on for that). Returns the stats.
+Result<RenderStats> render_to_files(const Scene& scene, const Camera& camera,
+                                    const RenderSettings& settings,
+                                    const std::filesystem::path& png,
+                                    const std::filesystem::path& orientation_exr = {},
+                                    const ContextOptions& options = {});
+
+}  // namespace coif::render

@@ -1,0 +1,50 @@
+// Shared by every hair-renderer shader: the per-frame constants (mirrors FrameConstants in
+// src/render/hair_renderer.cpp, std140) and the strand point buffers.
+#ifndef COIF_HAIR_COMMON_GLSL
+#define COIF_HAIR_COMMON_GLSL
+
+struct CameraGPU {
+  mat4 view_proj;   // world (cm) -> Vulkan clip space (y down, z in [0,1])
+  vec4 eye;         // xyz: eye position (cm); w: 1 for an orthographic camera, else 0
+  vec4 forward;     // xyz: unit view direction
+  vec4 viewport;    // width, height, 1/width, 1/height (pixels)
+  vec4 lens;        // x near, y far (cm), z |P[1][1]|, w minimum drawn ribbon width (pixels)
+};
+
+layout(std140, set = 0, binding = 0) uniform Frame {
+  CameraGPU cam[2];    // 0: key light (shadow maps), 1: the view camera
+  vec4 key_pos;        // xyz key light position (cm)
+  vec4 key_color;      // rgb: colour * intensity
+  vec4 fill_pos;
+  vec4 fill_color;
+  vec4 ambient;        // rgb
+  vec4 hair_color;     // rgb base colour (linear), a: opacity of one fibre covering a pixel
+  vec4 spec1;          // rgb primary (R) specular colour, a: exponent
+  vec4 spec2;          // rgb secondary (TRT) specular colour (tinted by the base), a: exponent
+  vec4 hair_params;    // x primary shift, y secondary shift, z diffuse weight, w colour variation
+  vec4 skin;           // rgb skin colour of the head mesh
+  vec4 shadow;         // x fibre spacing (cm), y absorption per fibre, z light depth range (cm), w enabled
+  vec4 shadow_params;  // x head depth bias (cm), y shadow map size (texels), z PCF radius (texels)
+  uvec4 counts;        // x node capacity, y per-point colour present, z point count
+} frame;
+
+// xyz: position (cm), w: radius (cm).
+layout(std430, set = 0, binding = 1) readonly buffer Points { vec4 points[]; };
+// strand index << 2 | (last point) << 1 | (first point).
+layout(std430, set = 0, binding = 2) readonly buffer PointInfo { uint point_info[]; };
+// rgb: per-point colour (linear), used when frame.counts.y != 0.
+layout(std430, set = 0, binding = 3) readonly buffer PointColor { vec4 point_color[]; };
+
+// Integer hash (lowbias32) for per-strand variation that is the same on every run.
+uint hash_u32(uint x) {
+  x ^= x >> 16; x *= 0x7feb352du;
+  x ^= x >> 15; x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+vec3 view_dir(CameraGPU c, vec3 p) {
+  return c.eye.w > 0.5 ? -c.forward.xyz : normalize(c.eye.xyz - p);
+}
+
+#endif

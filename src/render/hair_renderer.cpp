@@ -1,0 +1,952 @@
+#include "coif/render/hair_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "coif/core/log.h"
+#include "coif/render/vulkan_buffer.h"
+#include "coif/render/vulkan_commands.h"
+#include "coif/render/vulkan_compute.h"
+#include "coif/render/vulkan_image.h"
+#include "coif/render/vulkan_timestamps.h"
+
+namespace coif::render {
+namespace {
+
+// Mirrors CameraGPU and Frame in shaders/hair_common.glsl (std140: only vec4/mat4 members, so
+// the C++ layout is the same).
+struct CameraGPU {
+  glm::mat4 view_proj;
+  glm::vec4 eye;
+  glm::vec4 forward;
+  glm::vec4 viewport;
+  glm::vec4 lens;
+};
+struct FrameConstants {
+  CameraGPU cam[2];
+  glm::vec4 key_pos, key_color, fill_pos, fill_color, ambient;
+  glm::vec4 hair_color, spec1, spec2, hair_params, skin;
+  glm::vec4 shadow, shadow_params;
+  glm::uvec4 counts;
+};
+static_assert(sizeof(CameraGPU) == 128);
+static_assert(sizeof(FrameConstants) == 2 * 128 + 13 * 16);
+
+constexpr VkDeviceSize kNodeBytes = 20;  // struct Node in shaders/ppll.glsl
+constexpr std::uint32_t kMaxK = 32;
+constexpr std::uint32_t kTimestampCount = 5;
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kHeadColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+
+enum Binding : std::uint32_t {
+  kFrame, kPoints, kPointInfo, kPointColor, kNodes, kCounter, kHeads,
+  kShadowHead, kShadowHair, kHeadColor, kOutColor, kOutAov, kBindingCount
+};
+
+constexpr VkShaderStageFlags kAllStages =
+    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+
+struct HeadVertex {
+  glm::vec3 position;
+  glm::vec3 normal;
+};
+
+struct Bounds {
+  glm::vec3 lo{std::numeric_limits<float>::max()};
+  glm::vec3 hi{-std::numeric_limits<float>::max()};
+  void add(const glm::vec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  bool empty() const { return lo.x > hi.x; }
+};
+
+bool finite3(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+float srgb_encode(float v) {
+  v = std::clamp(v, 0.0f, 1.0f);
+  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+// ACES filmic tone curve, Narkowicz's fit (2015): maps [0, inf) to [0, 1).
+float aces(float x) {
+  x = std::max(x, 0.0f);
+  return std::clamp((x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f);
+}
+
+std::uint8_t to_u8(float v) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
+
+}  // namespace
+
+Status validate(const RenderSettings& s) {
+  if (s.width == 0 || s.height == 0)
+    return bad_input(fmt::format("render settings: width x height = {} x {}: both must be at least 1",
+                                 s.width, s.height));
+  if (s.k_nearest < 1 || s.k_nearest > kMaxK)
+    return bad_input(fmt::format("render settings: k_nearest = {} must be in 1..{}", s.k_nearest, kMaxK));
+  if (!(s.hair.opacity > 0.0f && s.hair.opacity <= 1.0f))
+    return bad_input(fmt::format("render settings: hair.opacity = {} must be in (0, 1]", s.hair.opacity));
+  if (!(s.hair.color_variation >= 0.0f && s.hair.color_variation < 1.0f))
+    return bad_input(fmt::format("render settings: hair.color_variation = {} must be in [0, 1)",
+                                 s.hair.color_variation));
+  if (!(s.hair.primary_exponent > 0.0f) || !(s.hair.secondary_exponent > 0.0f))
+    return bad_input("render settings: hair.primary_exponent and hair.secondary_exponent must be > 0");
+  if (!(s.min_ribbon_width_px >= 0.5f && s.min_ribbon_width_px <= 16.0f))
+    return bad_input(fmt::format("render settings: min_ribbon_width_px = {} must be in [0.5, 16]",
+                                 s.min_ribbon_width_px));
+  if (s.shadow.enabled) {
+    if (s.shadow.map_size < 16 || s.shadow.map_size > 8192)
+      return bad_input(fmt::format("render settings: shadow.map_size = {} must be in 16..8192",
+                                   s.shadow.map_size));
+    if (!(s.shadow.fibre_spacing_cm > 0.0f) || !(s.shadow.absorption >= 0.0f))
+      return bad_input("render settings: shadow.fibre_spacing_cm must be > 0 and shadow.absorption >= 0");
+    if (s.shadow.pcf_radius > 4)
+      return bad_input(fmt::format("render settings: shadow.pcf_radius = {} must be in 0..4",
+                                   s.shadow.pcf_radius));
+  }
+  if (!(s.exposure > 0.0f) || !std::isfinite(s.exposure))
+    return bad_input(fmt::format("render settings: exposure = {} must be a positive number", s.exposure));
+  if (!finite3(s.key.position) || !finite3(s.fill.position))
+    return bad_input("render settings: light positions must be finite");
+  return {};
+}
+
+struct HairRenderer::Impl {
+  VulkanContext ctx;  // first member: destroyed last
+
+  UniqueDescriptorSetLayout set_layout;
+  UniqueDescriptorPool descriptor_pool;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  UniquePipelineLayout layout;
+  UniqueRenderPass rp_depth, rp_head, rp_hair;
+  UniquePipeline pipe_shadow_head, pipe_shadow_hair, pipe_head, pipe_hair;
+  UniquePipeline pipe_resolve;
+  std::uint32_t resolve_k = 0;
+  UniqueSampler sampler;
+  TimestampQueries timestamps;
+  bool has_timestamps = false;
+
+  std::uint32_t shadow_size = 0, width = 0, height = 0;
+  Image2D shadow_head, shadow_hair, head_color, head_depth, heads;
+  UniqueFramebuffer fb_shadow_head, fb_shadow_hair, fb_head, fb_hair;
+
+  Buffer ubo, points, point_info, point_color, hair_indices, head_vertices, head_indices;
+  Buffer nodes, counter, out_color, out_aov;
+  std::uint32_t node_capacity = 0;
+
+  Status init();
+  Result<UniqueRenderPass> make_render_pass(bool color, VkImageLayout depth_initial,
+                                            VkImageLayout depth_subpass, VkImageLayout depth_final,
+                                            bool load_depth);
+  Result<UniquePipeline> make_graphics_pipeline(const char* vert, const char* frag,
+                                                bool vertex_input, bool depth_write,
+                                                bool depth_bias, VkRenderPass rp);
+  Status ensure_resolve(std::uint32_t k);
+  Status ensure_targets(std::uint32_t w, std::uint32_t h, std::uint32_t s);
+  Status ensure_buffer(Buffer& b, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use);
+  void write_descriptors();
+  Result<Image> render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+};
+
+Result<UniqueRenderPass> HairRenderer::Impl::make_render_pass(bool color,
+                                                              VkImageLayout depth_initial,
+                                                              VkImageLayout depth_subpass,
+                                                              VkImageLayout depth_final,
+                                                              bool load_depth) {
+  std::vector<VkAttachmentDescription> atts;
+  VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  if (color) {
+    VkAttachmentDescription a{};
+    a.format = kHeadColorFormat;
+    a.samples = VK_SAMPLE_COUNT_1_BIT;
+    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    a.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    a.finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    atts.push_back(a);
+  }
+  VkAttachmentDescription d{};
+  d.format = kDepthFormat;
+  d.samples = VK_SAMPLE_COUNT_1_BIT;
+  d.loadOp = load_depth ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+  d.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  d.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  d.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  d.initialLayout = depth_initial;
+  d.finalLayout = depth_final;
+  atts.push_back(d);
+  VkAttachmentReference depth_ref{static_cast<std::uint32_t>(atts.size() - 1), depth_subpass};
+
+  VkSubpassDescription sub{};
+  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  sub.colorAttachmentCount = color ? 1 : 0;
+  sub.pColorAttachments = color ? &color_ref : nullptr;
+  sub.pDepthStencilAttachment = &depth_ref;
+
+  // Full dependencies on both sides: every pass of a frame reads what the one before wrote
+  // (shadow maps, head depth, list heads), and the next frame overwrites what this one read.
+  VkSubpassDependency deps[2]{};
+  deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+  deps[0].dstSubpass = 0;
+  deps[0].srcStageMask = VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
+  deps[0].dstStageMask = VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT;
+  deps[0].srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+  deps[0].dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+  deps[1].srcSubpass = 0;
+  deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+  deps[1].srcStageMask = VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT;
+  deps[1].dstStageMask = VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
+  deps[1].srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+  deps[1].dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+
+  VkRenderPassCreateInfo rci{};
+  rci.sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO;
+  rci.attachmentCount = static_cast<std::uint32_t>(atts.size());
+  rci.pAttachments = atts.data();
+  rci.subpassCount = 1;
+  rci.pSubpasses = &sub;
+  rci.dependencyCount = 2;
+  rci.pDependencies = deps;
+  VkRenderPass rp = VK_NULL_HANDLE;
+  VkResult r = vkCreateRenderPass(ctx.device, &rci, nullptr, &rp);
+  if (r != VK_SUCCESS) return vulkan_error("vkCreateRenderPass", r);
+  return UniqueRenderPass(ctx.device, rp);
+}
+
+Result<UniquePipeline> HairRenderer::Impl::make_graphics_pipeline(const char* vert,
+                                                                  const char* frag,
+                                                                  bool vertex_input,
+                                                                  bool depth_write,
+                                                                  bool depth_bias,
+                                                                  VkRenderPass rp) {
+  auto vs = create_shader_module(ctx, vert);
+  if (!vs) return vs.error();
+  Result<UniqueShaderModule> fs = UniqueShaderModule();
+  if (frag) {
+    fs = create_shader_module(ctx, frag);
+    if (!fs) return fs.error();
+  }
+  VkPipelineShaderStageCreateInfo stages[2]{};
+  stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = *vs;
+  stages[0].pName = "main";
+  stages[1].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = frag ? fs->get() : VK_NULL_HANDLE;
+  stages[1].pName = "main";
+
+  VkVertexInputBindingDescription vb{0, sizeof(HeadVertex), VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription va[2] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(HeadVertex, position)},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(HeadVertex, normal)}};
+  VkPipelineVertexInputStateCreateInfo vi{};
+  vi.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
+  if (vertex_input) {
+    vi.vertexBindingDescriptionCount = 1;
+    vi.pVertexBindingDescriptions = &vb;
+    vi.vertexAttributeDescriptionCount = 2;
+    vi.pVertexAttributeDescriptions = va;
+  }
+  VkPipelineInputAssemblyStateCreateInfo ia{};
+  ia.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
+  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo vp{};
+  vp.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
+  vp.viewportCount = 1;
+  vp.scissorCount = 1;
+  VkPipelineRasterizationStateCreateInfo rs{};
+  rs.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
+  rs.polygonMode = VK_POLYGON_MODE_FILL;
+  rs.cullMode = VK_CULL_MODE_NONE;  // ribbons and heads of either winding
+  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  rs.lineWidth = 1.0f;
+  rs.depthBiasEnable = depth_bias ? VK_TRUE : VK_FALSE;
+  rs.depthBiasSlopeFactor = depth_bias ? 1.5f : 0.0f;
+  VkPipelineMultisampleStateCreateInfo ms{};
+  ms.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
+  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo ds{};
+  ds.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
+  ds.depthTestEnable = VK_TRUE;
+  ds.depthWriteEnable = depth_write ? VK_TRUE : VK_FALSE;
+  ds.depthCompareOp = VK_COMPARE_OP_LESS;
+  VkPipelineColorBlendAttachmentState cba{};
+  cba.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                       VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  VkPipelineColorBlendStateCreateInfo cb{};
+  cb.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
+  const bool has_color = rp == rp_head.get();
+  cb.attachmentCount = has_color ? 1 : 0;
+  cb.pAttachments = has_color ? &cba : nullptr;
+  VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipelineDynamicStateCreateInfo dy{};
+  dy.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
+  dy.dynamicStateCount = 2;
+  dy.pDynamicStates = dyn;
+
+  VkGraphicsPipelineCreateInfo gci{};
+  gci.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
+  gci.stageCount = frag ? 2 : 1;
+  gci.pStages = stages;
+  gci.pVertexInputState = &vi;
+  gci.pInputAssemblyState = &ia;
+  gci.pViewportState = &vp;
+  gci.pRasterizationState = &rs;
+  gci.pMultisampleState = &ms;
+  gci.pDepthStencilState = &ds;
+  gci.pColorBlendState = &cb;
+  gci.pDynamicState = &dy;
+  gci.layout = layout;
+  gci.renderPass = rp;
+  VkPipeline p = VK_NULL_HANDLE;
+  VkResult r = vkCreateGraphicsPipelines(ctx.device, VK_NULL_HANDLE, 1, &gci, nullptr, &p);
+  if (r != VK_SUCCESS)
+    return vulkan_error(fmt::format("vkCreateGraphicsPipelines for shaders/{}", vert), r);
+  return UniquePipeline(ctx.device, p);
+}
+
+Status HairRenderer::Impl::init() {
+  if (!ctx.queue_has_graphics)
+    return internal_error(fmt::format(
+        "the Vulkan device {} has no graphics queue: the hair renderer needs graphics and compute",
+        ctx.device_name()));
+  VkResult r;
+  const VkShaderStageFlags vfc = kAllStages;
+  const VkShaderStageFlags fc = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+  const VkDescriptorSetLayoutBinding bindings[kBindingCount] = {
+      {kFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vfc, nullptr},
+      {kPoints, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vfc, nullptr},
+      {kPointInfo, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vfc, nullptr},
+      {kPointColor, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vfc, nullptr},
+      {kNodes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fc, nullptr},
+      {kCounter, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fc, nullptr},
+      {kHeads, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, fc, nullptr},
+      {kShadowHead, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {kShadowHair, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {kHeadColor, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+      {kOutColor, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+      {kOutAov, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+  };
+  VkDescriptorSetLayoutCreateInfo lci{};
+  lci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
+  lci.bindingCount = kBindingCount;
+  lci.pBindings = bindings;
+  VkDescriptorSetLayout sl = VK_NULL_HANDLE;
+  r = vkCreateDescriptorSetLayout(ctx.device, &lci, nullptr, &sl);
+  if (r != VK_SUCCESS) return vulkan_error("vkCreateDescriptorSetLayout", r);
+  set_layout = UniqueDescriptorSetLayout(ctx.device, sl);
+
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3}};
+  VkDescriptorPoolCreateInfo pci{};
+  pci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+  pci.maxSets = 1;
+  pci.poolSizeCount = 4;
+  pci.pPoolSizes = sizes;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  r = vkCreateDescriptorPool(ctx.device, &pci, nullptr, &pool);
+  if (r != VK_SUCCESS) return vulkan_error("vkCreateDescriptorPool", r);
+  descriptor_pool = UniqueDescriptorPool(ctx.device, pool);
+  VkDescriptorSetAllocateInfo ai{};
+  ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+  ai.descriptorPool = pool;
+  ai.descriptorSetCount = 1;
+  ai.pSetLayouts = &sl;
+  r = vkAllocateDescriptorSets(ctx.device, &ai, &set);
+  if (r != VK_SUCCESS) return vulkan_error("vkAllocateDescriptorSets", r);
+
+  VkPushConstantRange range{kAllStages, 0, 16};
+  VkPipelineLayoutCreateInfo plci{};
+  plci.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
+  plci.setLayoutCount = 1;
+  plci.pSetLayouts = &sl;
+  plci.pushConstantRangeCount = 1;
+  plci.pPushConstantRanges = &range;
+  VkPipelineLayout pl = VK_NULL_HANDLE;
+  r = vkCreatePipelineLayout(ctx.device, &plci, nullptr, &pl);
+  if (r != VK_SUCCESS) return vulkan_error("vkCreatePipelineLayout", r);
+  layout = UniquePipelineLayout(ctx.device, pl);
+
+  auto depth_rp = make_render_pass(false, VK_IMAGE_LAYOUT_UNDEFINED,
+                                   VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, false);
+  if (!depth_rp) return depth_rp.error();
+  rp_depth = std::move(*depth_rp);
+  auto head_rp = make_render_pass(true, VK_IMAGE_LAYOUT_UNDEFINED,
+                                  VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                                  VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, false);
+  if (!head_rp) return head_rp.error();
+  rp_head = std::move(*head_rp);
+  auto hair_rp = make_render_pass(false, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                                  VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                                  VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, true);
+  if (!hair_rp) return hair_rp.error();
+  rp_hair = std::move(*hair_rp);
+
+  auto p0 = make_graphics_pipeline("head.vert", nullptr, true, true, true, rp_depth);
+  if (!p0) return p0.error();
+  pipe_shadow_head = std::move(*p0);
+  auto p1 = make_graphics_pipeline("hair.vert", nullptr, false, true, false, rp_depth);
+  if (!p1) return p1.error();
+  pipe_shadow_hair = std::move(*p1);
+  auto p2 = make_graphics_pipeline("head.vert", "head.frag", true, true, false, rp_head);
+  if (!p2) return p2.error();
+  pipe_head = std::move(*p2);
+  auto p3 = make_graphics_pipeline("hair.vert", "hair_fill.frag", false, false, false, rp_hair);
+  if (!p3) return p3.error();
+  pipe_hair = std::move(*p3);
+
+  VkSamplerCreateInfo sci{};
+  sci.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+  sci.magFilter = VK_FILTER_NEAREST;
+  sci.minFilter = VK_FILTER_NEAREST;
+  sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  sci.maxLod = 0.0f;
+  VkSampler smp = VK_NULL_HANDLE;
+  r = vkCreateSampler(ctx.device, &sci, nullptr, &smp);
+  if (r != VK_SUCCESS) return vulkan_error("vkCreateSampler", r);
+  sampler = UniqueSampler(ctx.device, smp);
+
+  if (ctx.timestamp_valid_bits > 0) {
+    auto ts = create_timestamp_queries(ctx, kTimestampCount);
+    if (ts) {
+      timestamps = std::move(*ts);
+      has_timestamps = true;
+    }
+  }
+  return ensure_buffer(ubo, sizeof(FrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                       MemoryUse::Upload);
+}
+
+Status HairRenderer::Impl::ensure_resolve(std::uint32_t k) {
+  if (pipe_resolve && resolve_k == k) return {};
+  pipe_resolve.reset();
+  auto module = create_shader_module(ctx, "hair_resolve.comp");
+  if (!module) return module.error();
+  VkSpecializationMapEntry entry{0, 0, sizeof(std::uint32_t)};
+  VkSpecializationInfo spec{1, &entry, sizeof(std::uint32_t), &k};
+  VkComputePipelineCreateInfo cci{};
+  cci.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
+  cci.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+  cci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  cci.stage.module = *module;
+  cci.stage.pName = "main";
+  cci.stage.pSpecializationInfo = &spec;
+  cci.layout = layout;
+  VkPipeline p = VK_NULL_HANDLE;
+  VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &cci, nullptr, &p);
+  if (r != VK_SUCCESS) return vulkan_error("vkCreateComputePipelines for shaders/hair_resolve.comp", r);
+  pipe_resolve = UniquePipeline(ctx.device, p);
+  resolve_k = k;
+  return {};
+}
+
+Status HairRenderer::Impl::ensure_buffer(Buffer& b, VkDeviceSize bytes, VkBufferUsageFlags usage,
+                                         MemoryUse use) {
+  bytes = std::max<VkDeviceSize>(bytes, 256);
+  if (b.buffer && b.size >= bytes) return {};
+  b = Buffer{};  // the device is idle between frames
+  auto nb = create_buffer(ctx, bytes, usage, use);
+  if (!nb) return nb.error();
+  b = std::move(*nb);
+  return {};
+}
+
+Status HairRenderer::Impl::ensure_targets(std::uint32_t w, std::uint32_t h, std::uint32_t s) {
+  auto framebuffer = [&](VkRenderPass rp, std::initializer_list<VkImageView> views,
+                         std::uint32_t fw, std::uint32_t fh) -> Result<UniqueFramebuffer> {
+    std::vector<VkImageView> v(views);
+    VkFramebufferCreateInfo fci{};
+    fci.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+    fci.renderPass = rp;
+    fci.attachmentCount = static_cast<std::uint32_t>(v.size());
+    fci.pAttachments = v.data();
+    fci.width = fw;
+    fci.height = fh;
+    fci.layers = 1;
+    VkFramebuffer fb = VK_NULL_HANDLE;
+    VkResult r = vkCreateFramebuffer(ctx.device, &fci, nullptr, &fb);
+    if (r != VK_SUCCESS) return vulkan_error("vkCreateFramebuffer", r);
+    return UniqueFramebuffer(ctx.device, fb);
+  };
+  if (s != shadow_size) {
+    fb_shadow_head.reset();
+    fb_shadow_hair.reset();
+    const VkImageUsageFlags u =
+        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    auto a = create_image_2d(ctx, s, s, kDepthFormat, u);
+    if (!a) return a.error();
+    auto b = create_image_2d(ctx, s, s, kDepthFormat, u);
+    if (!b) return b.error();
+    shadow_head = std::move(*a);
+    shadow_hair = std::move(*b);
+    auto fa = framebuffer(rp_depth, {shadow_head.view.get()}, s, s);
+    if (!fa) return fa.error();
+    auto fb = framebuffer(rp_depth, {shadow_hair.view.get()}, s, s);
+    if (!fb) return fb.error();
+    fb_shadow_head = std::move(*fa);
+    fb_shadow_hair = std::move(*fb);
+    shadow_size = s;
+  }
+  if (w != width || h != height) {
+    fb_head.reset();
+    fb_hair.reset();
+    auto c = create_image_2d(ctx, w, h, kHeadColorFormat,
+                             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
+    if (!c) return c.error();
+    auto d = create_image_2d(ctx, w, h, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+    if (!d) return d.error();
+    auto hp = create_image_2d(ctx, w, h, VK_FORMAT_R32_UINT,
+                              VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    if (!hp) return hp.error();
+    head_color = std::move(*c);
+    head_depth = std::move(*d);
+    heads = std::move(*hp);
+    auto fh = framebuffer(rp_head, {head_color.view.get(), head_depth.view.get()}, w, h);
+    if (!fh) return fh.error();
+    auto fr = framebuffer(rp_hair, {head_depth.view.get()}, w, h);
+    if (!fr) return fr.error();
+    fb_head = std::move(*fh);
+    fb_hair = std::move(*fr);
+    width = w;
+    height = h;
+  }
+  const VkDeviceSize pixels = VkDeviceSize(w) * h;
+  const VkBufferUsageFlags out_usage =
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  COIF_TRY(ensure_buffer(out_color, pixels * 16, out_usage, MemoryUse::DeviceLocal));
+  COIF_TRY(ensure_buffer(out_aov, pixels * 8, out_usage, MemoryUse::DeviceLocal));
+  return ensure_buffer(counter, 16,
+                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                           VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                       MemoryUse::DeviceLocal);
+}
+
+void HairRenderer::Impl::write_descriptors() {
+  VkDescriptorBufferInfo buffers[kBindingCount]{};
+  VkDescriptorImageInfo images[kBindingCount]{};
+  VkWriteDescriptorSet writes[kBindingCount]{};
+  auto buf = [&](Binding b, const Buffer& buffer, VkDescriptorType type) {
+    buffers[b] = {buffer.buffer, 0, VK_WHOLE_SIZE};
+    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, b, 0, 1, type, nullptr,
+                 &buffers[b], nullptr};
+  };
+  auto img = [&](Binding b, const Image2D& image, VkImageLayout il, VkDescriptorType type) {
+    images[b] = {type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE ? VK_NULL_HANDLE : sampler.get(),
+                 image.view, il};
+    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, b, 0, 1, type, &images[b],
+                 nullptr, nullptr};
+  };
+  buf(kFrame, ubo, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
+  buf(kPoints, points, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  buf(kPointInfo, point_info, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  buf(kPointColor, point_color, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  buf(kNodes, nodes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  buf(kCounter, counter, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  img(kHeads, heads, VK_IMAGE_LAYOUT_GENERAL, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+  img(kShadowHead, shadow_head, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+  img(kShadowHair, shadow_hair, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+  img(kHeadColor, head_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+  buf(kOutColor, out_color, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  buf(kOutAov, out_aov, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
+  vkUpdateDescriptorSets(ctx.device, kBindingCount, writes, 0, nullptr);
+}
+
+namespace {
+
+CameraGPU camera_constants(const Camera& cam, float aspect, float near_cm, float far_cm,
+                           std::uint32_t w, std::uint32_t h, float min_width_px) {
+  const glm::mat4 proj = projection_matrix(cam, aspect, near_cm, far_cm);
+  CameraGPU g;
+  g.view_proj = proj * view_matrix(cam);
+  g.eye = glm::vec4(cam.eye, cam.projection == Projection::Orthographic ? 1.0f : 0.0f);
+  g.forward = glm::vec4(forward(cam), 0.0f);
+  g.viewport = {float(w), float(h), 1.0f / float(w), 1.0f / float(h)};
+  g.lens = {near_cm, far_cm, std::abs(proj[1][1]), min_width_px};
+  return g;
+}
+
+void begin_pass(VkCommandBuffer cmd, VkRenderPass rp, VkFramebuffer fb, std::uint32_t w,
+                std::uint32_t h, std::span<const VkClearValue> clears) {
+  VkRenderPassBeginInfo bi{};
+  bi.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+  bi.renderPass = rp;
+  bi.framebuffer = fb;
+  bi.renderArea = {{0, 0}, {w, h}};
+  bi.clearValueCount = static_cast<std::uint32_t>(clears.size());
+  bi.pClearValues = clears.data();
+  vkCmdBeginRenderPass(cmd, &bi, VK_SUBPASS_CONTENTS_INLINE);
+  VkViewport vp{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
+  VkRect2D sc{{0, 0}, {w, h}};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &sc);
+}
+
+}  // namespace
+
+Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camera,
+                                         const RenderSettings& settings) {
+  COIF_TRY(validate(settings));
+  COIF_TRY(validate(camera));
+
+  // ---- Scene arrays for the GPU ----
+  Bounds bounds;
+  std::vector<glm::vec4> pts;
+  std::vector<std::uint32_t> info;
+  std::vector<glm::vec4> cols;
+  std::vector<std::uint32_t> hair_idx;
+  if (scene.strands) {
+    const Strands& s = *scene.strands;
+    COIF_TRY(validate(s, "scene strands"));
+    if (s.point_count() >= (1ull << 31) || s.strand_count() >= (1ull << 30))
+      return bad_input(fmt::format(
+          "scene strands: {} strands with {} points exceed the renderer's limits (2^30 strands, "
+          "2^31 points): render fewer strands",
+          s.strand_count(), s.point_count()));
+    pts.resize(s.point_count());
+    info.resize(s.point_count());
+    if (!s.color.empty()) cols.resize(s.point_count());
+    hair_idx.reserve((s.point_count() - s.strand_count()) * 6);
+    for (std::size_t i = 0; i < s.strand_count(); ++i) {
+      const std::uint32_t b = s.offsets[i], e = s.offsets[i + 1];
+      for (std::uint32_t p = b; p < e; ++p) {
+        pts[p] = glm::vec4(s.positions[p], s.radius[p]);
+        info[p] = static_cast<std::uint32_t>(i) << 2 | (p == b ? 1u : 0u) | (p + 1 == e ? 2u : 0u);
+        if (!cols.empty()) cols[p] = glm::vec4(s.color[p], 1.0f);
+        bounds.add(s.positions[p]);
+        if (p + 1 < e) {
+          // Provoking (first) vertex of both triangles is a vertex of point p, so the flat
+          // segment id is p.
+          const std::uint32_t v = 2 * p;
+          hair_idx.insert(hair_idx.end(), {v, v + 1, v + 2, v + 1, v + 3, v + 2});
+        }
+      }
+    }
+  }
+  const std::size_t nv = scene.head_positions.size();
+  if (scene.head_indices.size() % 3 != 0)
+    return bad_input(fmt::format("scene head: {} indices is not a multiple of 3 (one triple per triangle)",
+                                 scene.head_indices.size()));
+  if (!scene.head_normals.empty() && scene.head_normals.size() != nv)
+    return bad_input(fmt::format("scene head: {} normals for {} positions: give one per vertex or none",
+                                 scene.head_normals.size(), nv));
+  for (std::size_t i = 0; i < scene.head_indices.size(); ++i)
+    if (scene.head_indices[i] >= nv)
+      return bad_input(fmt::format("scene head: index {} (entry {}) is out of range for {} vertices",
+                                   scene.head_indices[i], i, nv));
+  std::vector<HeadVertex> head_verts(nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    if (!finite3(scene.head_positions[i]))
+      return bad_input(fmt::format("scene head: vertex {} is not a finite number", i));
+    head_verts[i].position = scene.head_positions[i];
+    head_verts[i].normal = scene.head_normals.empty() ? glm::vec3(0.0f) : scene.head_normals[i];
+  }
+  if (scene.head_normals.empty()) {
+    // Area-weighted vertex normals (the cross product's length is twice the area).
+    for (std::size_t t = 0; t + 2 < scene.head_indices.size(); t += 3) {
+      const std::uint32_t a = scene.head_indices[t], b = scene.head_indices[t + 1],
+                          c = scene.head_indices[t + 2];
+      const glm::vec3 n = glm::cross(head_verts[b].position - head_verts[a].position,
+                                     head_verts[c].position - head_verts[a].position);
+      head_verts[a].normal += n;
+      head_verts[b].normal += n;
+      head_verts[c].normal += n;
+    }
+    for (auto& v : head_verts) {
+      const float l = glm::length(v.normal);
+      v.normal = l > 0.0f ? v.normal / l : glm::vec3(0.0f, 1.0f, 0.0f);
+    }
+  }
+  if (!scene.head_indices.empty())
+    for (const std::uint32_t i : scene.head_indices) bounds.add(head_verts[i].position);
+  const bool has_hair = !hair_idx.empty();
+  const bool has_head = !scene.head_indices.empty();
+
+  const glm::vec3 centre = bounds.empty() ? glm::vec3(0.0f) : 0.5f * (bounds.lo + bounds.hi);
+  const float radius =
+      bounds.empty() ? 1.0f : std::max(0.5f * glm::length(bounds.hi - bounds.lo), 1e-2f) * 1.02f;
+
+  // ---- Cameras ----
+  const std::uint32_t W = settings.width, H = settings.height;
+  const float aspect = float(W) / float(H);
+  float near_cm, far_cm;
+  {
+    const float along = glm::dot(centre - camera.eye, forward(camera));
+    if (camera.near_cm) {
+      near_cm = *camera.near_cm;
+      far_cm = *camera.far_cm;
+    } else if (camera.projection == Projection::Perspective) {
+      far_cm = std::max(along + radius, radius * 1e-2f);
+      near_cm = std::max(along - radius, far_cm * 1e-4f);
+    } else {
+      near_cm = along - radius;
+      far_cm = along + radius;
+    }
+  }
+  glm::vec3 light_dir = settings.key.position - centre;
+  light_dir = glm::length(light_dir) > 1e-6f ? glm::normalize(light_dir) : glm::vec3(0, 1, 0);
+  Camera light;
+  light.projection = Projection::Orthographic;
+  light.target = centre;
+  light.eye = centre + light_dir * (2.0f * radius);
+  light.up = std::abs(light_dir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  light.ortho_half_height = radius;
+  const std::uint32_t S = settings.shadow.enabled ? settings.shadow.map_size : 16;
+
+  FrameConstants fc{};
+  fc.cam[0] = camera_constants(light, 1.0f, radius, 3.0f * radius, S, S, 1.0f);
+  fc.cam[1] = camera_constants(camera, aspect, near_cm, far_cm, W, H, settings.min_ribbon_width_px);
+  fc.key_pos = glm::vec4(settings.key.position, 1.0f);
+  fc.key_color = glm::vec4(settings.key.color * settings.key.intensity, 0.0f);
+  fc.fill_pos = glm::vec4(settings.fill.position, 1.0f);
+  fc.fill_color = glm::vec4(settings.fill.color * settings.fill.intensity, 0.0f);
+  fc.ambient = glm::vec4(settings.ambient, 0.0f);
+  const HairShading& hs = settings.hair;
+  fc.hair_color = glm::vec4(hs.base_color, hs.opacity);
+  fc.spec1 = glm::vec4(hs.primary_specular, hs.primary_exponent);
+  fc.spec2 = glm::vec4(hs.secondary_specular, hs.secondary_exponent);
+  fc.hair_params = {hs.primary_shift, hs.secondary_shift, hs.diffuse, hs.color_variation};
+  fc.skin = glm::vec4(settings.skin_color, 0.0f);
+  fc.shadow = {settings.shadow.fibre_spacing_cm, settings.shadow.absorption, 2.0f * radius,
+               settings.shadow.enabled ? 1.0f : 0.0f};
+  fc.shadow_params = {settings.shadow.head_bias_cm, float(S), float(settings.shadow.pcf_radius), 0.0f};
+
+  // ---- Resources ----
+  COIF_TRY(ensure_resolve(settings.k_nearest));
+  COIF_TRY(ensure_targets(W, H, S));
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  auto upload_vector = [&](Buffer& b, const auto& v, VkBufferUsageFlags usage) -> Status {
+    const VkDeviceSize bytes = v.size() * sizeof(v[0]);
+    COIF_TRY(ensure_buffer(b, bytes, usage, MemoryUse::DeviceLocal));
+    return upload(ctx, b, std::as_bytes(std::span(v)));
+  };
+  COIF_TRY(upload_vector(points, pts, storage));
+  COIF_TRY(upload_vector(point_info, info, storage));
+  COIF_TRY(upload_vector(point_color, cols, storage));
+  COIF_TRY(upload_vector(hair_indices, hair_idx,
+                         VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT));
+  COIF_TRY(upload_vector(head_vertices, head_verts,
+                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT));
+  COIF_TRY(upload_vector(head_indices, std::vector<std::uint32_t>(scene.head_indices.begin(),
+                                                                  scene.head_indices.end()),
+                         VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT));
+
+  const VkDeviceSize max_bytes =
+      std::min<VkDeviceSize>(settings.max_node_bytes ? settings.max_node_bytes
+                                                     : ctx.properties.limits.maxStorageBufferRange,
+                             ctx.properties.limits.maxStorageBufferRange);
+  const std::uint32_t max_nodes =
+      static_cast<std::uint32_t>(std::min<VkDeviceSize>(max_bytes / kNodeBytes, 0xfffffff0u));
+  if (max_nodes == 0)
+    return bad_input(fmt::format("render settings: max_node_bytes = {} holds no {}-byte node",
+                                 settings.max_node_bytes, kNodeBytes));
+  std::uint32_t capacity = settings.initial_node_capacity
+                               ? settings.initial_node_capacity
+                               : static_cast<std::uint32_t>(std::min<VkDeviceSize>(VkDeviceSize(W) * H * 4, max_nodes));
+  capacity = std::min(std::max(capacity, node_capacity), max_nodes);
+
+  Image out;
+  out.width = W;
+  out.height = H;
+  std::uint32_t needed = 0;
+  for (int attempt = 1;; ++attempt) {
+    COIF_TRY(ensure_buffer(nodes, VkDeviceSize(capacity) * kNodeBytes,
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal));
+    node_capacity = capacity;
+    fc.counts = {capacity, cols.empty() ? 0u : 1u, static_cast<std::uint32_t>(pts.size()), 0u};
+    // The previous submission has finished (every submit waits), so the host may write.
+    std::memcpy(ubo.mapped, &fc, sizeof fc);
+    write_descriptors();
+
+    const std::uint32_t head_index_count = static_cast<std::uint32_t>(scene.head_indices.size());
+    const std::uint32_t hair_index_count = static_cast<std::uint32_t>(hair_idx.size());
+    auto push_camera = [&](VkCommandBuffer cmd, std::uint32_t which) {
+      const std::uint32_t pc[4] = {which, 0, 0, 0};
+      vkCmdPushConstants(cmd, layout, kAllStages, 0, sizeof pc, pc);
+    };
+    auto draw_head = [&](VkCommandBuffer cmd) {
+      const VkDeviceSize zero = 0;
+      const VkBuffer vb = head_vertices.buffer;
+      vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+      vkCmdBindIndexBuffer(cmd, head_indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cmd, head_index_count, 1, 0, 0, 0);
+    };
+    auto draw_hair = [&](VkCommandBuffer cmd) {
+      vkCmdBindIndexBuffer(cmd, hair_indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cmd, hair_index_count, 1, 0, 0, 0);
+    };
+    auto stamp = [&](VkCommandBuffer cmd, std::uint32_t i) {
+      if (has_timestamps) record_timestamp(cmd, timestamps, i);
+    };
+
+    COIF_TRY(submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+      // Everything the previous frame (or an upload) wrote or read is done before this frame.
+      record_barrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_ACCESS_MEMORY_WRITE_BIT,
+                     VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                     VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT);
+      if (has_timestamps) {
+        record_reset(cmd, timestamps);
+        record_timestamp(cmd, timestamps, 0, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+      }
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+      VkClearValue depth_clear{};
+      depth_clear.depthStencil = {1.0f, 0};
+      // 1. Shadow maps from the key light (cleared to "nothing" when shadows are off).
+      begin_pass(cmd, rp_depth, fb_shadow_head, S, S, {&depth_clear, 1});
+      if (settings.shadow.enabled && has_head) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_shadow_head);
+        push_camera(cmd, 0);
+        draw_head(cmd);
+      }
+      vkCmdEndRenderPass(cmd);
+      begin_pass(cmd, rp_depth, fb_shadow_hair, S, S, {&depth_clear, 1});
+      if (settings.shadow.enabled && has_hair) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_shadow_hair);
+        push_camera(cmd, 0);
+        draw_hair(cmd);
+      }
+      vkCmdEndRenderPass(cmd);
+      stamp(cmd, 1);
+      // 2. The opaque head over the background.
+      VkClearValue head_clears[2]{};
+      head_clears[0].color = {{settings.background.r, settings.background.g,
+                               settings.background.b, settings.background.a}};
+      head_clears[1].depthStencil = {1.0f, 0};
+      begin_pass(cmd, rp_head, fb_head, W, H, head_clears);
+      if (has_head) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_head);
+        push_camera(cmd, 1);
+        draw_head(cmd);
+      }
+      vkCmdEndRenderPass(cmd);
+      stamp(cmd, 2);
+      // 3. Empty lists, then the hair fragments.
+      record_image_barrier(cmd, heads, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                           VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_ACCESS_MEMORY_WRITE_BIT,
+                           VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+      VkClearColorValue empty{};
+      empty.uint32[0] = 0xffffffffu;
+      VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+      vkCmdClearColorImage(cmd, heads.image, VK_IMAGE_LAYOUT_GENERAL, &empty, 1, &range);
+      vkCmdFillBuffer(cmd, counter.buffer, 0, 16, 0);
+      record_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+      begin_pass(cmd, rp_hair, fb_hair, W, H, {});
+      if (has_hair) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_hair);
+        push_camera(cmd, 1);
+        draw_hair(cmd);
+      }
+      vkCmdEndRenderPass(cmd);
+      stamp(cmd, 3);
+      // 4. Resolve.
+      record_barrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe_resolve);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+      push_camera(cmd, 1);
+      vkCmdDispatch(cmd, group_count(W, 8), group_count(H, 8), 1);
+      stamp(cmd, 4);
+      record_barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_SHADER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                     VK_ACCESS_HOST_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT);
+    }));
+
+    std::uint32_t count = 0;
+    COIF_TRY(download(ctx, counter, std::as_writable_bytes(std::span(&count, 1))));
+    needed = count;
+    out.stats.attempts = static_cast<std::uint32_t>(attempt);
+    out.stats.fragments = count;
+    out.stats.node_capacity = capacity;
+    if (count <= capacity || capacity >= max_nodes) break;
+    // Grow with a quarter of headroom so a slightly busier next frame fits too.
+    const std::uint64_t grown = std::uint64_t(count) + count / 4 + 1024;
+    log::debug("hair renderer: {} fragments overflowed a pool of {} nodes; growing to {}", count,
+               capacity, std::min<std::uint64_t>(grown, max_nodes));
+    capacity = static_cast<std::uint32_t>(std::min<std::uint64_t>(grown, max_nodes));
+  }
+  if (needed > out.stats.node_capacity) {
+    out.stats.dropped_fragments = needed - out.stats.node_capacity;
+    log::warning(
+        "hair renderer: the frame has {} hair fragments but the node pool holds at most {} "
+        "({} bytes, RenderSettings::max_node_bytes / maxStorageBufferRange of {}); {} fragments "
+        "were left out: render fewer strands, a smaller image, or raise max_node_bytes",
+        needed, out.stats.node_capacity, VkDeviceSize(out.stats.node_capacity) * kNodeBytes,
+        ctx.device_name(), out.stats.dropped_fragments);
+  }
+
+  if (has_timestamps) {
+    auto t = read_timestamps_ns(ctx, timestamps);
+    if (t && t->size() == kTimestampCount) {
+      const auto& v = *t;
+      out.stats.shadow_ms = (v[1] - v[0]) * 1e-6;
+      out.stats.head_ms = (v[2] - v[1]) * 1e-6;
+      out.stats.hair_fill_ms = (v[3] - v[2]) * 1e-6;
+      out.stats.resolve_ms = (v[4] - v[3]) * 1e-6;
+      out.stats.total_ms = (v[4] - v[0]) * 1e-6;
+    }
+  }
+
+  const std::size_t pixels = std::size_t(W) * H;
+  out.linear.resize(pixels * 4);
+  COIF_TRY(download(ctx, out_color, std::as_writable_bytes(std::span(out.linear))));
+  out.rgba.resize(pixels * 4);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    for (int c = 0; c < 3; ++c)
+    {
+      const float v = out.linear[i * 4 + c] * settings.exposure;
+      out.rgba[i * 4 + c] = to_u8(srgb_encode(settings.tonemap ? aces(v) : v));
+    }
+    out.rgba[i * 4 + 3] = to_u8(out.linear[i * 4 + 3]);
+  }
+  if (settings.orientation_aov) {
+    out.orientation.resize(pixels * 2);
+    COIF_TRY(download(ctx, out_aov, std::as_writable_bytes(std::span(out.orientation))));
+  }
+  return out;
+}
+
+HairRenderer::HairRenderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+HairRenderer::HairRenderer(HairRenderer&&) noexcept = default;
+HairRenderer& HairRenderer::operator=(HairRenderer&&) noexcept = default;
+HairRenderer::~HairRenderer() = default;
+
+Result<HairRenderer> HairRenderer::create(ContextOptions options) {
+  options.required_features.fragmentStoresAndAtomics = VK_TRUE;
+  auto ctx = create_vulkan_context(options);
+  if (!ctx) return ctx.error();
+  auto impl = std::make_unique<Impl>();
+  impl->ctx = std::move(*ctx);
+  COIF_TRY(impl->init());
+  return HairRenderer(std::move(impl));
+}
+
+Result<Image> HairRenderer::render(const Scene& scene, const Camera& camera,
+                                   const RenderSettings& settings) {
+  return impl_->render(scene, camera, settings);
+}
+
+const VulkanContext& HairRenderer::context() const { return impl_->ctx; }
+
+}  // namespace coif::render

@@ -1,0 +1,275 @@
+// Properties of the hair renderer on lavapipe with the validation layer on: every test checks
+// that not one validation message was counted.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "coif/core/log.h"
+#include "coif/render/hair_renderer.h"
+#include "coif/render/image_io.h"
+#include "hair_test_scenes.h"
+#include "vulkan_test_env.h"
+
+namespace coif::render {
+namespace {
+
+using testing::describe;
+using testing::HairStyle;
+using testing::make_hair;
+using testing::make_scene;
+using testing::make_sphere;
+using testing::SphereMesh;
+using testing::validated_lavapipe_options;
+
+// One renderer (and one validated lavapipe context) for the whole suite: creating pipelines
+// under the validation layer is the slow part.
+class HairRendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    log_ = std::make_shared<ValidationLog>();
+    auto r = HairRenderer::create(validated_lavapipe_options(log_));
+    ASSERT_TRUE(r) << r.error().message;
+    renderer_ = new HairRenderer(std::move(*r));
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    renderer_ = nullptr;
+    EXPECT_EQ(log_->count(), 0) << describe(*log_);
+  }
+  void TearDown() override { EXPECT_EQ(log_->count(), 0) << describe(*log_); }
+
+  static Image render(const Scene& scene, const Camera& camera, const RenderSettings& s) {
+    auto img = renderer_->render(scene, camera, s);
+    EXPECT_TRUE(img) << img.error().message;
+    if (!img) return {};
+    // Where COIF_RENDER_TEST_DUMP names a folder, keep every image for a look.
+    if (const char* dump = std::getenv("COIF_RENDER_TEST_DUMP")) {
+      const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+      const std::string name = std::string(info->name()) + "-" + std::to_string(dump_serial_++);
+      (void)write_png(*img, std::filesystem::path(dump) / (name + ".png"));
+    }
+    return std::move(*img);
+  }
+
+  static inline std::shared_ptr<ValidationLog> log_;
+  static inline HairRenderer* renderer_ = nullptr;
+  static inline int dump_serial_ = 0;
+};
+
+RenderSettings small_settings(std::uint32_t w = 128, std::uint32_t h = 128) {
+  RenderSettings s;
+  s.width = w;
+  s.height = h;
+  s.shadow.map_size = 256;
+  s.orientation_aov = true;
+  return s;
+}
+
+// One straight strand along `dir` through the origin, seen by an orthographic front camera of
+// half-height 10 cm (so 1 pixel = 20/h cm).
+Strands line_strand(glm::vec3 dir, float radius, glm::vec3 offset = {0, 0, 0}) {
+  Strands s;
+  std::vector<glm::vec3> pts;
+  std::vector<float> radii;
+  for (int i = 0; i <= 20; ++i) {
+    pts.push_back(offset + dir * (-8.0f + 16.0f * float(i) / 20.0f));
+    radii.push_back(radius);
+  }
+  s.add_strand(pts, radii);
+  return s;
+}
+
+Camera ortho_front(float half_height = 10.0f) {
+  Camera c;
+  c.eye = {0, 0, 30};
+  c.target = {0, 0, 0};
+  c.projection = Projection::Orthographic;
+  c.ortho_half_height = half_height;
+  return c;
+}
+
+TEST_F(HairRendererTest, RibbonCoverageMatchesTheFibreWidthAndEdgesArePartial) {
+  RenderSettings s = small_settings();
+  s.hair.opacity = 1.0f;
+  s.shadow.enabled = false;
+  const float px_cm = 20.0f / 128.0f;
+  // A horizontal fibre 3.3 px wide, centred off the pixel grid, and one of 0.4 px.
+  for (const float width_px : {3.3f, 0.4f}) {
+    Strands strand = line_strand({1, 0, 0}, 0.5f * width_px * px_cm, {0, 0.37f * px_cm, 0});
+    Image img = render(make_scene(&strand, nullptr), ortho_front(), s);
+    ASSERT_EQ(img.orientation.size(), 128u * 128u * 2);
+    for (int x : {30, 64, 97}) {
+      double sum = 0.0;
+      int partial = 0;
+      for (int y = 0; y < 128; ++y) {
+        const float c = img.orientation[(std::size_t(y) * 128 + x) * 2 + 1];
+        sum += c;
+        if (c > 0.02f && c < 0.98f) ++partial;
+      }
+      // The coverage of one column integrates to the fibre's width in pixels.
+      EXPECT_NEAR(sum, width_px, 0.08 * width_px + 0.02) << "width " << width_px << " column " << x;
+      EXPECT_GE(partial, 1) << "no partially covered pixel at the ribbon edge, column " << x;
+    }
+  }
+}
+
+TEST_F(HairRendererTest, OrientationAovFollowsTheProjectedStrand) {
+  RenderSettings s = small_settings();
+  s.shadow.enabled = false;
+  const float pi = 3.14159265f;
+  struct Case {
+    glm::vec3 dir;
+    float angle;  // in image coordinates: x right, y down the rows
+  } cases[] = {{{1, 0, 0}, 0.0f}, {{0, 1, 0}, 0.5f * pi}, {{1, 1, 0}, 0.75f * pi}, {{1, -1, 0}, 0.25f * pi}};
+  for (const Case& c : cases) {
+    Strands strand = line_strand(glm::normalize(c.dir), 0.1f);
+    Image img = render(make_scene(&strand, nullptr), ortho_front(), s);
+    int checked = 0;
+    for (std::size_t i = 0; i < 128u * 128u; ++i) {
+      if (img.orientation[i * 2 + 1] < 0.3f) continue;
+      const float a = img.orientation[i * 2];
+      ASSERT_GE(a, 0.0f);
+      ASSERT_LT(a, pi);
+      // Angles are defined modulo pi: compare on the circle of doubled angles.
+      const float diff = std::abs(std::remainder(2.0f * (a - c.angle), 2.0f * pi)) * 0.5f;
+      EXPECT_LT(diff, 0.01f) << "direction " << c.dir.x << "," << c.dir.y << " angle " << a;
+      ++checked;
+    }
+    EXPECT_GT(checked, 50);
+  }
+}
+
+double mean_hair_luminance(const Image& img) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < std::size_t(img.width) * img.height; ++i) {
+    if (img.orientation[i * 2 + 1] < 0.6f) continue;
+    const float* c = &img.linear[i * 4];
+    sum += 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    ++n;
+  }
+  return n ? sum / n : 0.0;
+}
+
+TEST_F(HairRendererTest, AnOccluderInFrontOfTheKeyLightDarkensTheHair) {
+  const auto head = make_sphere({0, 0, 0}, 8.0f, 16, 24);
+  const Strands hair = make_hair(HairStyle::Straight, 600, 8.0f, 7);
+  RenderSettings s = small_settings();
+  s.key.position = {60.0f, 8.0f, 8.0f};
+  const Camera cam = frame_bounds(ViewPreset::Front, {-10, -14, -10}, {10, 10, 10}, 1.0f);
+  const Image lit = render(make_scene(&hair, &head), cam, s);
+
+  // A square plate halfway to the light (on +x), facing it, out of the camera's view.
+  SphereMesh with_plate = head;
+  const glm::vec3 c{35.0f, 4.0f, 4.0f};
+  const std::uint32_t b = static_cast<std::uint32_t>(with_plate.positions.size());
+  for (glm::vec3 corner : {glm::vec3(0, -25, -25), glm::vec3(0, 25, -25), glm::vec3(0, 25, 25),
+                           glm::vec3(0, -25, 25)}) {
+    with_plate.positions.push_back(c + corner);
+    with_plate.normals.push_back({1, 0, 0});
+  }
+  with_plate.indices.insert(with_plate.indices.end(), {b, b + 1, b + 2, b, b + 2, b + 3});
+  const Image shadowed = render(make_scene(&hair, &with_plate), cam, s);
+
+  const double l_lit = mean_hair_luminance(lit), l_shadow = mean_hair_luminance(shadowed);
+  EXPECT_GT(l_lit, 0.0);
+  EXPECT_LT(l_shadow, 0.6 * l_lit) << "lit " << l_lit << " shadowed " << l_shadow;
+
+  // Self-shadowing alone (no plate) darkens the hair too, against shadows switched off.
+  RenderSettings off = s;
+  off.shadow.enabled = false;
+  const Image unshadowed = render(make_scene(&hair, &head), cam, off);
+  EXPECT_LT(l_lit, mean_hair_luminance(unshadowed));
+}
+
+TEST_F(HairRendererTest, TwoRendersAreBitIdenticalAndFinite) {
+  const auto head = make_sphere({0, 0, 0}, 8.0f, 16, 24);
+  const Strands hair = make_hair(HairStyle::Wavy, 800, 8.0f, 11);
+  const RenderSettings s = small_settings();
+  const Camera cam = frame_bounds(ViewPreset::ThreeQuarter, {-10, -14, -10}, {10, 10, 10}, 1.0f);
+  const Image a = render(make_scene(&hair, &head), cam, s);
+  const Image b = render(make_scene(&hair, &head), cam, s);
+  EXPECT_EQ(a.rgba, b.rgba);
+  EXPECT_TRUE(a.linear == b.linear);
+  EXPECT_TRUE(a.orientation == b.orientation);
+  EXPECT_GT(a.stats.fragments, 1000u);
+  for (float v : a.linear) ASSERT_TRUE(std::isfinite(v));
+  for (float v : a.orientation) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST_F(HairRendererTest, ATinyNodePoolGrowsAndGivesTheSameImage) {
+  const auto head = make_sphere({0, 0, 0}, 8.0f, 16, 24);
+  const Strands hair = make_hair(HairStyle::Curly, 300, 8.0f, 5);
+  RenderSettings s = small_settings();
+  const Camera cam = frame_bounds(ViewPreset::Back, {-10, -14, -10}, {10, 10, 10}, 1.0f);
+  const Image big = render(make_scene(&hair, &head), cam, s);
+  ASSERT_EQ(big.stats.attempts, 1u);
+
+  auto fresh = HairRenderer::create(validated_lavapipe_options(log_));
+  ASSERT_TRUE(fresh) << fresh.error().message;
+  s.initial_node_capacity = 64;
+  auto small = fresh->render(make_scene(&hair, &head), cam, s);
+  ASSERT_TRUE(small) << small.error().message;
+  EXPECT_GT(small->stats.attempts, 1u);
+  EXPECT_GE(small->stats.node_capacity, small->stats.fragments);
+  EXPECT_EQ(small->stats.dropped_fragments, 0u);
+  EXPECT_EQ(small->stats.fragments, big.stats.fragments);
+  EXPECT_EQ(small->rgba, big.rgba);
+}
+
+TEST_F(HairRendererTest, APoolCappedBelowTheFrameReportsDroppedFragments) {
+  const Strands hair = make_hair(HairStyle::Straight, 200, 8.0f, 3);
+  RenderSettings s = small_settings(64, 64);
+  s.max_node_bytes = 20 * 100;
+  const Camera cam = frame_bounds(ViewPreset::Front, {-10, -14, -10}, {10, 10, 10}, 1.0f);
+  coif::log::ScopedCapture capture;
+  const Image img = render(make_scene(&hair, nullptr), cam, s);
+  EXPECT_EQ(img.stats.node_capacity, 100u);
+  EXPECT_EQ(img.stats.dropped_fragments, img.stats.fragments - 100u);
+  EXPECT_EQ(capture.count(coif::log::Level::Warning), 1) << capture.text();
+}
+
+TEST_F(HairRendererTest, MoreNearestFragmentsChangeOnlyThickOverlaps) {
+  // K=1 vs K=16 on a single thin strand: with at most a couple of fragments per pixel the
+  // tail approximation is close to the exact blend.
+  Strands strand = line_strand({1, 0.2f, 0}, 0.05f);
+  RenderSettings s = small_settings();
+  s.shadow.enabled = false;
+  s.k_nearest = 16;
+  const Image exact = render(make_scene(&strand, nullptr), ortho_front(), s);
+  s.k_nearest = 1;
+  const Image approx = render(make_scene(&strand, nullptr), ortho_front(), s);
+  double max_diff = 0.0;
+  for (std::size_t i = 0; i < exact.linear.size(); ++i)
+    max_diff = std::max<double>(max_diff, std::abs(exact.linear[i] - approx.linear[i]));
+  EXPECT_LT(max_diff, 0.05);
+}
+
+TEST_F(HairRendererTest, BadInputIsRejectedWithTheFieldNamed) {
+  RenderSettings s = small_settings();
+  s.k_nearest = 0;
+  auto r = renderer_->render({}, ortho_front(), s);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("k_nearest"), std::string::npos);
+
+  const std::vector<glm::vec3> tri{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<std::uint32_t> bad{0, 1, 3};
+  Scene scene;
+  scene.head_positions = tri;
+  scene.head_indices = bad;
+  r = renderer_->render(scene, ortho_front(), small_settings());
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("index 3"), std::string::npos) << r.error().message;
+
+  Camera cam = ortho_front();
+  cam.target = cam.eye;
+  r = renderer_->render({}, cam, small_settings());
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("eye and target"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace coif::render
