@@ -48,6 +48,13 @@ void BM_OrientationFieldSingleScale(benchmark::State& state) {
   set_ms_per_megapixel(state, size);
 }
 BENCHMARK(BM_OrientationFieldSingleScale)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The same with the CPU column summing every thread of the process: on a machine shared with
+// other work, CPU / threads estimates what the wall time would be on idle cores.
+BENCHMARK(BM_OrientationFieldSingleScale)
+    ->Arg(2048)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_OrientationFieldFromRgb(benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
