@@ -414,8 +414,8 @@ void rebase_paths(Document& doc, const std::filesystem::path& new_base_dir);
 /// Seed of the growth stage: seeds.growth if set, else derived from seeds.project.
 std::uint64_t growth_seed(const Document& doc);
 /// Seed of styling step `step`: its own seed if set, else derived from seeds.project and the
-/// step's index (so inserting a step with its own seed does not reshuffle the others' noise
-/// only when they carry explicit seeds; the GUI writes explicit seeds for that reason).
+/// step's index. Derived seeds follow the index, so inserting or moving a step changes the noise
+/// of the steps after it; steps that must keep their look carry an explicit seed.
 std::uint64_t styling_seed(const Document& doc, std::size_t step);
 /// Mixes a seed with a stream name (splitmix64 of an FNV-1a hash): stable across builds.
 std::uint64_t derive_seed(std::uint64_t seed, std::string_view stream, std::uint64_t index = 0);
