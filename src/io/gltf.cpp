@@ -259,7 +259,9 @@ bool inside(const fs::path& root, const fs::path& p) {
 bool guard_file_exists(const std::string& path, void* user) {
   auto* g = static_cast<FsGuard*>(user);
   if (!inside(g->root, path)) {
-    if (g->refusal.empty())
+    // tinygltf also tries "./uri" (the working folder) after the file's folder; that fallback
+    // is always refused, silently, so a missing file still reads as "File not found".
+    if (g->refusal.empty() && path.rfind("./", 0) != 0)
       g->refusal = fmt::format("refused to read {}: it is outside the file's folder {}", path,
                                g->root.string());
     return false;

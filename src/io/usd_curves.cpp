@@ -16,18 +16,22 @@ namespace {
 
 // fmt's "{}" prints a float in the shortest form that parses back to the same float (so the
 // text is lossless), but as "1e-05" or "3": USD's parser accepts both.
-void append_vec3_array(std::string& out, const std::vector<glm::vec3>& v) {
+// A fmt::memory_buffer rather than a std::string: formatting into it is several times faster
+// for the millions of numbers of a full head of hair.
+void append_vec3_array(fmt::memory_buffer& out, const std::vector<glm::vec3>& v) {
   auto it = std::back_inserter(out);
-  out += '[';
+  out.push_back('[');
   for (std::size_t i = 0; i < v.size(); ++i)
     fmt::format_to(it, "{}({}, {}, {})", i ? ", " : "", v[i].x, v[i].y, v[i].z);
-  out += ']';
+  out.push_back(']');
 }
+
+void append(fmt::memory_buffer& out, std::string_view s) { out.append(s); }
 
 }  // namespace
 
 std::string encode_usda_curves(const Strands& s) {
-  std::string out;
+  fmt::memory_buffer out;
   auto it = std::back_inserter(out);
   fmt::format_to(it,
                  "#usda 1.0\n"
@@ -54,22 +58,22 @@ std::string encode_usda_curves(const Strands& s) {
   if (s.point_count() == 0) lo = hi = glm::vec3(0.0f);
   lo -= glm::vec3(0.5f * max_width);
   hi += glm::vec3(0.5f * max_width);
-  out += "    float3[] extent = ";
+  append(out, "    float3[] extent = ");
   append_vec3_array(out, {lo, hi});
-  out += "\n    int[] curveVertexCounts = [";
+  append(out, "\n    int[] curveVertexCounts = [");
   for (std::size_t i = 0; i < s.strand_count(); ++i) fmt::format_to(it, "{}{}", i ? ", " : "", s.points_in(i));
-  out += "]\n    point3f[] points = ";
+  append(out, "]\n    point3f[] points = ");
   append_vec3_array(out, s.positions);
-  out += "\n    float[] widths = [";
+  append(out, "\n    float[] widths = [");
   for (std::size_t p = 0; p < s.point_count(); ++p) fmt::format_to(it, "{}{}", p ? ", " : "", 2.0f * s.radius[p]);
-  out += "] (\n        interpolation = \"vertex\"\n    )\n";
+  append(out, "] (\n        interpolation = \"vertex\"\n    )\n");
   if (!s.color.empty()) {
-    out += "    color3f[] primvars:displayColor = ";
+    append(out, "    color3f[] primvars:displayColor = ");
     append_vec3_array(out, s.color);
-    out += " (\n        interpolation = \"vertex\"\n    )\n";
+    append(out, " (\n        interpolation = \"vertex\"\n    )\n");
   }
-  out += "}\n";
-  return out;
+  append(out, "}\n");
+  return fmt::to_string(out);
 }
 
 Status write_usda_curves(const Strands& strands, const std::filesystem::path& path,

@@ -341,6 +341,34 @@ INSTANTIATE_TEST_SUITE_P(Uris, GltfUriEscape,
                                            "sub/../../secret.bin", "file:///etc/passwd",
                                            "..\\secret.bin", "C:/secret.bin"));
 
+TEST(GltfRead, GlbNamingAFileOutsideItsFolderIsRefused) {
+  const auto root = test::scratch_dir("glb-escape");
+  const auto dir = root / "model";
+  fs::create_directories(dir);
+  LinesFile f = five_vertices();
+  f.indices = {0, 1};
+  const fs::path p = write_lines_file(dir, f);
+  fs::rename(dir / "lines.bin", root / "secret.bin");
+  json j = json::parse(slurp(p));
+  j["buffers"][0]["uri"] = "../secret.bin";
+  std::string text = j.dump();
+  text.resize((text.size() + 3) & ~std::size_t{3}, ' ');
+  // GLB: "glTF", version 2, total length, then the JSON chunk (length, "JSON", text); no BIN.
+  std::string glb = "glTF";
+  auto u32 = [&](std::uint32_t v) { glb.append(reinterpret_cast<const char*>(&v), 4); };
+  u32(2);
+  u32(static_cast<std::uint32_t>(20 + text.size()));
+  u32(static_cast<std::uint32_t>(text.size()));
+  u32(0x4E4F534Au);
+  glb += text;
+  spit(dir / "escape.glb", glb);
+  auto r = read_gltf(dir / "escape.glb");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("escape.glb: refused buffer 0's uri \"../secret.bin\""), std::string::npos)
+      << r.error().message;
+  fs::remove_all(root);
+}
+
 TEST(GltfRead, SymlinkLeadingOutOfTheFolderIsRefused) {
   const auto root = test::scratch_dir("gltf-symlink");
   const auto dir = root / "model";
@@ -354,6 +382,18 @@ TEST(GltfRead, SymlinkLeadingOutOfTheFolderIsRefused) {
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("outside the file's folder"), std::string::npos) << r.error().message;
   fs::remove_all(root);
+}
+
+TEST(GltfRead, MissingBinIsNotFoundRatherThanRefused) {
+  const auto dir = test::scratch_dir("gltf-nobin");
+  ASSERT_TRUE(write_gltf(test::sample_strands(3), dir / "hair.gltf"));
+  fs::remove(dir / "hair.bin");
+  auto r = read_gltf(dir / "hair.gltf");
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("hair.gltf: not a readable glTF file: File not found : hair.bin"),
+            std::string::npos) << r.error().message;
+  EXPECT_EQ(r.error().message.find("refused"), std::string::npos) << r.error().message;
+  fs::remove_all(dir);
 }
 
 TEST(GltfRead, SizeLimitCoversTheFileAndItsBuffers) {

@@ -6,6 +6,11 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <random>
+
+#include "coif/io/cy_hair.h"
+#include "coif/io/gltf.h"
+#include "coif/io/usc_data.h"
 
 #include "coif/io/atomic_file.h"
 #include "sample_strands.h"
@@ -104,6 +109,48 @@ TEST(StrandsIo, MissingFilesAndFoldersAreClearErrors) {
   Status w = write_strands(test::sample_strands(2), dir / "no-such-folder" / "hair.glb");
   ASSERT_FALSE(w);
   EXPECT_NE(w.error().message.find("does not exist"), std::string::npos) << w.error().message;
+  fs::remove_all(dir);
+}
+
+// Damaged files (random bytes overwritten, or cut short) must give an error naming the file or
+// valid strands, never a crash or a read out of bounds (run under ASan to see the latter).
+TEST(StrandsIo, DamagedFilesGiveErrorsOrValidStrands) {
+  const auto dir = test::scratch_dir("damaged");
+  const Strands s = test::sample_strands(6, true);
+  ASSERT_TRUE(write_strands(s, dir / "ok.glb"));
+  std::ifstream in(dir / "ok.glb", std::ios::binary);
+  const std::vector<std::uint8_t> glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto hair = encode_cy_hair(s);
+  const auto data = encode_usc_data(s);
+  ASSERT_TRUE(hair && data);
+  std::mt19937 rng(20240601);
+  int errors = 0, valid = 0;
+  for (int round = 0; round < 600; ++round) {
+    const int format = round % 3;
+    std::vector<std::uint8_t> b = format == 0 ? *hair : format == 1 ? *data : glb;
+    const int flips = 1 + static_cast<int>(rng() % 4);
+    for (int f = 0; f < flips; ++f) b[rng() % b.size()] = static_cast<std::uint8_t>(rng());
+    if (rng() % 4 == 0) b.resize(rng() % b.size());
+    Result<Strands> r = Strands{};
+    if (format == 0) {
+      r = decode_cy_hair(b, "damaged.hair");
+    } else if (format == 1) {
+      r = decode_usc_data(b, "damaged.data");
+    } else {
+      std::ofstream(dir / "damaged.glb", std::ios::binary)
+          .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+      r = read_gltf(dir / "damaged.glb");
+    }
+    if (r) {
+      ++valid;
+      ASSERT_TRUE(validate(*r)) << "round " << round;
+    } else {
+      ++errors;
+      ASSERT_NE(r.error().message.find("damaged."), std::string::npos) << r.error().message;
+    }
+  }
+  EXPECT_GT(errors, 100);  // the damage is real
+  EXPECT_GT(valid, 10);    // and flipped coordinate bytes still read
   fs::remove_all(dir);
 }
 
