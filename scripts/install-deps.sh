@@ -28,6 +28,13 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
+# The glTF validator test runs the Khronos validator (npm package gltf-validator, pinned in
+# tests/io/validator). Machines that already have node and npm from another packaging of Node.js
+# keep theirs: Debian's npm package conflicts with those.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  missing+=(nodejs npm)
+fi
+
 if ((${#missing[@]})); then
   echo "install-deps: installing ${#missing[@]} missing package(s): ${missing[*]}"
   SUDO=""
