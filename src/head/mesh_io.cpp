@@ -1,0 +1,191 @@
+#include "coif/head/mesh_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <system_error>
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "coif/head/mesh_check.h"
+
+namespace coif::head {
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// OpenMesh reports through its own global streams (omerr, omlog) straight to stderr; while a
+// file is read or written they go to a string instead, so problems reach the user in one
+// message. The streams are process-wide, hence the lock.
+class CaptureOpenMeshMessages {
+ public:
+  CaptureOpenMeshMessages() : lock_(mutex()) {
+    had_cerr_ = omerr().disconnect(std::cerr);
+    omerr().connect(text_);
+    log_enabled_ = omlog().is_enabled();
+    omlog().disable();  // "[OBJWriter] : write file" and the like
+  }
+  ~CaptureOpenMeshMessages() {
+    omerr().disconnect(text_);
+    if (had_cerr_) omerr().connect(std::cerr);
+    if (log_enabled_) omlog().enable();
+  }
+  std::string errors() {
+    omerr().flush();
+    std::string s = text_.str();
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+    return s;
+  }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  std::ostringstream text_;
+  bool had_cerr_ = false, log_enabled_ = false;
+};
+
+// OpenMesh's OBJ reader silently drops a vertex line it cannot parse ("v nan 0 0"), which shifts
+// every later index; so the vertex lines are checked here first, naming the line.
+Status check_obj_vertices(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  for (long number = 1; std::getline(in, line); ++number) {
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+    const char* s = line.c_str() + 2;
+    for (int k = 0; k < 3; ++k) {
+      char* end = nullptr;
+      const double x = std::strtod(s, &end);
+      if (end == s || !std::isfinite(x)) {
+        return bad_input(fmt::format(
+            "{}: line {}: the vertex '{}' has {} coordinates; fix or delete it in the modelling "
+            "program and export again",
+            path.string(), number, line, end == s ? "missing or unreadable" : "NaN or infinite"));
+      }
+      s = end;
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+bool is_supported_mesh_extension(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
+}
+
+Result<MeshFile> read_mesh(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    return not_found(fmt::format("{}: the mesh file does not exist; check the path", name));
+  if (!is_supported_mesh_extension(path))
+    return bad_input(fmt::format("{}: unsupported mesh format '{}'; export the head as OBJ, PLY, "
+                                 "OFF or STL",
+                                 name, path.extension().string()));
+  if (std::filesystem::is_directory(path, ec))
+    return bad_input(fmt::format("{}: is a folder, not a mesh file", name));
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return io_error(fmt::format("{}: cannot read the file ({})", name, ec.message()));
+  if (size == 0)
+    return bad_input(fmt::format("{}: the file is empty; export the mesh again", name));
+
+  if (lower_extension(path) == ".obj") COIF_TRY(check_obj_vertices(path));
+
+  MeshFile out;
+  TriMesh& mesh = out.mesh;
+  // Face status lets OpenMesh's importer mark the faces it had to detach at complex edges.
+  mesh.request_vertex_status();
+  mesh.request_edge_status();
+  mesh.request_face_status();
+  mesh.request_vertex_texcoords2D();
+  mesh.request_halfedge_texcoords2D();
+  OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexTexCoord | OpenMesh::IO::Options::FaceTexCoord;
+  std::string messages;
+  bool ok = false;
+  {
+    CaptureOpenMeshMessages capture;
+    ok = OpenMesh::IO::read_mesh(mesh, name, options);
+    messages = capture.errors();
+  }
+  if (!ok)
+    return bad_input(fmt::format("{}: the file could not be read as a mesh{}; check that it is a "
+                                 "valid {} file (export it again)",
+                                 name, messages.empty() ? "" : " (" + messages + ")",
+                                 lower_extension(path).substr(1)));
+
+  const MeshCheck check = check_mesh(mesh);
+  const std::string problems = describe_problems(check);
+  if (!problems.empty()) return bad_input(fmt::format("{}: {}", name, problems));
+
+  const bool face_uv = options.face_has_texcoord();
+  const bool vertex_uv = options.vertex_has_texcoord();
+  if (face_uv || vertex_uv) {
+    out.corner_uv.reserve(mesh.n_faces());
+    for (auto f : mesh.faces()) {
+      std::array<glm::dvec2, 3> uv{};
+      int k = 0;
+      for (auto h : mesh.fh_range(f)) {
+        const auto t = face_uv ? mesh.texcoord2D(h) : mesh.texcoord2D(mesh.to_vertex_handle(h));
+        if (k < 3) uv[static_cast<std::size_t>(k)] = {t[0], t[1]};
+        ++k;
+      }
+      out.corner_uv.push_back(uv);
+    }
+  }
+  mesh.release_vertex_texcoords2D();
+  mesh.release_halfedge_texcoords2D();
+  mesh.update_normals();
+  return out;
+}
+
+Status write_mesh(const TriMesh& mesh, const std::filesystem::path& path) {
+  const std::string name = path.string();
+  if (!is_supported_mesh_extension(path))
+    return bad_input(fmt::format("{}: unsupported mesh format '{}'; use .obj, .ply, .off or .stl",
+                                 name, path.extension().string()));
+  std::error_code ec;
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(folder, ec))
+    return not_found(fmt::format("{}: the folder '{}' does not exist; create it first", name, folder.string()));
+  // Same folder (so rename is atomic), same extension (OpenMesh picks the writer by it).
+  const std::filesystem::path temp =
+      folder / fmt::format(".{}.tmp{}{}", path.stem().string(), static_cast<long>(::getpid()), path.extension().string());
+  OpenMesh::IO::Options options = OpenMesh::IO::Options::Default;
+  if (lower_extension(path) != ".stl" && mesh.has_vertex_normals()) options += OpenMesh::IO::Options::VertexNormal;
+  bool ok = false;
+  std::string messages;
+  {
+    CaptureOpenMeshMessages capture;
+    ok = OpenMesh::IO::write_mesh(mesh, temp.string(), options, 10);
+    messages = capture.errors();
+  }
+  if (!ok) {
+    std::filesystem::remove(temp, ec);
+    return io_error(fmt::format("{}: could not write the mesh{}; check that the folder is writable "
+                                "and the disk is not full",
+                                name, messages.empty() ? "" : " (" + messages + ")"));
+  }
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    return io_error(fmt::format("{}: could not replace the file ({})", name, ec.message()));
+  }
+  return {};
+}
+
+}  // namespace coif::head
