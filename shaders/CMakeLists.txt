@@ -3,6 +3,7 @@
 coif_add_shader_library(coif_shaders SHADERS
   saxpy.comp
   hair.vert
+  hair_shadow.vert
   hair_fill.frag
   head.vert
   head.frag

@@ -3,7 +3,6 @@
 // against the opaque head (depth attachment read-only), no colour output.
 #extension GL_GOOGLE_include_directive : require
 #include "hair_common.glsl"
-#include "shadow_lookup.glsl"
 #include "ppll.glsl"
 #include "hair_shading.glsl"
 
@@ -16,13 +15,14 @@ layout(location = 3) noperspective in float v_half_px;
 layout(location = 4) in float v_coverage;
 layout(location = 5) in vec3 v_color;
 layout(location = 6) flat in uint v_segment;
+layout(location = 7) in float v_light;
 
 void main() {
   // Box-filtered edge: the part of this pixel's 1-pixel footprint inside the drawn ribbon.
   float edge = clamp(v_half_px + 0.5 - abs(v_edge_px), 0.0, 1.0);
   float alpha = edge * clamp(v_coverage, 0.0, 1.0) * frame.hair_color.a;
   if (alpha < 1.0 / 1024.0) return;
-  vec3 color = shade_hair(v_world, normalize(v_tangent), v_color);
+  vec3 color = shade_hair(v_world, normalize(v_tangent), v_color, v_light);
 
   uint index = atomicAdd(node_count, 1u);
   if (index >= frame.counts.x) return;  // counted: the host grows the pool and renders again

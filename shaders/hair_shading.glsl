@@ -5,7 +5,6 @@
 #ifndef COIF_HAIR_SHADING_GLSL
 #define COIF_HAIR_SHADING_GLSL
 #include "hair_common.glsl"
-#include "shadow_lookup.glsl"
 
 float strand_specular(vec3 T, vec3 N, float shift, vec3 H, float exponent) {
   vec3 t = normalize(T + shift * N);
@@ -29,13 +28,13 @@ vec3 light_hair(vec3 p, vec3 T, vec3 N, vec3 V, vec3 base, vec3 light_pos, vec3 
 }
 
 // Shaded colour of a fibre point p with unit tangent T and base colour `base`, as seen by the
-// view camera; the key light is shadowed by the head and the hair, the fill light is not.
-vec3 shade_hair(vec3 p, vec3 T, vec3 base) {
+// view camera; `vis` is the key light's visibility (shadows of the head and the hair), the fill
+// light is not shadowed.
+vec3 shade_hair(vec3 p, vec3 T, vec3 base, float vis) {
   vec3 V = view_dir(frame.cam[1], p);
   // The fibre normal facing the viewer: V without its component along the fibre.
   vec3 N = V - dot(V, T) * T;
   N = dot(N, N) > 1e-12 ? normalize(N) : V;
-  float vis = key_light_visibility(p, 0.0);
   vec3 c = frame.ambient.rgb * base;
   c += vis * light_hair(p, T, N, V, base, frame.key_pos.xyz, frame.key_color.rgb);
   c += light_hair(p, T, N, V, base, frame.fill_pos.xyz, frame.fill_color.rgb);

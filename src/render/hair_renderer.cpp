@@ -325,6 +325,7 @@ Status HairRenderer::Impl::init() {
   VkResult r;
   const VkShaderStageFlags vfc = kAllStages;
   const VkShaderStageFlags fc = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+  const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   const VkDescriptorSetLayoutBinding bindings[kBindingCount] = {
       {kFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vfc, nullptr},
       {kPoints, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vfc, nullptr},
@@ -333,8 +334,8 @@ Status HairRenderer::Impl::init() {
       {kNodes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fc, nullptr},
       {kCounter, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fc, nullptr},
       {kHeads, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, fc, nullptr},
-      {kShadowHead, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {kShadowHair, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {kShadowHead, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, vf, nullptr},
+      {kShadowHair, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, vf, nullptr},
       {kHeadColor, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
       {kOutColor, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
       {kOutAov, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
@@ -400,7 +401,7 @@ Status HairRenderer::Impl::init() {
   auto p0 = make_graphics_pipeline("head.vert", nullptr, true, true, true, rp_depth);
   if (!p0) return p0.error();
   pipe_shadow_head = std::move(*p0);
-  auto p1 = make_graphics_pipeline("hair.vert", nullptr, false, true, false, rp_depth);
+  auto p1 = make_graphics_pipeline("hair_shadow.vert", nullptr, false, true, false, rp_depth);
   if (!p1) return p1.error();
   pipe_shadow_hair = std::move(*p1);
   auto p2 = make_graphics_pipeline("head.vert", "head.frag", true, true, false, rp_head);

@@ -4,6 +4,9 @@ coif_add_test(render_tests
 coif_add_test(render_camera_tests
   SOURCES camera_test.cpp
   LIBS coif::render)
+coif_add_test(render_image_io_tests
+  SOURCES image_io_test.cpp
+  LIBS coif::render OpenImageIO::OpenImageIO)
 coif_add_test(render_hair_tests
   SOURCES vulkan_test_env.cpp hair_test_scenes.cpp hair_renderer_test.cpp
   LIBS coif::render)

@@ -273,3 +273,33 @@ TEST_F(HairRendererTest, BadInputIsRejectedWithTheFieldNamed) {
 
 }  // namespace
 }  // namespace coif::render
+
+namespace coif::render {
+namespace {
+
+TEST(RenderToFiles, WritesThePngAndTheOrientationExr) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "coif-render-to-files";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto head = make_sphere({0, 0, 0}, 8.0f, 12, 16);
+  const Strands hair = make_hair(HairStyle::Straight, 100, 8.0f, 1);
+  RenderSettings s = small_settings(64, 48);
+  const Camera cam = frame_bounds(ViewPreset::Left, {-10, -14, -10}, {10, 10, 10}, 64.0f / 48.0f);
+  auto log = std::make_shared<ValidationLog>();
+  auto stats = render_to_files(make_scene(&hair, &head), cam, s, dir / "r.png", dir / "r.exr",
+                               validated_lavapipe_options(log));
+  ASSERT_TRUE(stats) << stats.error().message;
+  EXPECT_GT(stats->fragments, 0u);
+  EXPECT_TRUE(fs::exists(dir / "r.png"));
+  EXPECT_TRUE(fs::exists(dir / "r.exr"));
+  EXPECT_EQ(log->count(), 0) << describe(*log);
+  // A folder that does not exist is reported, naming the path.
+  auto bad = render_to_files(make_scene(&hair, &head), cam, s, dir / "nope" / "r.png", {},
+                             validated_lavapipe_options(log));
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("nope"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace coif::render

@@ -9,7 +9,8 @@
 //   1. shadow: depth of the head and, separately, of the hair from the key light (orthographic);
 //   2. head: the opaque head mesh into colour + depth (background where there is no head);
 //   3. hair fill: ribbons with early depth test against the head, no depth writes; every
-//      fragment is shaded and appended to its pixel's list;
+//      fragment is shaded (the key light's visibility is looked up per strand point in the
+//      vertex shader) and appended to its pixel's list;
 //   4. resolve (compute): K nearest sorted and blended, tail averaged, head image behind.
 // The node pool never drops fragments silently: when the frame needed more nodes than the pool
 // holds, the renderer grows the pool and renders again (up to maxStorageBufferRange), and
@@ -112,7 +113,10 @@ struct RenderStats {
 /// A rendered frame, rows top to bottom.
 struct Image {
   std::uint32_t width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;  ///< width*height*4, sRGB-encoded colour, linear alpha
+  /// width*height*4: colour composited over RenderSettings::background, tone-mapped and
+  /// sRGB-encoded, and linear alpha. With an opaque background alpha is 255; with a transparent
+  /// one the colour is premultiplied by alpha (associated, what OpenImageIO expects).
+  std::vector<std::uint8_t> rgba;
   std::vector<float> linear;       ///< width*height*4, linear RGB (before exposure) and alpha
   /// Empty, or (with RenderSettings::orientation_aov) width*height*2: ch0 the nearest hair
   /// fragment's strand direction, radians in [0, pi) from +x toward +y (down the rows);
