@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "coif/core/parallel.h"
 #include "test_support.h"
 
 namespace coif::head {
@@ -185,6 +186,27 @@ TEST(HeadModel, ClosestPointMatchesBruteForce) {
     const auto& t = tris[static_cast<std::size_t>(s.face)];
     EXPECT_NEAR(glm::length(closest_on_triangle(p, t[0], t[1], t[2]) - s.point), 0.0, 1e-9) << "face " << s.face;
   }
+}
+
+TEST(HeadModel, QueriesFromManyThreadsMatchSerialOnes) {
+  const HeadModel& m = canonical_model();
+  const int n = 2000;
+  std::vector<glm::dvec3> points(n);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (auto& p : points) p = glm::dvec3(20 * unit(rng), -14 + 26 * unit(rng), 12 * unit(rng));
+  std::vector<double> serial(n), parallel(n);
+  std::vector<int> serial_in(n), parallel_in(n);
+  for (int i = 0; i < n; ++i) {
+    serial[i] = m.closest(points[i]).distance;
+    serial_in[i] = m.inside(points[i]);
+  }
+  coif::parallel_for(0, n, [&](std::int64_t i) {
+    parallel[i] = m.closest(points[i]).distance;
+    parallel_in[i] = m.inside(points[i]);
+  });
+  EXPECT_EQ(serial, parallel);
+  EXPECT_EQ(serial_in, parallel_in);
 }
 
 }  // namespace
