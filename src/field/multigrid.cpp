@@ -170,27 +170,71 @@ std::uint64_t Multigrid::memory_bytes() const {
   return bytes;
 }
 
-void Multigrid::smooth_fine(const double* r, double* z, int colour, bool from_zero) const {
+// One colour's Gauss-Seidel update of fine slab k (padded index).
+static inline void fine_slab(const Padded& P, const std::uint8_t* d, const double* r, double* z,
+                             std::int64_t k, int colour, bool from_zero) {
+  const std::int64_t sy = P.sy, sz = P.sz;
+  for (std::int64_t j = 1; j <= P.dims.y; ++j) {
+    const std::int64_t row = j * sy + k * sz;
+    const std::int64_t i0 = first_of_colour(j, k, colour);
+    if (from_zero) {
+      // The other colour is still zero: nothing to gather.
+      for (std::int64_t i = i0; i <= P.dims.x; i += 2) z[row + i] = kInv[d[row + i]] * r[row + i];
+      continue;
+    }
+    for (std::int64_t i = i0; i <= P.dims.x; i += 2) {
+      const std::int64_t c = row + i;
+      z[c] = kInv[d[c]] * (r[c] + z[c - 1] + z[c + 1] + z[c - sy] + z[c + sy] + z[c - sz] +
+                           z[c + sz]);
+    }
+  }
+}
+
+void Multigrid::smooth_fine_pair(const double* r, double* z, int first, bool from_zero) const {
+  // A half-sweep of colour `first`, then one of the other colour, pipelined over z slabs: slab
+  // k - 1 of the second colour needs only slabs k - 2 .. k of the first, so both run in one pass
+  // over memory (three slabs stay in cache). Threads take contiguous chunks of >= 2 slabs; a
+  // chunk's first and last slabs of the first colour are done before the pipelines start, which
+  // is all a neighbouring chunk reads. Results equal two separate half-sweeps exactly.
   const Padded& P = fine_.grid;
   const std::uint8_t* d = fine_.diag.data();
-  const std::int64_t sy = P.sy, sz = P.sz;
-  slabs(P.dims.x * std::int64_t(P.dims.y) * P.dims.z >= options_.parallel_cells, 1,
-        P.dims.z + 1, [&](std::int64_t k) {
-          for (std::int64_t j = 1; j <= P.dims.y; ++j) {
-            const std::int64_t row = j * sy + k * sz;
-            const std::int64_t i0 = first_of_colour(j, k, colour);
-            if (from_zero) {
-              // The other colour is still zero: nothing to gather.
-              for (std::int64_t i = i0; i <= P.dims.x; i += 2) z[row + i] = kInv[d[row + i]] * r[row + i];
-              continue;
-            }
-            for (std::int64_t i = i0; i <= P.dims.x; i += 2) {
-              const std::int64_t c = row + i;
-              z[c] = kInv[d[c]] * (r[c] + z[c - 1] + z[c + 1] + z[c - sy] + z[c + sy] +
-                                   z[c - sz] + z[c + sz]);
-            }
-          }
-        });
+  const int second = first ^ 1;
+  const std::int64_t nz = P.dims.z;
+  const bool parallel = P.dims.x * std::int64_t(P.dims.y) * nz >= options_.parallel_cells;
+  const std::int64_t chunks = std::max<std::int64_t>(
+      1, std::min<std::int64_t>(parallel ? thread_count() : 1, nz / 2));
+  if (nz < 2) {
+    fine_slab(P, d, r, z, 1, first, from_zero);
+    fine_slab(P, d, r, z, 1, second, false);
+    return;
+  }
+  auto bounds = [&](std::int64_t c, std::int64_t& k0, std::int64_t& k1) {
+    k0 = 1 + c * nz / chunks;
+    k1 = 1 + (c + 1) * nz / chunks;
+  };
+  auto ends = [&](std::int64_t c) {
+    std::int64_t k0, k1;
+    bounds(c, k0, k1);
+    fine_slab(P, d, r, z, k0, first, from_zero);
+    fine_slab(P, d, r, z, k1 - 1, first, from_zero);
+  };
+  auto pipeline = [&](std::int64_t c) {
+    std::int64_t k0, k1;
+    bounds(c, k0, k1);
+    for (std::int64_t k = k0 + 1; k <= k1 - 2; ++k) {
+      fine_slab(P, d, r, z, k, first, from_zero);
+      fine_slab(P, d, r, z, k - 1, second, false);
+    }
+    if (k1 - 2 >= k0) fine_slab(P, d, r, z, k1 - 2, second, false);
+    fine_slab(P, d, r, z, k1 - 1, second, false);
+  };
+  if (chunks == 1) {
+    ends(0);
+    pipeline(0);
+  } else {
+    parallel_for(0, chunks, ends);
+    parallel_for(0, chunks, pipeline);
+  }
 }
 
 void Multigrid::smooth_coarse(const Level& l, int colour) const {
@@ -252,22 +296,29 @@ void Multigrid::restrict_coarse(const Level& f, Level& c) const {
   const float *x = f.x.data(), *b = f.b.data(), *wx = f.wx.data(), *wy = f.wy.data(),
               *wz = f.wz.data(), *diag = f.diag.data();
   float* cb = c.b.data();
+  // Row-wise like restrict_fine, but every cell's residual (after a coarse correction the black
+  // residuals are not zero). Inactive cells and ghosts have zero weights, values and b.
   slabs(f.parallel, 0, C.dims.z, [&](std::int64_t K) {
-    for (int J = 0; J < C.dims.y; ++J)
-      for (int I = 0; I < C.dims.x; ++I) {
-        double s = 0;
-        for (int dz = 0; dz < 2; ++dz)
-          for (int dy = 0; dy < 2; ++dy)
+    for (int J = 0; J < C.dims.y; ++J) {
+      float* out = cb + C.at(0, J, int(K));
+      std::fill(out, out + C.dims.x, 0.0f);
+      for (int dz = 0; dz < 2; ++dz)
+        for (int dy = 0; dy < 2; ++dy) {
+          const int j = 2 * J + dy, k = 2 * int(K) + dz;
+          if (j >= F.dims.y || k >= F.dims.z) continue;
+          const std::int64_t row = F.at(0, j, k);
+          for (int I = 0; I < C.dims.x; ++I) {
+            float s = 0;
             for (int dx = 0; dx < 2; ++dx) {
-              const int i = 2 * I + dx, j = 2 * J + dy, k = 2 * int(K) + dz;
-              if (i >= F.dims.x || j >= F.dims.y || k >= F.dims.z) continue;
-              const std::int64_t q = F.at(i, j, k);
+              const std::int64_t q = row + 2 * I + dx;
               s += b[q] - diag[q] * x[q] + wx[q] * x[q + 1] + wx[q - 1] * x[q - 1] +
                    wy[q] * x[q + sy] + wy[q - sy] * x[q - sy] + wz[q] * x[q + sz] +
                    wz[q - sz] * x[q - sz];
             }
-        cb[C.at(I, J, int(K))] = float(s);
-      }
+            out[I] += s;
+          }
+        }
+    }
   });
 }
 
@@ -280,8 +331,16 @@ void Multigrid::prolong_fine(const Level& c, double* z) const {
     for (int j = 0; j < F.dims.y; ++j) {
       const std::int64_t row = F.at(0, j, int(k));
       const std::int64_t crow = C.at(0, j / 2, int(k) / 2);
-      for (int i = 0; i < F.dims.x; ++i)
-        if (d[row + i]) z[row + i] += cx[crow + i / 2];
+      // Pairs of fine cells share a coarse value; min(d, 1) masks non-unknowns without a
+      // branch. The second cell of the last pair may be the ghost (d = 0, left at 0).
+      double* zr = z + row;
+      const std::uint8_t* dr = d + row;
+      const float* cr = cx + crow;
+      for (int I = 0; I < C.dims.x; ++I) {
+        const double e = cr[I];
+        zr[2 * I] += double(std::min<int>(dr[2 * I], 1)) * e;
+        zr[2 * I + 1] += double(std::min<int>(dr[2 * I + 1], 1)) * e;
+      }
     }
   });
 }
@@ -349,19 +408,13 @@ void Multigrid::apply(const double* r, double* z) const {
   // No fill of z: the first red sweep from zero overwrites every red cell without reading its
   // neighbours, the black sweep then every black cell; ghosts are never written and stay 0.
   const int nu = std::max(1, options_.smoothing);
-  for (int s = 0; s < nu; ++s) {
-    smooth_fine(r, z, 0, s == 0);
-    smooth_fine(r, z, 1, false);
-  }
+  for (int s = 0; s < nu; ++s) smooth_fine_pair(r, z, 0, s == 0);
   if (!coarse_.empty()) {
     restrict_fine(r, z, *coarse_[0]);
     cycle(1);
     prolong_fine(*coarse_[0], z);
   }
-  for (int s = 0; s < nu; ++s) {
-    smooth_fine(r, z, 1, false);
-    smooth_fine(r, z, 0, false);
-  }
+  for (int s = 0; s < nu; ++s) smooth_fine_pair(r, z, 1, false);
 }
 
 }  // namespace coif::field::detail

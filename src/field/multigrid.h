@@ -32,7 +32,7 @@ struct MultigridOptions {
   /// Coarse corrections per coarse level (1: V-cycle, 2: W-cycle below the finest level, which
   /// piecewise-constant aggregation needs for a level-independent rate; coarse levels are cheap).
   int gamma = 2;
-  std::int64_t coarsest_cells = 512;   ///< coarsen until a level has at most this many cells
+  std::int64_t coarsest_cells = 64;    ///< coarsen until a level has at most this many cells
   std::int64_t parallel_cells = 32768; ///< levels with fewer cells run serially
 };
 
@@ -60,7 +60,7 @@ class Multigrid {
   std::vector<double> cholesky_;
   mutable std::vector<double> coarsest_work_;
 
-  void smooth_fine(const double* r, double* z, int colour, bool from_zero) const;
+  void smooth_fine_pair(const double* r, double* z, int first, bool from_zero) const;
   void smooth_coarse(const Level& l, int colour) const;
   void restrict_fine(const double* r, const double* z, Level& c) const;
   void restrict_coarse(const Level& f, Level& c) const;

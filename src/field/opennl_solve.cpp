@@ -52,12 +52,17 @@ void mult(const GridOperator& A, const GridVector& x, GridVector& y) {
   parallel_for(1, P.dims.z + 1, [&](std::int64_t k) {
     for (std::int64_t j = 1; j <= P.dims.y; ++j) {
       const std::int64_t row = j * sy + k * sz;
+      const double* xr = xv + row;
+      double* yr = yv + row;
+      const std::uint8_t* dr = d + row;
       for (std::int64_t i = 1; i <= P.dims.x; ++i) {
-        const std::int64_t c = row + i;
-        const double s = xv[c - 1] + xv[c + 1] + xv[c - sy] + xv[c + sy] + xv[c - sz] +
-                         xv[c + sz];
-        // Identity at non-unknowns (where every vector of the solve is 0).
-        yv[c] = d[c] ? d[c] * xv[c] - s : xv[c];
+        const double s =
+            xr[i - 1] + xr[i + 1] + xr[i - sy] + xr[i + sy] + xr[i - sz] + xr[i + sz];
+        // At non-unknowns d = 0 and x = 0 (every vector of the solve is 0 there), so y = 0 = x:
+        // the identity. Written without a branch (min(d, 1) masks the neighbours) so the loop
+        // vectorizes.
+        const int di = dr[i];
+        yr[i] = double(di) * xr[i] - double(std::min(di, 1)) * s;
       }
     }
   });

@@ -11,60 +11,77 @@ Problem build_problem(const volume::Volume& v) {
   Problem p;
   p.grid = Padded(g.dims);
   const Padded& P = p.grid;
-  p.diag.assign(P.count, 0);
-  for (auto& r : p.rhs) r.assign(P.count, 0.0);
+  const std::int64_t sy = P.sy, sz = P.sz;
+  const std::int64_t offsets[6] = {1, -1, sy, -sy, sz, -sz};
 
-  const std::int64_t n = g.count();
-  const std::int64_t sy = g.dims.x, sz = std::int64_t(g.dims.x) * g.dims.y;
-  // Neighbour offsets in the unpadded grid, with their bounds tests.
-  auto for_neighbours = [&](const glm::ivec3& c, auto&& f) {
-    const std::int64_t idx = g.index(c);
-    if (c.x > 0) f(idx - 1);
-    if (c.x + 1 < g.dims.x) f(idx + 1);
-    if (c.y > 0) f(idx - sy);
-    if (c.y + 1 < g.dims.y) f(idx + sy);
-    if (c.z > 0) f(idx - sz);
-    if (c.z + 1 < g.dims.z) f(idx + sz);
-  };
+  // Per padded cell: 0 ghost or removed, 1 free, 2 constrained, then 3 = free and reached. Ghosts
+  // make every neighbour lookup a plain offset.
+  enum : std::uint8_t { kWall = 0, kFree = 1, kFixed = 2, kReached = 3 };
+  std::vector<std::uint8_t> code(size_t(P.count), kWall);
+  parallel_for(0, g.dims.z, [&](std::int64_t k) {
+    for (int j = 0; j < g.dims.y; ++j) {
+      const std::int64_t src = g.index(0, j, int(k)), dst = P.at(0, j, int(k));
+      for (int i = 0; i < g.dims.x; ++i)
+        code[dst + i] = v.unknown(src + i) ? kFree : v.constrained(src + i) ? kFixed : kWall;
+    }
+  });
 
   // Free cells reachable from a constraint through free cells. The rest (pockets sealed off by
   // removed cells) have no data to interpolate: they are left out, and the fill step gives them
   // the nearest direction.
-  std::vector<std::uint8_t> reached(n, 0);
   std::vector<std::int64_t> queue;
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (!v.unknown(i)) continue;
-    bool seed = false;
-    for_neighbours(g.coords(i), [&](std::int64_t j) { seed |= v.constrained(j); });
-    if (seed) { reached[i] = 1; queue.push_back(i); }
-  }
+  std::int64_t free_cells = 0;
+  for (std::int64_t k = 1; k <= g.dims.z; ++k)
+    for (std::int64_t j = 1; j <= g.dims.y; ++j)
+      for (std::int64_t c = k * sz + j * sy + 1, end = c + g.dims.x; c < end; ++c) {
+        if (code[c] != kFree) continue;
+        ++free_cells;
+        for (std::int64_t o : offsets)
+          if (code[c + o] == kFixed) {
+            code[c] = kReached;
+            queue.push_back(c);
+            break;
+          }
+      }
   for (size_t head = 0; head < queue.size(); ++head) {
-    for_neighbours(g.coords(queue[head]), [&](std::int64_t j) {
-      if (!reached[j] && v.unknown(j)) { reached[j] = 1; queue.push_back(j); }
-    });
+    const std::int64_t c = queue[head];
+    for (std::int64_t o : offsets)
+      if (code[c + o] == kFree) {
+        code[c + o] = kReached;
+        queue.push_back(c + o);
+      }
   }
   p.unknowns = std::int64_t(queue.size());
-  std::int64_t free_cells = 0;
-  for (std::int64_t i = 0; i < n; ++i) free_cells += v.unknown(i) ? 1 : 0;
   p.unreached = free_cells - p.unknowns;
   queue = {};
 
+  p.diag.assign(size_t(P.count), 0);
+  for (auto& r : p.rhs) r.assign(size_t(P.count), 0.0);
   parallel_for(0, g.dims.z, [&](std::int64_t kk) {
     const int k = int(kk);
-    for (int j = 0; j < g.dims.y; ++j)
+    for (int j = 0; j < g.dims.y; ++j) {
+      const std::int64_t row = P.at(0, j, k);
       for (int i = 0; i < g.dims.x; ++i) {
-        const std::int64_t idx = g.index(i, j, k);
-        if (!reached[idx]) continue;
+        const std::int64_t c = row + i;
+        if (code[c] != kReached) continue;
         int d = 0;
         glm::dvec3 b(0.0);
-        for_neighbours({i, j, k}, [&](std::int64_t nb) {
-          if (reached[nb]) ++d;
-          else if (v.constrained(nb)) { ++d; b += glm::dvec3(v.direction[nb]); }
-        });
-        const std::int64_t pi = P.at(i, j, k);
-        p.diag[pi] = std::uint8_t(d);
-        for (int c = 0; c < 3; ++c) p.rhs[c][pi] = b[c];
+        for (std::int64_t o : offsets) {
+          const std::uint8_t n = code[c + o];
+          if (n == kReached) {
+            ++d;
+          } else if (n == kFixed) {
+            ++d;
+            // Back from padded to volume index: the neighbour's unpadded coordinates.
+            const std::int64_t q = c + o;
+            const int qk = int(q / sz) - 1, qj = int((q % sz) / sy) - 1, qi = int(q % sy) - 1;
+            b += glm::dvec3(v.direction[g.index(qi, qj, qk)]);
+          }
+        }
+        p.diag[c] = std::uint8_t(d);
+        for (int comp = 0; comp < 3; ++comp) p.rhs[comp][c] = b[comp];
       }
+    }
   });
   return p;
 }
@@ -72,16 +89,17 @@ Problem build_problem(const volume::Volume& v) {
 void residual(const Problem& p, const double* b, const double* x, double* r) {
   const Padded& P = p.grid;
   const std::int64_t sy = P.sy, sz = P.sz;
-  std::fill(r, r + P.count, 0.0);
+  std::fill(r, r + P.count, 0.0);  // ghosts
   parallel_for(1, P.dims.z + 1, [&](std::int64_t k) {
     for (int j = 1; j <= P.dims.y; ++j) {
       const std::int64_t row = j * sy + k * sz;
+      const double* xr = x + row;
+      const std::uint8_t* dr = p.diag.data() + row;
       for (int i = 1; i <= P.dims.x; ++i) {
-        const std::int64_t c = row + i;
-        const int d = p.diag[c];
-        if (d == 0) continue;
-        r[c] = b[c] - (d * x[c] - (x[c - 1] + x[c + 1] + x[c - sy] + x[c + sy] + x[c - sz] +
-                                   x[c + sz]));
+        // Branch-free (min(d, 1) is the unknown mask) so that the loop vectorizes.
+        const int d = dr[i];
+        const double s = xr[i - 1] + xr[i + 1] + xr[i - sy] + xr[i + sy] + xr[i - sz] + xr[i + sz];
+        r[row + i] = double(std::min(d, 1)) * (b[row + i] - (double(d) * xr[i] - s));
       }
     }
   });

@@ -43,7 +43,16 @@ Mesh grid_mesh(int rows, int cols, F&& f, bool (*keep)(const glm::dvec3&) = null
   return m;
 }
 
-inline std::vector<Mesh> bench_surfaces(double curtain_shift = 0.0, double curtain_turn_deg = 0.0) {
+/// Edits of the scene for re-solve tests: the whole curtain shifted (cm, toward -z) and its flow
+/// turned (degrees, about x); or one stroke of it moved: the curtain's middle column of vertices
+/// (one spline of the web) pushed out by stroke_move cm and its flow turned sideways by
+/// stroke_turn degrees, fading out over about two columns (1.7 cm) to either side.
+struct SceneEdit {
+  double curtain_shift = 0.0, curtain_turn = 0.0;
+  double stroke_move = 0.0, stroke_turn = 0.0;
+};
+
+inline std::vector<Mesh> bench_surfaces(const SceneEdit& edit = {}) {
   std::vector<Mesh> out;
   // Shell over the head, open over the face.
   out.push_back(grid_mesh(30, 60, [](double u, double v, glm::dvec3& p, glm::dvec3& d) {
@@ -54,11 +63,18 @@ inline std::vector<Mesh> bench_surfaces(double curtain_shift = 0.0, double curta
     d = axes * glm::dvec3(std::cos(th) * std::cos(ph), -std::sin(th), std::cos(th) * std::sin(ph));
   }, [](const glm::dvec3& c) { return !(c.z > 2.0 && c.y < 6.0); }));
   // Curtain behind the head.
-  const double turn = curtain_turn_deg * M_PI / 180.0;
+  const double turn = edit.curtain_turn * M_PI / 180.0;
   out.push_back(grid_mesh(26, 30, [&](double u, double v, glm::dvec3& p, glm::dvec3& d) {
     const double ph = (125.0 + 110.0 * v) * M_PI / 180.0;
-    p = glm::dvec3(13.0 * std::sin(ph), 1.0 - 24.0 * u, 13.0 * std::cos(ph) - curtain_shift);
+    const double columns = (v - 0.5) * 30.0;
+    const double w = std::exp(-0.5 * columns * columns / 4.0);
+    const double radius = 13.0 + edit.stroke_move * w;
+    p = glm::dvec3(radius * std::sin(ph), 1.0 - 24.0 * u,
+                   radius * std::cos(ph) - edit.curtain_shift);
     d = glm::dvec3(0, -std::cos(turn), std::sin(turn));
+    const double side = edit.stroke_turn * w * M_PI / 180.0;   // about the radial axis
+    const glm::dvec3 tangent(std::cos(ph), 0, -std::sin(ph));
+    d = std::cos(side) * d + std::sin(side) * glm::length(d) * tangent;
   }));
   // Side sheets.
   for (double side : {-1.0, 1.0})
@@ -77,14 +93,14 @@ inline AnalyticBody bench_body() {
 }
 
 /// The scene at n^3 cells (cell = 40 cm / n), fully constrained and ready to solve.
-inline volume::Volume bench_volume(int n, double curtain_shift = 0.0, double curtain_turn = 0.0) {
+inline volume::Volume bench_volume(int n, const SceneEdit& edit = {}) {
   const AnalyticBody body = bench_body();
   volume::VolumeSpec spec;
   spec.box_min = {-20, -28, -20};
   spec.box_max = {20, 12, 20};
   spec.cell_size = 40.0 / n;
   volume::Volume v = std::move(*volume::make_volume(spec, &body));
-  const std::vector<Mesh> meshes = bench_surfaces(curtain_shift, curtain_turn);
+  const std::vector<Mesh> meshes = bench_surfaces(edit);
   std::vector<volume::SurfaceView> views;
   for (const Mesh& m : meshes) views.push_back(m.view());
   (void)volume::voxelize_surfaces(v, views);

@@ -202,8 +202,8 @@ TEST(FieldSolve, NearZeroCellsAndHolesTakeTheNearestValidDirection) {
 
 TEST(FieldSolve, WarmStartAfterAStrokeEditTakesFewerIterations) {
   const Volume before = test::bench_volume(32);
-  const Volume moved = test::bench_volume(32, 0.1, 3.0);   // the curtain moved and turned
-  const Volume turned = test::bench_volume(32, 0.1, 5.0);  // then only its flow turned
+  const Volume moved = test::bench_volume(32, {0.1, 3.0});   // the curtain moved and turned
+  const Volume turned = test::bench_volume(32, {0.1, 5.0});  // then only its flow turned
   FieldSolver solver;
   ASSERT_TRUE(solver.solve(before).has_value());
   const FieldStats cold = solver.stats();
