@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <omp.h>
+
 #include <glm/geometric.hpp>
 
 #include "field/bench_scene.h"
@@ -247,6 +249,22 @@ TEST(FieldSolve, RefusesAVolumeWithoutConstraintsAndBadOptions) {
   auto g = solve_field(c);
   ASSERT_TRUE(g.has_value());
   for (const glm::vec3& d : g->direction) ASSERT_NEAR(d.y, 1.0f, 1e-5f);
+}
+
+// Dot products are summed in fixed blocks and every sweep's result is independent of how the
+// slabs are split among threads, so the field is the same bits on 1 or 2 threads.
+TEST(FieldSolve, SameBitsForAnyThreadCount) {
+  const Volume v = test::bench_volume(28);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  FieldSolver one;
+  ASSERT_TRUE(one.solve(v).has_value());
+  omp_set_num_threads(2);
+  FieldSolver two;
+  ASSERT_TRUE(two.solve(v).has_value());
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.unnormalised(), two.unnormalised());
+  EXPECT_EQ(one.stats().iterations[1], two.stats().iterations[1]);
 }
 
 TEST(FieldSolve, CancellingStopsTheSolve) {
