@@ -1,14 +1,11 @@
 # GoogleTest suites under ctest, mirroring src/. Every test runs with Mesa lavapipe as the only
-# Vulkan driver and OpenMP's passive wait policy (see ARCHITECTURE.md).
+# Vulkan driver (see ARCHITECTURE.md).
 include(GoogleTest)
 
-set(COIF_TEST_ENV
-  "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
-  "OMP_WAIT_POLICY=passive"
-  "COIF_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-if(TARGET coif)
-  list(APPEND COIF_TEST_ENV "COIF_BINARY=$<TARGET_FILE:coif>")
-endif()
+# gtest_discover_tests (CMake 3.25) keeps only the first ENVIRONMENT entry of discovered tests,
+# so the tests get one variable from here; paths come in as compile definitions instead, and
+# scripts/env.sh exports OMP_WAIT_POLICY=passive for the whole run.
+set(COIF_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
 
 # coif_add_test(NAME SOURCES... LIBS...): one GoogleTest executable, its tests discovered by ctest.
 function(coif_add_test name)

@@ -21,5 +21,6 @@ using Action = std::function<int()>;
 void add_head_command(CLI::App& app, Action& r_action);
 void add_check_command(CLI::App& app, Action& r_action);
 void add_info_command(CLI::App& app, Action& r_action);
+void add_orient_command(CLI::App& app, Action& r_action);
 
 }  // namespace coif::cli

@@ -32,6 +32,7 @@ int run(int argc, char** argv) {
   add_head_command(app, action);
   add_check_command(app, action);
   add_info_command(app, action);
+  add_orient_command(app, action);
 
   try {
     app.parse(argc, argv);

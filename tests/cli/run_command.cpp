@@ -27,9 +27,9 @@ std::string read_all(const std::string& path) {
 }  // namespace
 
 std::string coif_binary() {
-  const char* b = std::getenv("COIF_BINARY");
-  if (b == nullptr) throw std::runtime_error("COIF_BINARY is not set: run the tests through ctest");
-  return b;
+  // COIF_BINARY overrides the binary this suite was built against (to test an installed copy).
+  if (const char* b = std::getenv("COIF_BINARY")) return b;
+  return COIF_BINARY_PATH;
 }
 
 CommandResult run_coif(const std::vector<std::string>& args,

@@ -11,7 +11,7 @@ struct CommandResult {
   std::string err;     ///< stderr
 };
 
-/// Path of the coif binary (environment COIF_BINARY, set by ctest).
+/// Path of the coif binary: environment COIF_BINARY, else the one built with this suite.
 std::string coif_binary();
 
 /// Runs coif with the given arguments (no shell: arguments are passed as they are), with
