@@ -1,0 +1,215 @@
+#include "coif/growth/grow.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "coif/core/parallel.h"
+#include "coif/growth/resample.h"
+
+namespace coif::growth {
+namespace {
+
+Status check_options(const GrowOptions& o) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (!positive(o.length))
+    return bad_input(fmt::format("growth length {} must be a positive number of cm", o.length));
+  if (!(std::isfinite(o.step) && o.step >= 0))
+    return bad_input(fmt::format("growth step {} must be >= 0 cm (0 = half a cell)", o.step));
+  if (o.points_per_strand == 1 || o.points_per_strand < 0 || o.points_per_strand > 100000)
+    return bad_input(fmt::format(
+        "points per strand {} must be 2..100000 (or 0 to keep every growth step)",
+        o.points_per_strand));
+  if (!(std::isfinite(o.root_radius) && o.root_radius >= 0) ||
+      !(std::isfinite(o.tip_radius) && o.tip_radius >= 0))
+    return bad_input(fmt::format("strand radii (root {}, tip {}) must be >= 0 cm", o.root_radius,
+                                 o.tip_radius));
+  if (!positive(o.root_offset))
+    return bad_input(fmt::format("root offset {} must be a positive number of cm", o.root_offset));
+  return {};
+}
+
+// Cells where a step starting in them might touch the body surface: every cell within `reach`
+// cells of a cell a body triangle's bounding box overlaps, plus the Body cells. Elsewhere a
+// step cannot meet the surface, so its exact ray test is skipped.
+std::vector<std::uint8_t> near_body_cells(const head::HeadModel& head, const volume::Volume& vol,
+                                          int reach) {
+  const volume::Grid& g = vol.grid;
+  std::vector<std::uint8_t> near(std::size_t(g.count()), 0);
+  for (std::int64_t i = 0; i < g.count(); ++i)
+    if (vol.kind[i] == volume::CellKind::Body) near[i] = 1;
+  const head::TriMesh& mesh = head.mesh();
+  for (auto f : mesh.faces()) {
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (auto v : f.vertices()) {
+      const auto& p = mesh.point(v);
+      const glm::dvec3 q(p[0], p[1], p[2]);
+      lo = glm::min(lo, q);
+      hi = glm::max(hi, q);
+    }
+    const glm::ivec3 a = glm::max(g.cell_of(lo) - reach, glm::ivec3(0));
+    const glm::ivec3 b = glm::min(g.cell_of(hi) + reach, g.dims - 1);
+    for (int z = a.z; z <= b.z; ++z)
+      for (int y = a.y; y <= b.y; ++y)
+        for (int x = a.x; x <= b.x; ++x) near[g.index(x, y, z)] = 1;
+  }
+  return near;
+}
+
+enum class Stop : std::uint8_t { Length, Edge, Deleted, Body };
+
+}  // namespace
+
+Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& volume,
+                             const field::OrientationField& field,
+                             std::span<const Follicle> follicles, const ScalarMap& length_map,
+                             const GrowOptions& options, GrowStats* r_stats, Progress& progress) {
+  COIF_TRY(check_options(options));
+  const volume::Grid& g = volume.grid;
+  if (g.dims != field.grid.dims || g.origin != field.grid.origin || g.cell != field.grid.cell ||
+      std::int64_t(volume.kind.size()) != g.count() ||
+      std::int64_t(field.direction.size()) != g.count())
+    return internal_error("growth: the orientation field was not solved on this volume's grid");
+  ProgressStage stage(progress, "growth");
+
+  const double step = options.step > 0 ? options.step : 0.5 * g.cell;
+  const int reach = std::max(1, int(std::ceil(step / g.cell)));
+  const std::vector<std::uint8_t> near = near_body_cells(head, volume, reach);
+  const bool neighbourhood = options.sampling == FieldSampling::Neighbourhood;
+  const int points = options.points_per_strand;
+
+  const std::int64_t n = std::int64_t(follicles.size());
+  std::vector<std::vector<glm::vec3>> out_points(n);
+  std::vector<double> out_length(n, 0.0);
+  std::atomic<std::int64_t> steps{0}, tests{0}, dropped{0}, bald{0}, done{0};
+  std::atomic<std::int64_t> stops[4] = {0, 0, 0, 0};
+
+  parallel_for_dynamic(0, n, [&](std::int64_t s) {
+    if (progress.cancelled()) return;
+    const Follicle& f = follicles[s];
+    const double target = options.length * double(length_map.sample(f.uv));
+    if (!(target > 0)) {
+      bald.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    const glm::dvec3 root = f.point + options.root_offset * f.normal;
+    const glm::ivec3 root_cell = g.cell_of(root);
+    if (!g.contains(root_cell) || (volume.marks[g.index(root_cell)] & volume::kDeleted) ||
+        head.inside(root)) {
+      dropped.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    std::vector<glm::dvec3> poly;
+    poly.reserve(std::size_t(target / step) + 2);
+    poly.push_back(root);
+    glm::dvec3 p = root, d = f.normal;
+    double travelled = 0;
+    std::int64_t local_tests = 0;
+    Stop stop = Stop::Length;
+    while (travelled < target * (1 - 1e-12)) {
+      const double h = std::min(step, target - travelled);
+      const glm::dvec3 q = p + h * d;
+      const glm::ivec3 cq = g.cell_of(q);
+      if (!g.contains(cq)) { stop = Stop::Edge; break; }
+      const std::int64_t iq = g.index(cq);
+      if (volume.marks[iq] & volume::kDeleted) { stop = Stop::Deleted; break; }
+      const glm::ivec3 cp = g.cell_of(p);  // inside the grid: p was accepted
+      if (near[g.index(cp)] || near[iq]) {
+        ++local_tests;
+        if (head.ray_cast(p, d, h)) { stop = Stop::Body; break; }
+      }
+      poly.push_back(q);
+      travelled += h;
+      p = q;
+      glm::dvec3 next = neighbourhood ? field::sample_neighbourhood(field, p) : field::sample(field, p);
+      if (glm::dot(next, d) < 0) next = -next;
+      const double len = glm::length(next);
+      if (len > 1e-9) d = next / len;
+    }
+    steps.fetch_add(std::int64_t(poly.size()) - 1, std::memory_order_relaxed);
+    tests.fetch_add(local_tests, std::memory_order_relaxed);
+    if (poly.size() < 2) {
+      dropped.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      stops[int(stop)].fetch_add(1, std::memory_order_relaxed);
+      std::vector<glm::dvec3> res;
+      std::span<const glm::dvec3> final_points = poly;
+      if (points >= 2) {
+        res.reserve(points);
+        resample_polyline(poly, points, res);
+        final_points = res;
+      }
+      auto& dst = out_points[s];
+      dst.reserve(final_points.size());
+      for (const glm::dvec3& v : final_points) dst.emplace_back(v);
+      out_length[s] = travelled;
+    }
+    const std::int64_t k = done.fetch_add(1, std::memory_order_relaxed) + 1;
+    if ((k & 1023) == 0) progress.update(double(k) / double(n));
+  });
+  if (progress.cancelled()) return cancelled();
+
+  // Assemble in follicle order (deterministic whatever the schedule).
+  Strands strands;
+  strands.offsets.assign(1, 0);
+  std::int64_t total = 0, kept = 0;
+  double length_sum = 0;
+  for (std::int64_t s = 0; s < n; ++s) {
+    if (out_points[s].empty()) continue;
+    total += std::int64_t(out_points[s].size());
+    strands.offsets.push_back(std::uint32_t(total));
+    length_sum += out_length[s];
+    ++kept;
+  }
+  if (total > std::int64_t(UINT32_MAX))
+    return bad_input(fmt::format("{} strand points exceed the 4 billion a strand set can hold: "
+                                 "lower the strand count or the points per strand", total));
+  strands.positions.resize(std::size_t(total));
+  strands.radius.resize(std::size_t(total));
+  std::vector<std::int64_t> slot(n, -1);
+  for (std::int64_t s = 0, k = 0; s < n; ++s)
+    if (!out_points[s].empty()) slot[s] = k++;
+  parallel_for(0, n, [&](std::int64_t s) {
+    if (slot[s] < 0) return;
+    const std::size_t first = strands.offsets[slot[s]];
+    const auto& src = out_points[s];
+    // Radius by arc-length fraction along the output points.
+    double len = 0;
+    for (std::size_t i = 1; i < src.size(); ++i) len += glm::length(src[i] - src[i - 1]);
+    double at = 0;
+    for (std::size_t i = 0; i < src.size(); ++i) {
+      if (i > 0) at += glm::length(src[i] - src[i - 1]);
+      strands.positions[first + i] = src[i];
+      const double t = len > 0 ? std::min(at / len, 1.0) : 0.0;
+      strands.radius[first + i] = float(taper_radius(t, options.root_radius, options.tip_radius));
+    }
+  });
+
+  if (r_stats) {
+    GrowStats& st = *r_stats;
+    st = {};
+    st.strands = kept;
+    st.points = total;
+    st.steps = steps.load();
+    st.stopped_length = stops[int(Stop::Length)].load();
+    st.stopped_edge = stops[int(Stop::Edge)].load();
+    st.stopped_deleted = stops[int(Stop::Deleted)].load();
+    st.stopped_body = stops[int(Stop::Body)].load();
+    st.dropped = dropped.load();
+    st.bald = bald.load();
+    st.body_tests = tests.load();
+    st.mean_length = kept > 0 ? length_sum / double(kept) : 0.0;
+  }
+  if (kept == 0)
+    return bad_input(fmt::format(
+        "no strand could grow from {} follicles: every one was bald (length map 0), outside the "
+        "volume, in deleted cells or blocked by the body at its first step",
+        n));
+  return strands;
+}
+
+}  // namespace coif::growth

@@ -1,0 +1,291 @@
+// Growing strands: start on the scalp along the normal, never inside the body, stop conditions,
+// maps, resampling, taper, determinism.
+#include "coif/growth/grow.h"
+
+#include <cstring>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "coif/growth/resample.h"
+#include "scene.h"
+
+namespace coif::growth {
+namespace {
+
+const test::GrowthScene& scene() { return test::growth_scene(); }
+
+std::vector<Follicle> follicles(int count, std::uint64_t seed = 1,
+                                FollicleSampling mode = FollicleSampling::Jittered) {
+  auto dist = ScalpDistribution::build(scene().head, constant_map(1.0f), 128);
+  EXPECT_TRUE(dist) << dist.error().message;
+  FollicleOptions o;
+  o.count = count;
+  o.seed = seed;
+  o.sampling = mode;
+  auto f = sample_follicles(scene().head, *dist, o);
+  EXPECT_TRUE(f) << f.error().message;
+  return *f;
+}
+
+Strands grow(std::span<const Follicle> f, const GrowOptions& o, GrowStats* st = nullptr,
+             const ScalarMap& length = constant_map(1.0f),
+             const volume::Volume* vol = nullptr, const field::OrientationField* fld = nullptr) {
+  auto s = grow_strands(scene().head, vol ? *vol : scene().volume, fld ? *fld : scene().field, f,
+                        length, o, st);
+  EXPECT_TRUE(s) << s.error().message;
+  EXPECT_TRUE(validate(*s));
+  return s ? std::move(*s) : Strands{};
+}
+
+std::int64_t points_inside(const Strands& s) {
+  std::int64_t inside = 0;
+  for (const glm::vec3& p : s.positions) inside += scene().head.inside(glm::dvec3(p)) ? 1 : 0;
+  return inside;
+}
+
+// A field swirling about the vertical axis through the head: strands circle the head, whose
+// section is not round, so many run into the forehead, the back of the head or the ears.
+field::OrientationField swirl_field() {
+  field::OrientationField f = scene().field;
+  const glm::dvec3 c = scene().head.scalp_center();
+  for (std::int64_t i = 0; i < f.grid.count(); ++i) {
+    const glm::dvec3 p = f.grid.center(f.grid.coords(i)) - c;
+    const glm::dvec3 d(p.z, 0.0, -p.x);
+    f.direction[i] = glm::length(d) > 1e-9 ? glm::vec3(glm::normalize(d)) : glm::vec3(1, 0, 0);
+  }
+  return f;
+}
+
+// A field pointing straight down everywhere.
+field::OrientationField downward_field() {
+  field::OrientationField f = scene().field;
+  std::fill(f.direction.begin(), f.direction.end(), glm::vec3(0, -1, 0));
+  return f;
+}
+
+TEST(GrowStrands, StartOnTheScalpAlongTheNormal) {
+  const auto f = follicles(1500);
+  GrowOptions o;
+  o.points_per_strand = 0;  // raw steps: the first segment is the first step
+  o.length = 6.0;
+  GrowStats st;
+  const Strands s = grow(f, o, &st);
+  ASSERT_EQ(st.dropped, 0);
+  ASSERT_EQ(s.strand_count(), f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const auto pts = s.strand_positions(i);
+    const glm::dvec3 root(pts[0]);
+    const head::SurfacePoint sp = scene().head.closest(root);
+    EXPECT_EQ(sp.part, head::BodyPart::Scalp);
+    EXPECT_NEAR(sp.distance, o.root_offset, 1e-4);
+    const glm::dvec3 first = glm::normalize(glm::dvec3(pts[1]) - root);
+    EXPECT_GT(glm::dot(first, f[i].normal), 0.9999) << "strand " << i;
+    EXPECT_NEAR(glm::length(glm::dvec3(pts[1]) - root), 0.5 * scene().volume.grid.cell, 1e-4);
+  }
+}
+
+TEST(GrowStrands, NoPointInsideTheBody) {
+  const auto f = follicles(3000);
+  for (auto sampling : {FieldSampling::Neighbourhood, FieldSampling::Trilinear}) {
+    GrowOptions o;
+    o.sampling = sampling;
+    o.length = 40.0;
+    GrowStats st;
+    const Strands s = grow(f, o, &st);
+    EXPECT_EQ(points_inside(s), 0);
+    o.points_per_strand = 0;
+    EXPECT_EQ(points_inside(grow(f, o)), 0);
+  }
+  // A field that drives strands into the head: they stop at the surface.
+  const auto swirl = swirl_field();
+  for (int points : {0, 32}) {
+    GrowOptions o;
+    o.length = 60.0;
+    o.points_per_strand = points;
+    GrowStats st;
+    const Strands s = grow(f, o, &st, constant_map(1.0f), nullptr, &swirl);
+    EXPECT_GT(st.stopped_body, std::int64_t(f.size()) / 10);
+    EXPECT_EQ(points_inside(s), 0);
+  }
+}
+
+TEST(GrowStrands, StopsAtLength) {
+  const auto f = follicles(1000);
+  GrowOptions o;
+  o.length = 5.0;
+  o.points_per_strand = 0;
+  GrowStats st;
+  const Strands s = grow(f, o, &st);
+  EXPECT_GT(st.stopped_length, std::int64_t(f.size()) * 9 / 10);
+  int exact = 0;
+  for (std::size_t i = 0; i < s.strand_count(); ++i) {
+    std::vector<glm::dvec3> p(s.strand_positions(i).begin(), s.strand_positions(i).end());
+    const double len = polyline_length(p);
+    EXPECT_LE(len, o.length + 1e-4);
+    exact += std::abs(len - o.length) < 1e-4;
+  }
+  EXPECT_EQ(exact, st.stopped_length);
+}
+
+TEST(GrowStrands, StopsAtTheVolumeEdge) {
+  const auto f = follicles(1000);
+  GrowOptions o;
+  o.length = 200.0;
+  GrowStats st;
+  const Strands s = grow(f, o, &st);
+  EXPECT_GT(st.stopped_edge, 0);
+  EXPECT_EQ(st.stopped_length, 0);
+  const volume::Grid& g = scene().volume.grid;
+  for (const glm::vec3& p : s.positions) ASSERT_TRUE(g.contains(g.cell_of(glm::dvec3(p))));
+}
+
+TEST(GrowStrands, StopsBeforeDeletedCells) {
+  // Delete every cell more than 3 cm above the head's top (a haircut by pruning).
+  volume::Volume vol = scene().volume;
+  const double top = scene().head.bounds_max().y + 3.0;
+  for (std::int64_t i = 0; i < vol.grid.count(); ++i)
+    if (vol.grid.center(vol.grid.coords(i)).y > top) vol.marks[i] |= volume::kDeleted;
+  const auto f = follicles(1000);
+  GrowOptions o;
+  o.length = 30.0;
+  o.points_per_strand = 0;
+  GrowStats st;
+  const Strands s = grow(f, o, &st, constant_map(1.0f), &vol);
+  EXPECT_GT(st.stopped_deleted, 0);
+  for (const glm::vec3& p : s.positions) {
+    const std::int64_t c = vol.grid.index(vol.grid.cell_of(glm::dvec3(p)));
+    ASSERT_FALSE(vol.marks[c] & volume::kDeleted);
+  }
+}
+
+TEST(GrowStrands, LengthMapHalvesLengthWhereDark) {
+  // Front half of the scalp (u in [0.25, 0.75)) at 0.5, the back at 1.
+  ScalarMap map;
+  map.width = 16;
+  map.height = 4;
+  map.pixels.assign(64, 1.0f);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 4; x < 12; ++x) map.pixels[y * 16 + x] = 0.5f;
+  std::vector<Follicle> f;
+  for (const auto& x : follicles(3000)) {
+    const double u = x.uv.x;
+    if (std::abs(u - 0.25) > 0.08 && std::abs(u - 0.75) > 0.08) f.push_back(x);
+  }
+  GrowOptions o;
+  o.length = 6.0;
+  o.points_per_strand = 0;
+  GrowStats st;
+  const Strands s = grow(f, o, &st, map);
+  ASSERT_EQ(s.strand_count(), f.size());
+  int checked = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    std::vector<glm::dvec3> p(s.strand_positions(i).begin(), s.strand_positions(i).end());
+    const double len = polyline_length(p);
+    const bool dark = f[i].uv.x > 0.25 && f[i].uv.x < 0.75;
+    EXPECT_LE(len, (dark ? 3.0 : 6.0) + 1e-4);
+    if (std::abs(len - (dark ? 3.0 : 6.0)) < 1e-4) ++checked;
+  }
+  EXPECT_GT(checked, int(f.size()) * 9 / 10);
+  // A map at 0 grows nothing there.
+  GrowStats bald;
+  auto none = grow_strands(scene().head, scene().volume, scene().field, f, constant_map(0.0f), o, &bald);
+  ASSERT_FALSE(none);
+}
+
+TEST(GrowStrands, ResamplesToThePointCountAndTapers) {
+  const auto f = follicles(800);
+  for (int points : {2, 7, 32}) {
+    GrowOptions o;
+    o.points_per_strand = points;
+    o.root_radius = 0.008;
+    o.tip_radius = 0.001;
+    const Strands s = grow(f, o);
+    ASSERT_GT(s.strand_count(), 0u);
+    for (std::size_t i = 0; i < s.strand_count(); ++i) {
+      ASSERT_EQ(s.points_in(i), std::size_t(points));
+      const auto r = s.strand_radius(i);
+      EXPECT_FLOAT_EQ(r.front(), 0.008f);
+      EXPECT_FLOAT_EQ(r.back(), 0.001f);
+      for (std::size_t k = 1; k < r.size(); ++k) ASSERT_LE(r[k], r[k - 1]);
+    }
+  }
+}
+
+TEST(ResamplePolyline, EvenSpacingOnThePolyline) {
+  const std::vector<glm::dvec3> line = {{0, 0, 0}, {1, 0, 0}, {1, 3, 0}, {1, 3, 0.5}};
+  std::vector<glm::dvec3> out;
+  resample_polyline(line, 10, out);
+  ASSERT_EQ(out.size(), 10u);
+  EXPECT_EQ(out.front(), line.front());
+  EXPECT_EQ(out.back(), line.back());
+  const double step = polyline_length(line) / 9;
+  // Arc-length positions: project each point onto the polyline and check its arc length.
+  auto arc = [&](const glm::dvec3& p) {
+    double at = 0;
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const glm::dvec3 a = line[i], b = line[i + 1];
+      const double len = glm::length(b - a);
+      const double t = glm::dot(p - a, b - a) / (len * len);
+      if (t >= -1e-9 && t <= 1 + 1e-9 && glm::length(a + t * (b - a) - p) < 1e-9) return at + t * len;
+      at += len;
+    }
+    return -1.0;
+  };
+  for (int k = 0; k < 10; ++k) EXPECT_NEAR(arc(out[k]), k * step, 1e-9) << k;
+}
+
+TEST(GrowStrands, DeterministicAndThreadIndependent) {
+  GrowOptions o;
+  const auto a = grow(follicles(2000, 5), o);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto b = grow(follicles(2000, 5), o);
+  omp_set_num_threads(threads);
+  const auto c = grow(follicles(2000, 6), o);
+  ASSERT_EQ(a.offsets, b.offsets);
+  ASSERT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(glm::vec3)));
+  ASSERT_EQ(0, std::memcmp(a.radius.data(), b.radius.data(), a.radius.size() * sizeof(float)));
+  ASSERT_EQ(a.positions.size(), c.positions.size());
+  EXPECT_NE(0, std::memcmp(a.positions.data(), c.positions.data(), a.positions.size() * sizeof(glm::vec3)));
+}
+
+TEST(GrowStrands, FollowsTheFieldWithContinuity) {
+  // With the downward field, each step after the first goes straight down (never up, though
+  // the sampled vector's sign is flipped to match the previous step).
+  const auto down = downward_field();
+  const auto f = follicles(300);
+  GrowOptions o;
+  o.points_per_strand = 0;
+  o.length = 8.0;
+  const Strands s = grow(f, o, nullptr, constant_map(1.0f), nullptr, &down);
+  for (std::size_t i = 0; i < s.strand_count(); ++i) {
+    const auto p = s.strand_positions(i);
+    for (std::size_t k = 2; k < p.size(); ++k) {
+      const glm::dvec3 d = glm::normalize(glm::dvec3(p[k] - p[k - 1]));
+      const glm::dvec3 prev = glm::normalize(glm::dvec3(p[1] - p[0]));
+      // After the normal step the strand goes down if the normal pointed down-ish, up if it
+      // pointed up: |d.y| = 1, sign chosen by continuity with the first step.
+      EXPECT_NEAR(std::abs(d.y), 1.0, 1e-5);
+      EXPECT_GE(d.y * prev.y, -1e-9);
+    }
+  }
+}
+
+TEST(GrowStrands, RefusesBadOptionsAndGrids) {
+  const auto f = follicles(10);
+  GrowOptions o;
+  o.length = -1;
+  auto r = grow_strands(scene().head, scene().volume, scene().field, f, constant_map(1.0f), o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, ErrorKind::BadInput);
+  field::OrientationField other = scene().field;
+  other.grid.dims.x -= 1;
+  r = grow_strands(scene().head, scene().volume, other, f, constant_map(1.0f), GrowOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, ErrorKind::Internal);
+}
+
+}  // namespace
+}  // namespace coif::growth
