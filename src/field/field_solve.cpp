@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "coif/core/log.h"
+#include "coif/core/parallel.h"
 #include "fill.h"
 #include "multigrid.h"
 #include "opennl_solve.h"
@@ -154,25 +155,31 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
   OrientationField field;
   field.grid = volume.grid;
   field.own.assign(size_t(n), 0);
-  std::vector<glm::dvec3> raw(size_t(n), glm::dvec3(0.0));
+  field.direction.assign(size_t(n), glm::vec3(0.0f));
   const volume::Grid& g = volume.grid;
-  for (int k = 0; k < g.dims.z; ++k)
+  // Values are convex combinations of unit constraints: below 1e-4 the direction is noise, and
+  // such cells are filled like holes.
+  constexpr double kMinLength = 1e-4;
+  parallel_for(0, g.dims.z, [&](std::int64_t kk) {
+    const int k = int(kk);
     for (int j = 0; j < g.dims.y; ++j)
       for (int i = 0; i < g.dims.x; ++i) {
         const std::int64_t idx = g.index(i, j, k);
+        glm::dvec3 value(0.0);
         if (volume.constrained(idx)) {
-          raw[idx] = glm::dvec3(volume.direction[idx]);
-          field.own[idx] = 1;
+          value = glm::dvec3(volume.direction[idx]);
         } else {
           const std::int64_t pi = p.grid.at(i, j, k);
-          if (p.diag[pi]) {
-            raw[idx] = {solution[0][pi], solution[1][pi], solution[2][pi]};
-            field.own[idx] = 1;
-          }
+          if (!p.diag[pi]) continue;
+          value = {solution[0][pi], solution[1][pi], solution[2][pi]};
         }
+        const double len = glm::length(value);
+        if (!(len > kMinLength)) continue;
+        field.direction[idx] = glm::vec3(value / len);
+        field.own[idx] = 1;
       }
-  // Values are convex combinations of unit constraints: below 1e-4 the direction is noise.
-  st.filled = detail::normalise_and_fill(raw, 1e-4, field);
+  });
+  st.filled = detail::fill_from_nearest(field);
   st.total_seconds = seconds_since(t0);
   if (!st.converged)
     log::warning("field solve: stopped after {} iterations at relative residuals {:.2g}, {:.2g}, "

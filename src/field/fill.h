@@ -9,10 +9,10 @@
 
 namespace coif::field::detail {
 
-/// Turns raw per-cell vectors (grid.count(), double) into unit directions: vectors shorter than
-/// `min_length` and cells with own[i] == 0 take the direction of the nearest cell that has a
-/// valid one (multi-source 6-connected BFS). Returns the number of filled cells.
-std::int64_t normalise_and_fill(const std::vector<glm::dvec3>& raw, double min_length,
-                                OrientationField& field);
+/// Gives every cell with own[i] == 0 the direction of the nearest cell with own[i] == 1
+/// (multi-source 6-connected BFS; ties go to the source first in index order). Only sources next
+/// to a hole are queued: the others never claim a cell, so the result is that of the full
+/// multi-source search. Returns the number of filled cells.
+std::int64_t fill_from_nearest(OrientationField& field);
 
 }  // namespace coif::field::detail

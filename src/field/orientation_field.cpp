@@ -52,42 +52,38 @@ glm::dvec3 sample_neighbourhood(const OrientationField& f, const glm::dvec3& p) 
 
 namespace detail {
 
-std::int64_t normalise_and_fill(const std::vector<glm::dvec3>& raw, double min_length,
-                                OrientationField& f) {
+std::int64_t fill_from_nearest(OrientationField& f) {
   const volume::Grid& g = f.grid;
-  const std::int64_t n = g.count();
-  f.direction.assign(n, glm::vec3(0.0f));
-  std::vector<std::int64_t> queue;
-  queue.reserve(size_t(n));
-  for (std::int64_t i = 0; i < n; ++i) {
-    const double len = glm::length(raw[i]);
-    if (f.own[i] && len > min_length) {
-      f.direction[i] = glm::vec3(raw[i] / len);
-      queue.push_back(i);
-    } else {
-      f.own[i] = 0;
-    }
-  }
-  if (queue.empty()) return 0;
-  std::vector<std::uint8_t> done(f.own);
   const std::int64_t sy = g.dims.x, sz = std::int64_t(g.dims.x) * g.dims.y;
-  std::int64_t filled = 0;
-  for (size_t head = 0; head < queue.size(); ++head) {
-    const std::int64_t i = queue[head];
-    const glm::ivec3 c = g.coords(i);
-    auto visit = [&](std::int64_t j) {
-      if (done[j]) return;
-      done[j] = 1;
-      f.direction[j] = f.direction[i];
-      queue.push_back(j);
-      ++filled;
-    };
+  std::vector<std::uint8_t> done(f.own);
+  std::vector<std::int64_t> queue;
+  auto for_neighbours = [&](std::int64_t i, const glm::ivec3& c, auto&& visit) {
     if (c.x > 0) visit(i - 1);
     if (c.x + 1 < g.dims.x) visit(i + 1);
     if (c.y > 0) visit(i - sy);
     if (c.y + 1 < g.dims.y) visit(i + sy);
     if (c.z > 0) visit(i - sz);
     if (c.z + 1 < g.dims.z) visit(i + sz);
+  };
+  std::int64_t i = 0;
+  for (int k = 0; k < g.dims.z; ++k)
+    for (int j = 0; j < g.dims.y; ++j)
+      for (int x = 0; x < g.dims.x; ++x, ++i) {
+        if (!f.own[i]) continue;
+        bool borders_hole = false;
+        for_neighbours(i, {x, j, k}, [&](std::int64_t n) { borders_hole |= !f.own[n]; });
+        if (borders_hole) queue.push_back(i);
+      }
+  std::int64_t filled = 0;
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const std::int64_t c = queue[head];
+    for_neighbours(c, g.coords(c), [&](std::int64_t n) {
+      if (done[n]) return;
+      done[n] = 1;
+      f.direction[n] = f.direction[c];
+      queue.push_back(n);
+      ++filled;
+    });
   }
   return filled;
 }
