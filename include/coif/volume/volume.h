@@ -67,7 +67,8 @@ struct Volume {
   std::vector<CellKind> kind;             ///< grid.count() entries
   std::vector<std::uint8_t> marks;        ///< grid.count() entries, CellMark bits
   std::vector<glm::vec3> direction;       ///< grid.count(); unit orientation of constrained
-                                          ///< cells, zero elsewhere
+                                          ///< cells (the solve's Dirichlet value, used as
+                                          ///< given), zero elsewhere
 
   bool removed(std::int64_t i) const {
     return kind[i] == CellKind::Body || (marks[i] & kDeleted) != 0;
