@@ -65,7 +65,9 @@ Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOp
 
 /// For repeated solves (the GUI after each stroke edit): keeps the multigrid hierarchy, reused
 /// while the cells' kinds stay the same, and the last solution, used as the starting guess of
-/// the next solve on the same grid, so a small edit re-solves in a fraction of a cold solve.
+/// the next solve on the same grid. The gain is bounded by the stopping rule: CG stops at
+/// |r| <= tolerance |b|, and a stroke edit leaves |r| ~ 1e-2 |b|, so a re-solve still needs about
+/// 4 of the 6 orders of magnitude (measured: 25 iterations against 33 cold at 100^3).
 class FieldSolver {
  public:
   explicit FieldSolver(FieldOptions options = {});
