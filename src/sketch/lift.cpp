@@ -1,0 +1,118 @@
+#include "coif/sketch/lift.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+namespace coif::sketch {
+
+std::string_view to_string(DepthSource s) {
+  switch (s) {
+    case DepthSource::Override: return "override";
+    case DepthSource::Head: return "head";
+    case DepthSource::Interpolated: return "interpolated";
+    case DepthSource::Plane: return "plane";
+  }
+  return "?";
+}
+
+std::optional<head::RayHit> cast_onto_head(const head::HeadModel& head, const ViewFrame& frame,
+                                           glm::dvec2 uv) {
+  // Start beyond the head's bounding box on the camera side, whatever the view.
+  const glm::dvec3 lo = head.bounds_min(), hi = head.bounds_max();
+  const double radius = 0.5 * glm::length(hi - lo);
+  const double centre_depth = glm::dot(0.5 * (lo + hi), frame.toward);
+  const double start = centre_depth + radius + 1.0;
+  const glm::dvec3 origin = to_world(frame, uv, start);
+  return head.ray_cast(origin, -frame.toward, 2.0 * radius + 2.0);
+}
+
+Result<LiftedStroke> lift_spline(const Spline2& s2, const ViewFrame& frame,
+                                 const head::HeadModel& head,
+                                 std::span<const project::DepthOverride> overrides,
+                                 std::span<const int> source_index, const LiftOptions& options,
+                                 std::string_view where) {
+  const std::size_t n = s2.points.size();
+  if (n < 2 || s2.segments() + 1 != n || s2.out_tangents.size() != n - 1 ||
+      s2.in_tangents.size() != n - 1)
+    return bad_input(fmt::format("{}: a stroke needs at least 2 control points to lift", where));
+  if (!(options.thickness >= 0) || !std::isfinite(options.thickness))
+    return bad_input(fmt::format("hair layer thickness: expected a finite value >= 0 cm, found "
+                                 "{}", options.thickness));
+  if (!is_finite(s2))
+    return bad_input(fmt::format("{}: the 2D spline has non-finite points", where));
+
+  LiftedStroke out;
+  out.depth.assign(n, 0.0);
+  out.source.assign(n, DepthSource::Plane);
+  std::vector<glm::dvec3> pos(n);
+  std::vector<bool> placed(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int src = source_index.empty() ? static_cast<int>(i) : source_index[i];
+    const project::DepthOverride* ov = nullptr;
+    for (const auto& o : overrides)
+      if (o.point == src) ov = &o;
+    if (ov) {
+      if (!std::isfinite(ov->depth))
+        return bad_input(fmt::format("{}.depths: the depth of point {} is not finite", where, src));
+      pos[i] = to_world(frame, s2.points[i], ov->depth);
+      out.source[i] = DepthSource::Override;
+      placed[i] = true;
+    } else if (auto hit = cast_onto_head(head, frame, s2.points[i])) {
+      pos[i] = hit->point + options.thickness * hit->normal;
+      out.source[i] = DepthSource::Head;
+      placed[i] = true;
+    }
+    if (placed[i]) out.depth[i] = glm::dot(pos[i], frame.toward);
+  }
+
+  // Arc length (2D, cm) at each knot, for interpolating depths and their rates.
+  const std::vector<double> seg = segment_lengths(s2);
+  std::vector<double> arc(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + seg[i - 1];
+
+  const bool any = std::find(placed.begin(), placed.end(), true) != placed.end();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (placed[i]) continue;
+    double d;
+    if (!any) {
+      d = glm::dot(head.scalp_center(), frame.toward);
+    } else {
+      std::ptrdiff_t a = static_cast<std::ptrdiff_t>(i) - 1, b = static_cast<std::ptrdiff_t>(i) + 1;
+      while (a >= 0 && !placed[a]) --a;
+      while (b < static_cast<std::ptrdiff_t>(n) && !placed[b]) ++b;
+      if (a < 0) {
+        d = out.depth[b];
+      } else if (b >= static_cast<std::ptrdiff_t>(n)) {
+        d = out.depth[a];
+      } else {
+        const double span = arc[b] - arc[a];
+        const double w = span > 0 ? (arc[i] - arc[a]) / span : 0.5;
+        d = (1 - w) * out.depth[a] + w * out.depth[b];
+      }
+    }
+    out.depth[i] = d;
+    out.source[i] = any ? DepthSource::Interpolated : DepthSource::Plane;
+    pos[i] = to_world(frame, s2.points[i], d);
+  }
+
+  // Depth rate per cm of 2D arc length at each knot.
+  std::vector<double> rate(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 < n ? i + 1 : n - 1;
+    const double ds = arc[b] - arc[a];
+    const double dd = glm::dot(pos[b] - pos[a], frame.toward);
+    rate[i] = ds > 0 ? dd / ds : 0.0;
+  }
+  out.curve.points = pos;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const glm::dvec2 m = s2.out_tangents[i], e = s2.in_tangents[i];
+    out.curve.out_tangents.push_back(to_world(frame, m, rate[i] * glm::length(m)));
+    out.curve.in_tangents.push_back(to_world(frame, e, rate[i + 1] * glm::length(e)));
+  }
+  return out;
+}
+
+}  // namespace coif::sketch

@@ -1,0 +1,103 @@
+#include "coif/sketch/sketch.h"
+
+#include <fmt/format.h>
+
+namespace coif::sketch {
+
+Result<head::HeadModel> load_project_head(const project::Document& doc) {
+  if (doc.head.kind == project::HeadKind::Canonical) return head::HeadModel::canonical();
+  head::ScalpSpec spec;
+  spec.vertices = doc.head.scalp.vertices;
+  spec.uv_range = doc.head.scalp.uv_range;
+  auto model = head::HeadModel::load(project::resolve_path(doc, doc.head.mesh), spec);
+  if (!model) model.error().prepend("head.mesh");
+  return model;
+}
+
+bool view_needs_field(const project::View& view) {
+  for (const auto& s : view.strokes)
+    if (stroke_needs_field(s)) return true;
+  return false;
+}
+
+Result<imaging::Image> load_view_photo(const project::Document& doc, std::size_t view) {
+  if (view >= doc.views.size())
+    return bad_input(fmt::format("view {} does not exist; the project has {} view(s)", view,
+                                 doc.views.size()));
+  auto img = imaging::load_image(project::resolve_path(doc, doc.views[view].photo));
+  if (!img) img.error().prepend(fmt::format("views[{}].photo", view));
+  return img;
+}
+
+Result<std::vector<imaging::OrientationField>> compute_view_fields(const project::Document& doc,
+                                                                   Progress& progress) {
+  std::vector<imaging::OrientationField> fields(doc.views.size());
+  const auto params = orientation_params(doc.parameters.imaging);
+  for (std::size_t v = 0; v < doc.views.size(); ++v) {
+    if (progress.cancelled()) return cancelled();
+    if (!view_needs_field(doc.views[v])) continue;
+    auto photo = load_view_photo(doc, v);
+    if (!photo) return photo.error();
+    auto field = imaging::compute_orientation_field(*photo, params);
+    if (!field) {
+      field.error().prepend(fmt::format("views[{}]", v));
+      return field.error();
+    }
+    fields[v] = std::move(*field);
+  }
+  return fields;
+}
+
+Result<ViewSketch> build_view_sketch(const project::Document& doc, std::size_t vi,
+                                     const head::HeadModel& head,
+                                     const imaging::OrientationField* field,
+                                     const SketchOptions& options) {
+  if (vi >= doc.views.size())
+    return bad_input(fmt::format("view {} does not exist; the project has {} view(s)", vi,
+                                 doc.views.size()));
+  const project::View& view = doc.views[vi];
+  const std::string vp = fmt::format("views[{}]", vi);
+  ViewSketch out;
+  out.frame = view_frame(view);
+  auto fit = resolve_alignment(view.alignment, vp + ".alignment");
+  if (!fit) return fit.error();
+  out.alignment = *fit;
+  const project::Alignment& a = out.alignment.alignment;
+  for (std::size_t si = 0; si < view.strokes.size(); ++si) {
+    const project::Stroke& stroke = view.strokes[si];
+    const std::string where = fmt::format("{}.strokes[{}]", vp, si);
+    SketchedStroke s;
+    auto spline = build_stroke_spline(stroke, field, options.spline, where);
+    if (!spline) return spline.error();
+    s.photo = std::move(*spline);
+    // A similarity is affine, so the Hermite curve of the mapped knots and tangents is exactly
+    // the mapped curve.
+    s.head_view.points.reserve(s.photo.curve.points.size());
+    for (const auto& p : s.photo.curve.points) s.head_view.points.push_back(project::photo_to_head(a, p));
+    for (const auto& m : s.photo.curve.out_tangents)
+      s.head_view.out_tangents.push_back(photo_to_head_direction(a, m));
+    for (const auto& m : s.photo.curve.in_tangents)
+      s.head_view.in_tangents.push_back(photo_to_head_direction(a, m));
+    auto lifted = lift_spline(s.head_view, out.frame, head, stroke.depths, s.photo.source_index,
+                              options.lift, where);
+    if (!lifted) return lifted.error();
+    s.lifted = std::move(*lifted);
+    out.strokes.push_back(std::move(s));
+  }
+  return out;
+}
+
+Result<Sketch> build_sketch(const project::Document& doc, const head::HeadModel& head,
+                            std::span<const imaging::OrientationField> fields,
+                            const SketchOptions& options) {
+  Sketch out;
+  for (std::size_t v = 0; v < doc.views.size(); ++v) {
+    const imaging::OrientationField* f = v < fields.size() && !fields[v].empty() ? &fields[v] : nullptr;
+    auto vs = build_view_sketch(doc, v, head, f, options);
+    if (!vs) return vs.error();
+    out.views.push_back(std::move(*vs));
+  }
+  return out;
+}
+
+}  // namespace coif::sketch
