@@ -49,6 +49,8 @@ Result<LiftedStroke> lift_spline(const Spline2& s2, const ViewFrame& frame,
   out.source.assign(n, DepthSource::Plane);
   std::vector<glm::dvec3> pos(n);
   std::vector<bool> placed(n, false);
+  std::vector<glm::dvec2> normal_uv(n, glm::dvec2(0.0));  // head normal at hits, in the view
+  std::vector<double> normal_depth(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const int src = source_index.empty() ? static_cast<int>(i) : source_index[i];
     const project::DepthOverride* ov = nullptr;
@@ -62,6 +64,8 @@ Result<LiftedStroke> lift_spline(const Spline2& s2, const ViewFrame& frame,
       placed[i] = true;
     } else if (auto hit = cast_onto_head(head, frame, s2.points[i])) {
       pos[i] = hit->point + options.thickness * hit->normal;
+      normal_uv[i] = project_direction(frame, hit->normal);
+      normal_depth[i] = glm::dot(hit->normal, frame.toward);
       out.source[i] = DepthSource::Head;
       placed[i] = true;
     }
@@ -106,11 +110,21 @@ Result<LiftedStroke> lift_spline(const Spline2& s2, const ViewFrame& frame,
     const double dd = glm::dot(pos[b] - pos[a], frame.toward);
     rate[i] = ds > 0 ? dd / ds : 0.0;
   }
+  // Where a point sits on the head, the head's own slope gives the depth rate: the offset
+  // surface has the hit's normal n, and moving by (du, dv) across it changes the depth by
+  // -(n_u du + n_v dv) / n_d. That keeps the curve on the hair layer between control points
+  // (finite differences cut the corners of a curved forehead). Grazing hits (|n_d| small, near
+  // the silhouette) have a steep, unreliable slope: they keep the finite difference.
+  auto depth_rate = [&](std::size_t i, glm::dvec2 m) {
+    if (out.source[i] == DepthSource::Head && normal_depth[i] >= 0.25)
+      return -(normal_uv[i].x * m.x + normal_uv[i].y * m.y) / normal_depth[i];
+    return rate[i] * glm::length(m);
+  };
   out.curve.points = pos;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const glm::dvec2 m = s2.out_tangents[i], e = s2.in_tangents[i];
-    out.curve.out_tangents.push_back(to_world(frame, m, rate[i] * glm::length(m)));
-    out.curve.in_tangents.push_back(to_world(frame, e, rate[i + 1] * glm::length(e)));
+    out.curve.out_tangents.push_back(to_world(frame, m, depth_rate(i, m)));
+    out.curve.in_tangents.push_back(to_world(frame, e, depth_rate(i + 1, e)));
   }
   return out;
 }

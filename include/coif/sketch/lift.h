@@ -18,9 +18,10 @@
 //
 // The 3D curve is a Hermite spline through the lifted points whose tangents are the 2D curve's
 // tangents (head-view cm, so the 3D curve projects close to the drawn one; exactly when the
-// offsets along n are along the view axis) plus a depth component: the depth's rate along the
-// stroke at each point (central differences by 2D arc length, one-sided at the ends) times the
-// 2D speed, so depth changes smoothly through the points.
+// offsets along n are along the view axis) plus a depth component: at a point on the head, the
+// head's slope along the tangent, -(n_u m_u + n_v m_v) / n_d, so the curve follows the hair
+// layer between points; elsewhere (and at grazing hits, n_d < 0.25) the depth's rate along the
+// stroke (central differences by 2D arc length, one-sided at the ends) times the 2D speed.
 #include <span>
 #include <vector>
 
