@@ -3,9 +3,13 @@ add_executable(coif
   command_check.cpp
   command_head.cpp
   command_info.cpp
-  command_orient.cpp)
+  command_orient.cpp
+  command_render.cpp
+  command_surfaces.cpp
+  command_splines.cpp
+  camera_option.cpp)
 target_link_libraries(coif PRIVATE
-  coif::core coif::project coif::head coif::imaging coif::render
+  coif::core coif::project coif::head coif::imaging coif::sketch coif::surfaces coif::io coif::render
   CLI11::CLI11 fmt::fmt glfw OpenMeshCore OpenImageIO::OpenImageIO CGAL::CGAL
   nlohmann_json::nlohmann_json glm::glm Vulkan::Vulkan)
 coif_target_warnings(coif)

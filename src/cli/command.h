@@ -22,5 +22,8 @@ void add_head_command(CLI::App& app, Action& r_action);
 void add_check_command(CLI::App& app, Action& r_action);
 void add_info_command(CLI::App& app, Action& r_action);
 void add_orient_command(CLI::App& app, Action& r_action);
+void add_render_command(CLI::App& app, Action& r_action);
+void add_surfaces_command(CLI::App& app, Action& r_action);
+void add_splines_command(CLI::App& app, Action& r_action);
 
 }  // namespace coif::cli

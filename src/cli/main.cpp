@@ -33,6 +33,9 @@ int run(int argc, char** argv) {
   add_check_command(app, action);
   add_info_command(app, action);
   add_orient_command(app, action);
+  add_render_command(app, action);
+  add_surfaces_command(app, action);
+  add_splines_command(app, action);
 
   try {
     app.parse(argc, argv);
