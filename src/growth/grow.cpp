@@ -64,6 +64,45 @@ enum class Stop : std::uint8_t { Length, Edge, Deleted, Body };
 
 }  // namespace
 
+// field::sample_neighbourhood's rule (Gaussian weights exp(-|p - c|^2 / h^2) over the 3x3x3
+// cells around p's cell, cells with their own direction only, normalised; trilinear where the
+// sum cancels), evaluated with separable weights: the Gaussian of a squared distance factors
+// into one per axis, so 9 exponentials instead of 27. This is most of growth's time.
+glm::dvec3 sample_direction(const field::OrientationField& f, const glm::dvec3& p,
+                            FieldSampling sampling) {
+  if (sampling == FieldSampling::Trilinear) return field::sample(f, p);
+  const volume::Grid& g = f.grid;
+  const glm::ivec3 centre = glm::clamp(g.cell_of(p), glm::ivec3(0), g.dims - 1);
+  const double inv_h2 = 1.0 / (g.cell * g.cell);
+  double w[3][3];
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k < 3; ++k) {
+      const double c = g.origin[axis] + (centre[axis] + k - 1 + 0.5) * g.cell;
+      const double d = p[axis] - c;
+      w[axis][k] = std::exp(-d * d * inv_h2);
+    }
+  glm::dvec3 sum(0.0);
+  for (int dz = 0; dz < 3; ++dz) {
+    const int z = centre.z + dz - 1;
+    if (z < 0 || z >= g.dims.z) continue;
+    for (int dy = 0; dy < 3; ++dy) {
+      const int y = centre.y + dy - 1;
+      if (y < 0 || y >= g.dims.y) continue;
+      const double wyz = w[1][dy] * w[2][dz];
+      for (int dx = 0; dx < 3; ++dx) {
+        const int x = centre.x + dx - 1;
+        if (x < 0 || x >= g.dims.x) continue;
+        const std::int64_t i = g.index(x, y, z);
+        if (!f.own[i]) continue;
+        sum += (w[0][dx] * wyz) * glm::dvec3(f.direction[i]);
+      }
+    }
+  }
+  const double len = glm::length(sum);
+  if (len > 1e-9) return sum / len;
+  return field::sample(f, p);
+}
+
 Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& volume,
                              const field::OrientationField& field,
                              std::span<const Follicle> follicles, const ScalarMap& length_map,
@@ -79,7 +118,6 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
   const double step = options.step > 0 ? options.step : 0.5 * g.cell;
   const int reach = std::max(1, int(std::ceil(step / g.cell)));
   const std::vector<std::uint8_t> near = near_body_cells(head, volume, reach);
-  const bool neighbourhood = options.sampling == FieldSampling::Neighbourhood;
   const int points = options.points_per_strand;
 
   const std::int64_t n = std::int64_t(follicles.size());
@@ -125,7 +163,7 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
       poly.push_back(q);
       travelled += h;
       p = q;
-      glm::dvec3 next = neighbourhood ? field::sample_neighbourhood(field, p) : field::sample(field, p);
+      glm::dvec3 next = sample_direction(field, p, options.sampling);
       if (glm::dot(next, d) < 0) next = -next;
       const double len = glm::length(next);
       if (len > 1e-9) d = next / len;

@@ -273,6 +273,19 @@ TEST(GrowStrands, FollowsTheFieldWithContinuity) {
   }
 }
 
+TEST(SampleDirection, MatchesTheFieldSamplers) {
+  const field::OrientationField& f = scene().field;
+  RandomStream rng(3, 0);
+  const glm::dvec3 lo = f.grid.box_min() - 1.0, hi = f.grid.box_max() + 1.0;  // some outside
+  for (int k = 0; k < 20000; ++k) {
+    const glm::dvec3 p = lo + (hi - lo) * glm::dvec3(rng.uniform(), rng.uniform(), rng.uniform());
+    const glm::dvec3 a = sample_direction(f, p, FieldSampling::Neighbourhood);
+    const glm::dvec3 b = field::sample_neighbourhood(f, p);
+    ASSERT_LT(glm::length(a - b), 1e-9) << p.x << " " << p.y << " " << p.z;
+    ASSERT_EQ(sample_direction(f, p, FieldSampling::Trilinear), field::sample(f, p));
+  }
+}
+
 TEST(GrowStrands, RefusesBadOptionsAndGrids) {
   const auto f = follicles(10);
   GrowOptions o;

@@ -45,6 +45,12 @@ enum class FieldSampling : std::uint8_t {
   Trilinear,
 };
 
+/// The field's direction at p (cm) by the chosen rule: the same values as
+/// field::sample_neighbourhood / field::sample (the neighbourhood evaluated with separable
+/// Gaussian weights, 9 exponentials instead of 27, since it is most of growth's time).
+glm::dvec3 sample_direction(const field::OrientationField& field, const glm::dvec3& p,
+                            FieldSampling sampling);
+
 struct GrowOptions {
   double length = 25.0;          ///< target length where the length map is 1, cm, > 0
   double step = 0.0;             ///< cm per step; 0 = half the field's cell size

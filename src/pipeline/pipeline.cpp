@@ -1,0 +1,456 @@
+#include "coif/pipeline/pipeline.h"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "coif/core/log.h"
+#include "coif/growth/growth_settings.h"
+#include "coif/pipeline/head_body.h"
+#include "coif/pipeline/project_volume.h"
+#include "coif/volume/constraints.h"
+#include "coif/volume/volume_edit.h"
+#include "coif/volume/voxelize.h"
+
+#if COIF_PIPELINE_HAS_SURFACES
+#include "coif/sketch/sketch.h"
+#include "coif/surfaces/build.h"
+#include "coif/surfaces/templates.h"
+#endif
+#if COIF_PIPELINE_HAS_STYLING
+#include "coif/styling/context.h"
+#include "coif/styling/styling_step.h"
+#endif
+
+namespace coif::pipeline {
+
+using project::Stage;
+using project::StageMask;
+
+std::string_view to_string(PipelineStage s) {
+  switch (s) {
+    case PipelineStage::Head: return "head";
+    case PipelineStage::Imaging: return "imaging";
+    case PipelineStage::Sketch: return "sketch";
+    case PipelineStage::Surfaces: return "surfaces";
+    case PipelineStage::Volume: return "volume";
+    case PipelineStage::Field: return "field";
+    case PipelineStage::Growth: return "growth";
+    case PipelineStage::Styling: return "styling";
+  }
+  return "?";
+}
+
+namespace {
+
+// The stage's own progress bar: inner stages' begin/end (a solve, "follicles") are folded into
+// it, their fractions forwarded, and a cancel of the outer progress reaches them.
+class InnerProgress final : public Progress {
+ public:
+  explicit InnerProgress(Progress& outer) : outer_(outer) {
+    if (outer.cancelled()) request_cancel();
+  }
+  void begin(std::string_view) override {}
+  void update(double fraction) override {
+    outer_.update(fraction);
+    if (outer_.cancelled()) request_cancel();
+  }
+  void end() override {}
+
+ private:
+  Progress& outer_;
+};
+
+Result<head::HeadModel> load_head(const project::Document& doc) {
+  if (doc.head.kind == project::HeadKind::Canonical) return head::HeadModel::canonical();
+  head::ScalpSpec spec;
+  spec.vertices = doc.head.scalp.vertices;
+  spec.uv_range = doc.head.scalp.uv_range;
+  auto h = head::HeadModel::load(project::resolve_path(doc, doc.head.mesh), spec);
+  if (!h) h.error().prepend("head.mesh");
+  return h;
+}
+
+PipelineStage pipeline_stage(Stage s) {
+  return static_cast<PipelineStage>(static_cast<int>(s) + 1);
+}
+
+field::FieldOptions field_options(const project::FieldParams& p) {
+  field::FieldOptions o;
+  o.preconditioner = p.solver == project::SolverKind::Jacobi ? field::Preconditioner::Jacobi
+                                                             : field::Preconditioner::Multigrid;
+  o.tolerance = p.tolerance;
+  o.max_iterations = p.max_iterations;
+  return o;
+}
+
+bool same_grid(const volume::Grid& a, const volume::Grid& b) {
+  return a.origin == b.origin && a.cell == b.cell && a.dims == b.dims;
+}
+
+}  // namespace
+
+struct Pipeline::Impl {
+  project::Document doc;
+  PipelineOptions options;
+  StageMask dirty = project::kAllStages;
+
+  std::optional<head::HeadModel> head;
+  std::optional<project::Head> head_key;     // doc.head the model was loaded from
+  std::optional<std::filesystem::path> head_base;
+  int head_generation = 0;
+
+  std::vector<imaging::OrientationField> fields;
+#if COIF_PIPELINE_HAS_SURFACES
+  std::optional<sketch::Sketch> sketch;
+  std::vector<surfaces::GuideSurface> surfaces;
+#endif
+  bool surfaces_done = false;
+
+  std::optional<volume::Volume> base_volume;  // after make_volume: the costly body removal
+  int base_head_generation = -1;
+  std::optional<volume::Volume> volume;
+
+  field::FieldSolver solver;
+  std::optional<project::FieldParams> solver_params;
+  std::optional<field::OrientationField> field;
+
+  std::optional<Strands> grown, styled;
+  StageReport reports[kPipelineStageCount];
+
+  Impl(project::Document d, PipelineOptions o) : doc(std::move(d)), options(o) {
+    for (int i = 0; i < kPipelineStageCount; ++i) reports[i].stage = PipelineStage(i);
+#if !COIF_PIPELINE_HAS_SURFACES
+    reports[int(PipelineStage::Imaging)].available = false;
+    reports[int(PipelineStage::Sketch)].available = false;
+    reports[int(PipelineStage::Surfaces)].available = false;
+#endif
+#if !COIF_PIPELINE_HAS_STYLING
+    reports[int(PipelineStage::Styling)].available = false;
+#endif
+  }
+
+  std::vector<volume::SurfaceView> surface_views() const {
+    std::vector<volume::SurfaceView> v;
+#if COIF_PIPELINE_HAS_SURFACES
+    for (const auto& s : surfaces) v.push_back({s.vertices, s.triangles, s.flow});
+#endif
+    return v;
+  }
+
+  void drop_from(Stage s) {
+    if (s <= Stage::Imaging) fields.clear();
+#if COIF_PIPELINE_HAS_SURFACES
+    if (s <= Stage::Sketch) sketch.reset();
+    if (s <= Stage::Surfaces) surfaces.clear();
+#endif
+    if (s <= Stage::Surfaces) surfaces_done = false;
+    if (s <= Stage::Volume) volume.reset();
+    if (s <= Stage::Field) field.reset();
+    if (s <= Stage::Growth) grown.reset();
+    if (s <= Stage::Styling) styled.reset();
+  }
+
+  Status run_head() {
+    auto h = load_head(doc);
+    if (!h) return h.error();
+    head = std::move(*h);
+    head_key = doc.head;
+    head_base = doc.base_dir;
+    ++head_generation;
+    auto& r = reports[int(PipelineStage::Head)];
+    r.sizes = {{"vertices", double(head->mesh().n_vertices())},
+               {"triangles", double(head->mesh().n_faces())},
+               {"scalp_cm2", head->scalp_area()}};
+    return {};
+  }
+
+  Status run_imaging(Progress& progress) {
+#if COIF_PIPELINE_HAS_SURFACES
+    auto computed = sketch::compute_view_fields(doc, progress);
+    if (!computed) return computed.error();
+    fields = std::move(*computed);
+#endif
+    double pixels = 0;
+    int with = 0;
+    for (const auto& f : fields)
+      if (!f.empty()) {
+        ++with;
+        pixels += double(f.width) * f.height;
+      }
+    reports[int(PipelineStage::Imaging)].sizes = {
+        {"views", double(doc.views.size())}, {"fields", double(with)}, {"pixels", pixels}};
+    return {};
+  }
+
+  Status run_sketch() {
+    double strokes = 0;
+#if COIF_PIPELINE_HAS_SURFACES
+    auto s = sketch::build_sketch(doc, *head, fields);
+    if (!s) return s.error();
+    sketch = std::move(*s);
+    for (const auto& v : sketch->views) strokes += double(v.strokes.size());
+#endif
+    reports[int(PipelineStage::Sketch)].sizes = {{"strokes", strokes}};
+    return {};
+  }
+
+  Status run_surfaces() {
+#if COIF_PIPELINE_HAS_SURFACES
+    const surfaces::TemplateLibrary library = surfaces::default_template_library(doc.base_dir);
+    auto s = surfaces::build_guide_surfaces(doc, *sketch, library);
+    if (!s) return s.error();
+    surfaces = std::move(*s);
+#else
+    if (!doc.surfaces.empty() || !doc.templates.empty())
+      log::warning("this build of Coif has no surfaces stage: the project's {} guide surfaces "
+                   "and {} templates are ignored",
+                   doc.surfaces.size(), doc.templates.size());
+#endif
+    surfaces_done = true;
+    double triangles = 0;
+    const auto views = surface_views();
+    for (const auto& v : views) triangles += double(v.triangles.size());
+    reports[int(PipelineStage::Surfaces)].sizes = {{"surfaces", double(views.size())},
+                                                   {"triangles", triangles}};
+    return {};
+  }
+
+  Status run_volume(Progress& progress) {
+    const auto views = surface_views();
+    auto spec = volume_spec(doc.volume, *head, views);
+    if (!spec) return spec.error();
+    auto grid = volume::make_grid(*spec);
+    if (!grid) {
+      grid.error().prepend("volume");
+      return grid.error();
+    }
+    HeadBody body(*head);
+    if (!base_volume || base_head_generation != head_generation ||
+        !same_grid(base_volume->grid, *grid)) {
+      auto v = volume::make_volume(*spec, &body, progress);
+      if (!v) {
+        v.error().prepend("volume");
+        return v.error();
+      }
+      base_volume = std::move(*v);
+      base_head_generation = head_generation;
+    }
+    volume::Volume v = *base_volume;
+    const auto edits = volume_edits(doc.volume.edits);
+    if (auto s = volume::apply_edits(v, edits); !s) {
+      s.error().prepend("volume.edits");
+      return s.error();
+    }
+    auto vox = volume::voxelize_surfaces(v, views, progress);
+    if (!vox) return vox.error();
+    auto bc = volume::apply_body_constraints(v, body, {}, progress);
+    if (!bc) return bc.error();
+    const volume::VolumeCounts c = volume::count_cells(v);
+    reports[int(PipelineStage::Volume)].sizes = {
+        {"cells", double(v.grid.count())}, {"free", double(c.free)},
+        {"surface", double(c.surface)},    {"scalp", double(c.scalp)},
+        {"skin", double(c.skin)},          {"body", double(c.body)},
+        {"deleted", double(c.deleted)}};
+    volume = std::move(v);
+    return {};
+  }
+
+  Status run_field(Progress& progress) {
+    if (!solver_params || !(*solver_params == doc.parameters.field)) {
+      field::FieldOptions o = field_options(doc.parameters.field);
+      solver.set_options(o);
+      solver_params = doc.parameters.field;
+    }
+    auto f = solver.solve(*volume, progress);
+    if (!f) return f.error();
+    field = std::move(*f);
+    const field::FieldStats& st = solver.stats();
+    reports[int(PipelineStage::Field)].sizes = {
+        {"unknowns", double(st.unknowns)},
+        {"iterations", double(std::max({st.iterations[0], st.iterations[1], st.iterations[2]}))},
+        {"levels", double(st.levels)},
+        {"converged", st.converged ? 1.0 : 0.0},
+        {"warm", st.warm ? 1.0 : 0.0}};
+    return {};
+  }
+
+  Status run_growth(Progress& progress) {
+    auto settings = growth::growth_settings(doc, options.strand_count);
+    if (!settings) return settings.error();
+    growth::GrowthStats st;
+    auto s = growth::grow_hair(*head, *volume, *field, *settings, &st, progress);
+    if (!s) {
+      s.error().prepend("growth");
+      return s.error();
+    }
+    grown = std::move(*s);
+    reports[int(PipelineStage::Growth)].sizes = {
+        {"follicles", double(st.follicles.placed)},
+        {"strands", double(st.grow.strands)},
+        {"points", double(st.grow.points)},
+        {"steps", double(st.grow.steps)},
+        {"stopped_length", double(st.grow.stopped_length)},
+        {"stopped_edge", double(st.grow.stopped_edge)},
+        {"stopped_deleted", double(st.grow.stopped_deleted)},
+        {"stopped_body", double(st.grow.stopped_body)},
+        {"dropped", double(st.grow.dropped + st.grow.bald)},
+        {"mean_length_cm", st.grow.mean_length}};
+    return {};
+  }
+
+  Status run_styling() {
+    Strands s = *grown;
+#if COIF_PIPELINE_HAS_STYLING
+    styling::ToolContext ctx;
+    ctx.head = &*head;
+    ctx.field = &*field;
+    ctx.project_seed = doc.seeds.project;
+    COIF_TRY(styling::apply_styling_steps(s, doc.styling, ctx));
+#else
+    if (!doc.styling.empty())
+      log::warning("this build of Coif has no styling stage: the project's {} styling steps are "
+                   "skipped and the strands are exported as grown",
+                   doc.styling.size());
+#endif
+    reports[int(PipelineStage::Styling)].sizes = {{"steps", double(doc.styling.size())},
+                                                  {"strands", double(s.strand_count())},
+                                                  {"points", double(s.point_count())}};
+    styled = std::move(s);
+    return {};
+  }
+
+  Status run(Stage s, Progress& progress) {
+    InnerProgress inner(progress);
+    switch (s) {
+      case Stage::Imaging: return run_imaging(inner);
+      case Stage::Sketch: return run_sketch();
+      case Stage::Surfaces: return run_surfaces();
+      case Stage::Volume: return run_volume(inner);
+      case Stage::Field: return run_field(inner);
+      case Stage::Growth: return run_growth(inner);
+      case Stage::Styling: return run_styling();
+      case Stage::Render: return {};
+    }
+    return {};
+  }
+};
+
+Pipeline::Pipeline(project::Document doc, PipelineOptions options)
+    : impl_(std::make_unique<Impl>(std::move(doc), options)) {}
+Pipeline::~Pipeline() = default;
+Pipeline::Pipeline(Pipeline&&) noexcept = default;
+Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
+
+const project::Document& Pipeline::document() const { return impl_->doc; }
+
+void Pipeline::set_document(project::Document doc, StageMask dirty) {
+  impl_->doc = std::move(doc);
+  mark_dirty(dirty);
+}
+
+Status Pipeline::apply(const project::Command& command) {
+  COIF_TRY(project::apply_command(impl_->doc, command));
+  mark_dirty(project::dirty_stages(command));
+  return {};
+}
+
+void Pipeline::mark_dirty(StageMask mask) {
+  for (int i = 0; i < project::kStageCount; ++i)
+    if (mask & (StageMask{1} << i)) {
+      impl_->dirty |= project::from_stage(Stage(i));
+      break;
+    }
+}
+
+StageMask Pipeline::dirty() const { return impl_->dirty; }
+
+void Pipeline::set_options(const PipelineOptions& options) {
+  if (options.strand_count != impl_->options.strand_count) mark_dirty(project::stage_bit(Stage::Growth));
+  impl_->options = options;
+}
+const PipelineOptions& Pipeline::options() const { return impl_->options; }
+
+Status Pipeline::update(Progress& progress) {
+  Impl& m = *impl_;
+  using clock = std::chrono::steady_clock;
+  for (auto& r : m.reports) r.ran_last_update = false;
+
+  // The head: reloaded when the document names another one (or a relative mesh path now
+  // resolves elsewhere); everything it feeds (sketch onwards) then recomputes.
+  if (!m.head || !(*m.head_key == m.doc.head) ||
+      (m.doc.head.kind == project::HeadKind::Mesh && *m.head_base != m.doc.base_dir)) {
+    ProgressStage stage(progress, "head");
+    const auto t0 = clock::now();
+    if (auto s = m.run_head(); !s) {
+      m.head.reset();
+      m.drop_from(Stage::Imaging);
+      m.dirty = project::kAllStages;
+      return s.error();
+    }
+    auto& r = m.reports[int(PipelineStage::Head)];
+    r.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    ++r.runs;
+    r.ran_last_update = true;
+    m.dirty |= project::from_stage(Stage::Sketch);
+  }
+
+  for (int i = 0; i < int(Stage::Render); ++i) {
+    const Stage s = Stage(i);
+    if (!project::has_stage(m.dirty, s)) continue;
+    if (progress.cancelled()) return cancelled();
+    auto& r = m.reports[int(pipeline_stage(s))];
+    const auto t0 = clock::now();
+    Status status;
+    {
+      ProgressStage stage(progress, project::to_string(s));
+      status = m.run(s, progress);
+    }
+    if (!status) {
+      m.drop_from(s);
+      m.dirty |= project::from_stage(s);
+      return status.error();
+    }
+    r.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    ++r.runs;
+    r.ran_last_update = true;
+    m.dirty &= ~project::stage_bit(s);
+  }
+  m.dirty &= ~project::stage_bit(Stage::Render);
+  return {};
+}
+
+const head::HeadModel& Pipeline::head() const {
+  assert(impl_->head);
+  return *impl_->head;
+}
+const std::vector<imaging::OrientationField>& Pipeline::view_fields() const {
+  return impl_->fields;
+}
+std::vector<volume::SurfaceView> Pipeline::surface_views() const { return impl_->surface_views(); }
+const volume::Volume& Pipeline::volume() const {
+  assert(impl_->volume);
+  return *impl_->volume;
+}
+const field::OrientationField& Pipeline::field() const {
+  assert(impl_->field);
+  return *impl_->field;
+}
+const Strands& Pipeline::grown_strands() const {
+  assert(impl_->grown);
+  return *impl_->grown;
+}
+const Strands& Pipeline::strands() const {
+  assert(impl_->styled);
+  return *impl_->styled;
+}
+const StageReport& Pipeline::report(PipelineStage stage) const {
+  return impl_->reports[int(stage)];
+}
+std::vector<StageReport> Pipeline::reports() const {
+  return {std::begin(impl_->reports), std::end(impl_->reports)};
+}
+
+}  // namespace coif::pipeline

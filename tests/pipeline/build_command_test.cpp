@@ -1,0 +1,87 @@
+// `coif build` as a library call: the output has the requested strand count, the report has
+// every stage, bad input is refused before any work.
+#include "coif/pipeline/build_command.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "coif/io/strands_io.h"
+#include "coif/project/project_io.h"
+#include "test_project.h"
+
+namespace coif::pipeline {
+namespace {
+
+TEST(RunBuild, WritesTheRequestedStrandCountAndAReport) {
+  test::TempDir dir("build");
+  const auto doc = test::small_project(dir.path);
+  ASSERT_TRUE(project::save_project(doc, dir.path / "hair.coif"));
+  BuildArgs args;
+  args.project = dir.path / "hair.coif";
+  args.out = dir.path / "hair.glb";
+  args.strands = 900;
+  args.report = dir.path / "report.json";
+  auto summary = run_build(args);
+  ASSERT_TRUE(summary) << summary.error().message;
+  EXPECT_EQ(summary->strands, 900u);
+
+  auto back = io::read_strands(args.out);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->strand_count(), 900u);
+  EXPECT_EQ(back->point_count(), 900u * 12u);
+
+  std::ifstream in(*args.report);
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto report = nlohmann::json::parse(text.str());
+  const auto& stages = report.at("stages");
+  ASSERT_EQ(stages.size(), std::size_t(kPipelineStageCount + 1));
+  const char* names[] = {"head", "imaging", "sketch", "surfaces", "volume",
+                         "field", "growth", "styling", "export"};
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    EXPECT_EQ(stages[i].at("stage"), names[i]);
+    EXPECT_GE(stages[i].at("seconds").get<double>(), 0.0);
+  }
+  EXPECT_EQ(stages[6].at("sizes").at("strands").get<double>(), 900.0);
+  EXPECT_GT(stages[4].at("sizes").at("cells").get<double>(), 0.0);
+  EXPECT_GT(stages[5].at("sizes").at("unknowns").get<double>(), 0.0);
+  EXPECT_GT(stages[5].at("sizes").at("iterations").get<double>(), 0.0);
+  EXPECT_EQ(stages[8].at("sizes").at("points").get<double>(), 900.0 * 12);
+}
+
+TEST(RunBuild, RefusesBadInputBeforeWork) {
+  test::TempDir dir("build_bad");
+  BuildArgs args;
+  args.project = dir.path / "missing.coif";
+  args.out = dir.path / "hair.glb";
+  auto r = run_build(args);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, ErrorKind::NotFound);
+
+  args.out = dir.path / "hair.obj";
+  r = run_build(args);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, ErrorKind::BadInput);
+  EXPECT_NE(r.error().message.find(".glb"), std::string::npos);
+
+  args.out = dir.path / "no_such_folder" / "hair.glb";
+  r = run_build(args);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("--out"), std::string::npos);
+
+  args.out = dir.path / "hair.glb";
+  args.strands = 0;
+  const auto doc = test::small_project(dir.path);
+  ASSERT_TRUE(project::save_project(doc, dir.path / "hair.coif"));
+  args.project = dir.path / "hair.coif";
+  r = run_build(args);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("--strands"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(args.out));
+}
+
+}  // namespace
+}  // namespace coif::pipeline
