@@ -3,6 +3,8 @@
 
 #include <cstring>
 
+#include <glm/geometric.hpp>
+
 #include <gtest/gtest.h>
 
 #include "coif/project/validate.h"
@@ -188,6 +190,30 @@ TEST_F(PipelineTest, FailedStageStaysDirtyAndRecovers) {
   ASSERT_TRUE(p.apply(project::SetParameters{g}));
   ASSERT_TRUE(p.update());
   EXPECT_EQ(reran(before, runs(p)), bit(PipelineStage::Growth) | bit(PipelineStage::Styling));
+}
+
+TEST_F(PipelineTest, StylingStepEditRecomputesStylingOnly) {
+  Pipeline& p = *pipeline_;
+  const Runs before = runs(p);
+  project::StylingStep cut;
+  cut.tool = "cut";
+  cut.params["mode"] = std::string("length");
+  cut.params["length"] = 4.0;
+  ASSERT_TRUE(p.apply(project::AddStylingStep{cut}));
+  auto s = p.update();
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_EQ(reran(before, runs(p)), bit(PipelineStage::Styling));
+  if (!p.report(PipelineStage::Styling).available) GTEST_SKIP() << "no styling stage in this build";
+  ASSERT_EQ(p.strands().strand_count(), p.grown_strands().strand_count());
+  for (std::size_t i = 0; i < p.strands().strand_count(); ++i) {
+    const auto pts = p.strands().strand_positions(i);
+    double len = 0;
+    for (std::size_t k = 1; k < pts.size(); ++k) len += glm::length(glm::dvec3(pts[k] - pts[k - 1]));
+    ASSERT_LE(len, 4.0 + 1e-3) << "strand " << i;
+  }
+  ASSERT_TRUE(p.apply(project::RemoveStylingStep{0}));
+  ASSERT_TRUE(p.update());
+  EXPECT_EQ(p.strands().positions, p.grown_strands().positions);
 }
 
 TEST_F(PipelineTest, PhotoEditReloadsPhotos) {
