@@ -61,12 +61,31 @@ struct Gravity {
     const double ds = d_straight();
     const double a = std::min(d_clamp(), ds);
     const double A = 1.0 + wmax * wmax * ri * ri, B = wmax * wmax * ri / s;
-    auto clamped = [&](double e) { return (2.0 / (3.0 * B)) * (std::pow(A, 1.5) - std::pow(std::max(0.0, A - B * e), 1.5)); };
+    auto clamped = [&](double e) {
+      const double y = std::max(0.0, A - B * e);
+      return (2.0 / (3.0 * B)) * (A * std::sqrt(A) - y * std::sqrt(y));
+    };
     if (d <= a) return clamped(d);
     double g = clamped(a);
     if (d <= ds) return g + 2.0 * std::sqrt(s * ri) * (std::sqrt(d) - std::sqrt(a));
     g += 2.0 * std::sqrt(s * ri) * (std::sqrt(ds) - std::sqrt(a));
     return g + (d - ds);
+  }
+  // The inverse of G, piece by piece (each piece of G is monotone with a closed-form inverse).
+  double G_inverse(double g) const {
+    const double ds = d_straight();
+    const double a = std::min(d_clamp(), ds);
+    const double A = 1.0 + wmax * wmax * ri * ri, B = wmax * wmax * ri / s;
+    const double Ga = G(a), Gs = G(ds);
+    if (g <= Ga) {
+      const double y = std::max(0.0, A * std::sqrt(A) - 1.5 * B * g);
+      return std::clamp((A - std::cbrt(y * y)) / B, 0.0, a);
+    }
+    if (g <= Gs) {
+      const double r = std::sqrt(a) + (g - Ga) / (2.0 * std::sqrt(s * ri));
+      return std::clamp(r * r, a, ds);
+    }
+    return ds + (g - Gs);
   }
 };
 
@@ -208,21 +227,11 @@ Status curl(Strands& strands, const Mask& mask, const CurlParams& params) {
       // Points evenly spaced along the curled hair, not along the axis: a turn holds 2 pi r_i
       // of hair wherever the curl is not straight (eq. 1), so this gives every turn the same
       // number of samples, where even axial spacing would starve the tight turns at the tip.
-      // x(curled length) is inverted on a table of 4N axial samples.
-      const std::size_t M = 4 * N;
-      std::vector<double> tx(M), tc(M);
-      for (std::size_t j = 0; j < M; ++j) {
-        tx[j] = la * double(j) / double(M - 1);
-        tc[j] = prof.curled_length(tx[j]);
-      }
-      std::size_t j = 0;
-      for (std::size_t k = 0; k < N; ++k) {
-        const double c = tc.back() * double(k) / double(N - 1);
-        while (j + 2 < M && tc[j + 1] < c) ++j;
-        const double span = tc[j + 1] - tc[j];
-        const double f = span > 0.0 ? std::clamp((c - tc[j]) / span, 0.0, 1.0) : 0.0;
-        x[k] = tx[j] + f * (tx[j + 1] - tx[j]);
-      }
+      // x(c) = l_a - G^-1(G(l_a) - c), G in closed form (Gravity).
+      const Gravity g = gravity(prof);
+      const double Gl = g.G(la);
+      for (std::size_t k = 0; k < N; ++k)
+        x[k] = std::clamp(la - g.G_inverse(Gl - Gl * double(k) / double(N - 1)), 0.0, la);
       x[0] = 0.0;
       x[N - 1] = la;
     } else {

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 #include "coif/core/parallel.h"
 #include "coif/head/head_model.h"
 #include "coif/styling/random.h"
+#include "coif/styling/head_occupancy.h"
 
 namespace coif::styling {
 
@@ -45,6 +47,18 @@ glm::dvec3 unit_vector(std::uint64_t seed, std::uint64_t a) {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
+// sin(x) by range reduction to [-pi/2, pi/2] and its Taylor polynomial to x^11 (error < 1e-7):
+// the noise evaluates 16 sines per point, and libm's sin dominated the tool's time. Plain
+// arithmetic, so the same on every machine.
+double fast_sin(double x) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi, kHalfPi = 0.5 * std::numbers::pi;
+  x -= kTwoPi * std::nearbyint(x * (1.0 / kTwoPi));
+  if (x > kHalfPi) x = std::numbers::pi - x;
+  if (x < -kHalfPi) x = -std::numbers::pi - x;
+  const double x2 = x * x;
+  return x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800))))));
+}
+
 class ForceField {
  public:
   explicit ForceField(const PerturbParams& p) : p_(p) {
@@ -62,7 +76,7 @@ class ForceField {
   glm::dvec3 operator()(const glm::dvec3& x) const {
     if (p_.kind == ForceKind::Wind) return p_.wind;
     glm::dvec3 f(0.0);
-    for (const Wave& w : waves_) f += w.dir * std::sin(glm::dot(w.k, x) + w.phase);
+    for (const Wave& w : waves_) f += w.dir * fast_sin(glm::dot(w.k, x) + w.phase);
     return f * scale_;
   }
   bool zero() const {
@@ -109,7 +123,7 @@ struct Counts {
 
 // Bends one strand (header comment). pts: positions, modified in place only where they move.
 Counts bend(std::span<glm::vec3> pts, const ForceField& force, const PerturbParams& params,
-            const head::HeadModel* head, const glm::dvec3& head_lo, const glm::dvec3& head_hi) {
+            const head::HeadModel* head, const HeadOccupancy* occupancy) {
   Counts counts;
   const std::size_t n = pts.size();
   const glm::dvec3 origin(pts[0]);
@@ -133,12 +147,7 @@ Counts bend(std::span<glm::vec3> pts, const ForceField& force, const PerturbPara
       for (int c = 0; c < 3; ++c) S[j].m[a][c] += qa[a] * fc[c];
   }
   const double max_angle = params.max_angle * std::numbers::pi / 180.0;
-  auto in_head = [&](const glm::dvec3& p) {
-    if (!head) return false;
-    if (p.x < head_lo.x || p.y < head_lo.y || p.z < head_lo.z || p.x > head_hi.x || p.y > head_hi.y || p.z > head_hi.z)
-      return false;
-    return head->inside(p);
-  };
+  auto in_head = [&](const glm::dvec3& p) { return occupancy && occupancy->inside(p); };
   M3 R;                  // rigid motion of everything beyond the current hinge: p = R q + t
   glm::dvec3 t(0.0);
   bool moved = false;
@@ -228,12 +237,13 @@ Result<PerturbResult> perturb(Strands& strands, const Mask& mask, const PerturbP
   PerturbResult res;
   const ForceField force(params);
   if (force.zero()) return res;  // nothing acts: bit for bit unchanged
-  const glm::dvec3 lo = ctx.head ? ctx.head->bounds_min() : glm::dvec3(0.0);
-  const glm::dvec3 hi = ctx.head ? ctx.head->bounds_max() : glm::dvec3(0.0);
+  std::optional<HeadOccupancy> occupancy;
+  if (ctx.head) occupancy.emplace(*ctx.head);
   std::atomic<std::size_t> inside{0}, reduced{0};
   parallel_for_dynamic(0, std::int64_t(strands.strand_count()), [&](std::int64_t i) {
     if (!mask[std::size_t(i)]) return;
-    const Counts c = bend(strands.strand_positions(std::size_t(i)), force, params, ctx.head, lo, hi);
+    const Counts c = bend(strands.strand_positions(std::size_t(i)), force, params, ctx.head,
+                           occupancy ? &*occupancy : nullptr);
     if (c.left_inside) inside += c.left_inside;
     if (c.reduced) reduced += c.reduced;
   });

@@ -1,5 +1,7 @@
 #include "coif/styling/perturb.h"
 
+#include "coif/styling/head_occupancy.h"
+
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -113,6 +115,27 @@ TEST(Perturb, NoPointEntersTheHead) {
                            << ", hinges reduced " << r->hinges_reduced;
     EXPECT_EQ(r->points_left_inside, 0u);
   }
+}
+
+}  // namespace
+}  // namespace coif::styling
+
+namespace coif::styling {
+namespace {
+
+TEST(HeadOccupancy, AgreesWithExactInsideTest) {
+  const head::HeadModel& h = test::canonical_head();
+  const HeadOccupancy occ(h);
+  const glm::dvec3 lo = h.bounds_min() - 2.0, hi = h.bounds_max() + 2.0;
+  int inside = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const glm::dvec3 p(lo.x + (hi.x - lo.x) * uniform01(11, i, 0), lo.y + (hi.y - lo.y) * uniform01(11, i, 1),
+                       lo.z + (hi.z - lo.z) * uniform01(11, i, 2));
+    const bool exact = h.inside(p);
+    ASSERT_EQ(occ.inside(p), exact) << p.x << " " << p.y << " " << p.z;
+    inside += exact;
+  }
+  EXPECT_GT(inside, 1000);
 }
 
 }  // namespace
