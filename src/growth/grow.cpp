@@ -34,14 +34,12 @@ Status check_options(const GrowOptions& o) {
 }
 
 // Cells where a step starting in them might touch the body surface: every cell within `reach`
-// cells of a cell a body triangle's bounding box overlaps, plus the Body cells. Elsewhere a
-// step cannot meet the surface, so its exact ray test is skipped.
-std::vector<std::uint8_t> near_body_cells(const head::HeadModel& head, const volume::Volume& vol,
+// cells of a cell a body triangle's bounding box overlaps. Elsewhere a step cannot meet the
+// surface (a segment that crosses it passes through a cell the crossing triangle's box
+// overlaps, and starts within `reach` cells of that cell), so its exact test is skipped.
+std::vector<std::uint8_t> near_body_cells(const head::HeadModel& head, const volume::Grid& g,
                                           int reach) {
-  const volume::Grid& g = vol.grid;
   std::vector<std::uint8_t> near(std::size_t(g.count()), 0);
-  for (std::int64_t i = 0; i < g.count(); ++i)
-    if (vol.kind[i] == volume::CellKind::Body) near[i] = 1;
   const head::TriMesh& mesh = head.mesh();
   for (auto f : mesh.faces()) {
     glm::dvec3 lo(1e300), hi(-1e300);
@@ -58,6 +56,41 @@ std::vector<std::uint8_t> near_body_cells(const head::HeadModel& head, const vol
         for (int x = a.x; x <= b.x; ++x) near[g.index(x, y, z)] = 1;
   }
   return near;
+}
+
+// Distance from each near cell's centre to the body surface (-1 elsewhere). Distance is
+// 1-Lipschitz, so dist(p) >= dist(c) - |p - c| for any centre c: a step of length h from p
+// cannot reach the surface when that bound exceeds h, and most steps of hair lying a little
+// above the head need no ray cast.
+std::vector<float> centre_distances(const head::HeadModel& head, const volume::Grid& g,
+                                    const std::vector<std::uint8_t>& near) {
+  std::vector<float> dist(near.size(), -1.0f);
+  std::vector<std::int64_t> cells;
+  for (std::int64_t i = 0; i < g.count(); ++i)
+    if (near[i]) cells.push_back(i);
+  parallel_for(0, std::int64_t(cells.size()), [&](std::int64_t k) {
+    const std::int64_t i = cells[k];
+    // Rounded down to float, so the bound stays conservative.
+    dist[i] = std::nextafter(float(head.closest(g.center(g.coords(i))).distance), 0.0f);
+  });
+  return dist;
+}
+
+// The best lower bound on the distance from p to the surface from the 8 nearest centres.
+double distance_bound(const volume::Grid& g, const std::vector<float>& dist, const glm::dvec3& p) {
+  const glm::dvec3 t = (p - g.origin) / g.cell - 0.5;
+  const glm::ivec3 c0(glm::floor(t));
+  double best = 0.0;
+  for (int dz = 0; dz < 2; ++dz)
+    for (int dy = 0; dy < 2; ++dy)
+      for (int dx = 0; dx < 2; ++dx) {
+        const glm::ivec3 c = c0 + glm::ivec3(dx, dy, dz);
+        if (!g.contains(c)) continue;
+        const float d = dist[g.index(c)];
+        if (d < 0) continue;
+        best = std::max(best, double(d) - glm::length(p - g.center(c)));
+      }
+  return best;
 }
 
 enum class Stop : std::uint8_t { Length, Edge, Deleted, Body };
@@ -117,7 +150,8 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
 
   const double step = options.step > 0 ? options.step : 0.5 * g.cell;
   const int reach = std::max(1, int(std::ceil(step / g.cell)));
-  const std::vector<std::uint8_t> near = near_body_cells(head, volume, reach);
+  const std::vector<std::uint8_t> near = near_body_cells(head, g, reach);
+  const std::vector<float> centre_dist = centre_distances(head, g, near);
   const int points = options.points_per_strand;
 
   const std::int64_t n = std::int64_t(follicles.size());
@@ -156,7 +190,7 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
       const std::int64_t iq = g.index(cq);
       if (volume.marks[iq] & volume::kDeleted) { stop = Stop::Deleted; break; }
       const glm::ivec3 cp = g.cell_of(p);  // inside the grid: p was accepted
-      if (near[g.index(cp)] || near[iq]) {
+      if ((near[g.index(cp)] || near[iq]) && distance_bound(g, centre_dist, p) <= h * (1 + 1e-9)) {
         ++local_tests;
         if (head.ray_cast(p, d, h)) { stop = Stop::Body; break; }
       }

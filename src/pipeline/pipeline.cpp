@@ -297,6 +297,9 @@ struct Pipeline::Impl {
         {"stopped_deleted", double(st.grow.stopped_deleted)},
         {"stopped_body", double(st.grow.stopped_body)},
         {"dropped", double(st.grow.dropped + st.grow.bald)},
+        {"body_tests", double(st.grow.body_tests)},
+        {"follicle_seconds", st.follicle_seconds},
+        {"grow_seconds", st.grow_seconds},
         {"mean_length_cm", st.grow.mean_length}};
     return {};
   }

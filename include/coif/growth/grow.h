@@ -13,10 +13,12 @@
 //   - the volume's edge (the next point would leave the grid's box);
 //   - a cell the user deleted (volume pruning edits);
 //   - the head or body: the step's segment would cross the body surface. This is exact, not
-//     the cell approximation: near the body (cells the body's triangles may touch, their
-//     neighbours, and Body cells) each step is checked by a ray cast along the segment, so no
-//     point, and no point of the segments between them, is inside the head or body. Points in
-//     a Body cell (centre inside) that are themselves outside are kept.
+//     the cell approximation: near the body (cells the body's triangles may touch and their
+//     neighbours) each step is checked by a ray cast along the segment, unless a lower bound
+//     on the distance to the surface (from the distances at the nearest cell centres) shows
+//     the step cannot reach it; so no point, and no point of the segments between them, is
+//     inside the head or body. Points in a Body cell (centre inside) that are themselves
+//     outside are kept.
 // Then the polyline is resampled to `points_per_strand` points (resample.h) and given radii
 // tapered linearly from root_radius to tip_radius.
 //

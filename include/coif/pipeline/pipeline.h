@@ -63,7 +63,8 @@ struct StageReport {
   /// "body", "deleted"; field "unknowns", "iterations" (largest of the three components),
   /// "levels", "converged", "warm"; growth "follicles", "strands", "points", "steps",
   /// "stopped_length", "stopped_edge", "stopped_deleted", "stopped_body", "dropped",
-  /// "mean_length_cm"; styling "steps", "strands", "points".
+  /// "body_tests", "follicle_seconds", "grow_seconds", "mean_length_cm"; styling "steps",
+  /// "strands", "points".
   std::vector<std::pair<std::string, double>> sizes;
 };
 

@@ -6,10 +6,13 @@
 //   OMP_WAIT_POLICY=passive build/tests/bench/growth/coif_bench_growth
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <memory>
 
 #include "coif/growth/growth_settings.h"
+#include "coif/pipeline/pipeline.h"
 #include "growth/scene.h"
+#include "pipeline/test_project.h"
 
 namespace {
 
@@ -48,8 +51,53 @@ BENCHMARK(BM_GrowHair)
     ->Args({100000, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
+    ->MeasureProcessCPUTime()
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
+
+// The whole pipeline on the pipeline tests' project (one 64 px photo with two strokes, the
+// long_straight template) at the paper's 1 cm cells and 30k strands of 32 points: a cold update,
+// then a stroke edit (sketch onwards, warm field). Counters: each stage's seconds and sizes.
+void BM_PipelineBuild(benchmark::State& state) {
+  coif::test::TempDir dir("bench_pipeline");
+  auto doc = coif::test::small_project(dir.path);
+  doc.volume.cell_size = 1.0;
+  doc.parameters.growth.strand_count = 30000;
+  doc.parameters.growth.points_per_strand = 32;
+  doc.parameters.growth.length = 25.0;
+  doc.parameters.field.tolerance = 1e-6;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    coif::pipeline::Pipeline p(doc);
+    if (auto s = p.update(); !s) {
+      state.SkipWithError(s.error().message.c_str());
+      return;
+    }
+    const bool edit = state.range(0) != 0;
+    if (edit) {
+      coif::project::SetStrokePoints move;
+      move.points = p.document().views[0].strokes[0].points;
+      move.points[1].x -= 2.0;
+      move.edit = coif::project::PointEdit::Move;
+      move.point = 1;
+      if (!p.apply(move)) return;
+      t0 = std::chrono::steady_clock::now();  // time only the edit's update
+      if (auto s = p.update(); !s) {
+        state.SkipWithError(s.error().message.c_str());
+        return;
+      }
+    }
+    state.SetIterationTime(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    for (const auto& r : p.reports()) {
+      const std::string name(coif::pipeline::to_string(r.stage));
+      state.counters[name + "_s"] = r.ran_last_update ? r.seconds : 0.0;
+      for (const auto& [k, v] : r.sizes) state.counters[name + "." + k] = v;
+    }
+  }
+}
+BENCHMARK(BM_PipelineBuild)->ArgName("stroke_edit")->Arg(0)->Arg(1)->Iterations(1)
+    ->Unit(benchmark::kMillisecond)->UseManualTime();
 
 }  // namespace
 
