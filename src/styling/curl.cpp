@@ -12,6 +12,7 @@
 #include "coif/core/parallel.h"
 #include "coif/styling/random.h"
 #include "coif/styling/strand_ops.h"
+#include "fast_math.h"
 
 namespace coif::styling {
 
@@ -275,7 +276,7 @@ Status curl(Strands& strands, const Mask& mask, const CurlParams& params) {
       }
       const double ph = prof.phase(x[k]) + prof.theta;
       const double rad = prof.radius(x[k]) * ramp;
-      patch.positions[k] = glm::vec3(C[k] + rad * (std::sin(ph) * r + std::cos(ph) * b));
+      patch.positions[k] = glm::vec3(C[k] + rad * (detail::fast_sin(ph) * r + detail::fast_cos(ph) * b));
     }
     patch.positions[0] = pts[0];  // the root stays exactly
     std::vector<double> t(N);

@@ -13,6 +13,7 @@
 #include "coif/core/parallel.h"
 #include "coif/head/head_model.h"
 #include "coif/styling/random.h"
+#include "fast_math.h"
 #include "coif/styling/head_occupancy.h"
 
 namespace coif::styling {
@@ -35,28 +36,11 @@ Status check(const PerturbParams& p) {
 
 namespace {
 
-struct Wave {
-  glm::dvec3 dir, k;
-  double phase;
-};
-
 glm::dvec3 unit_vector(std::uint64_t seed, std::uint64_t a) {
   const double z = 2.0 * uniform01(seed, a, 0) - 1.0;
   const double phi = 2.0 * std::numbers::pi * uniform01(seed, a, 1);
   const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
   return {r * std::cos(phi), r * std::sin(phi), z};
-}
-
-// sin(x) by range reduction to [-pi/2, pi/2] and its Taylor polynomial to x^11 (error < 1e-7):
-// the noise evaluates 16 sines per point, and libm's sin dominated the tool's time. Plain
-// arithmetic, so the same on every machine.
-double fast_sin(double x) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi, kHalfPi = 0.5 * std::numbers::pi;
-  x -= kTwoPi * std::nearbyint(x * (1.0 / kTwoPi));
-  if (x > kHalfPi) x = std::numbers::pi - x;
-  if (x < -kHalfPi) x = -std::numbers::pi - x;
-  const double x2 = x * x;
-  return x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800))))));
 }
 
 class ForceField {
@@ -65,19 +49,30 @@ class ForceField {
     if (p.kind != ForceKind::Noise) return;
     const double k0 = 2.0 * std::numbers::pi / p.noise_scale;
     for (int i = 0; i < p.noise_terms; ++i) {
-      Wave w;
-      w.dir = unit_vector(p.seed, 4 * std::uint64_t(i));
-      w.k = unit_vector(p.seed, 4 * std::uint64_t(i) + 1) * k0 * (0.5 + uniform01(p.seed, 4 * std::uint64_t(i) + 2));
-      w.phase = 2.0 * std::numbers::pi * uniform01(p.seed, 4 * std::uint64_t(i) + 3);
-      waves_.push_back(w);
+      const glm::dvec3 dir = unit_vector(p.seed, 4 * std::uint64_t(i));
+      const glm::dvec3 k = unit_vector(p.seed, 4 * std::uint64_t(i) + 1) * k0 * (0.5 + uniform01(p.seed, 4 * std::uint64_t(i) + 2));
+      const double phase = 2.0 * std::numbers::pi * uniform01(p.seed, 4 * std::uint64_t(i) + 3);
+      for (int c = 0; c < 3; ++c) {
+        dir_[c].push_back(float(dir[c]));
+        k_[c].push_back(float(k[c]));
+      }
+      phase_.push_back(float(phase));
     }
     scale_ = p.amplitude * std::sqrt(2.0 / double(p.noise_terms));
   }
+  // The noise in float, structure of arrays: the loop over waves vectorises.
   glm::dvec3 operator()(const glm::dvec3& x) const {
     if (p_.kind == ForceKind::Wind) return p_.wind;
-    glm::dvec3 f(0.0);
-    for (const Wave& w : waves_) f += w.dir * fast_sin(glm::dot(w.k, x) + w.phase);
-    return f * scale_;
+    const float px = float(x.x), py = float(x.y), pz = float(x.z);
+    float fx = 0.0f, fy = 0.0f, fz = 0.0f;
+    const std::size_t n = phase_.size();
+    for (std::size_t w = 0; w < n; ++w) {
+      const float s = detail::fast_sin(k_[0][w] * px + k_[1][w] * py + k_[2][w] * pz + phase_[w]);
+      fx += dir_[0][w] * s;
+      fy += dir_[1][w] * s;
+      fz += dir_[2][w] * s;
+    }
+    return glm::dvec3(fx, fy, fz) * scale_;
   }
   bool zero() const {
     return p_.kind == ForceKind::Wind ? (p_.wind == glm::dvec3(0.0)) : p_.amplitude == 0.0;
@@ -85,7 +80,7 @@ class ForceField {
 
  private:
   PerturbParams p_;
-  std::vector<Wave> waves_;
+  std::vector<float> dir_[3], k_[3], phase_;
   double scale_ = 0.0;
 };
 

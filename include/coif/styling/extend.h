@@ -3,8 +3,8 @@
 // orientation field where the tip is inside the field's box (the field's vector is flipped
 // when it points back against the strand, since a strand never folds onto itself in one step)
 // and the tip tangent elsewhere or when no field is given. New points are spaced like the
-// strand's own points (its mean segment length, capped by `max_step`), the last one exactly
-// `length` further along. A new point that would fall inside the head is moved to the closest
+// strand's own points (its mean segment length, capped by `max_step`), `length` cm in all
+// (more where a point had to be moved out of the head). A new point that would fall inside the head is moved to the closest
 // surface point plus kSurfaceOffset along the outward normal, and the direction of travel is
 // turned to follow the surface (its normal component removed), so the strand slides over the
 // skin. Radius and colour are re-tapered over the longer strand (strand_ops.h, retaper).

@@ -26,7 +26,8 @@
 //
 // The head. With ctx.head, a point that was outside the head at rest and would end inside is
 // avoided at the hinge just before it (every point that moves is tested once, when its hinge is
-// processed): the angle is halved up to 6 times, then set to 0; if the point is still inside
+// processed, through a HeadOccupancy grid so that most tests skip the AABB tree): the angle is
+// halved up to 6 times, then set to 0; if the point is still inside
 // (earlier hinges already turned the segment into the skin), the hinge instead tilts the
 // segment toward the outward normal of the skin nearest the hinge, 15 degrees at a time, up to
 // 180. A point still inside after that is left there and counted in the result (not seen in the

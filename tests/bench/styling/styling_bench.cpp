@@ -2,7 +2,9 @@
 // head (tests/styling/fixtures.h: grow_strand through a synthetic outward-then-down field).
 // Budgets on 2 cores: every tool <= 0.5 s, wisps with k = 500 <= 3 s. Each case repeats
 // (5 repetitions) and reports the median: the CPU is shared with other builds, so single runs
-// are noisy. The copy of the input strands is outside the timed region. Run by hand:
+// are noisy. "Time" is wall time, "CPU" the whole process' CPU time (both threads): on an idle
+// 2-core machine wall ~ CPU / 2. The copy of the input strands is outside the timed region.
+// Run by hand:
 //   OMP_WAIT_POLICY=passive build/tests/bench/styling/coif_bench_styling
 #include <benchmark/benchmark.h>
 
@@ -135,7 +137,12 @@ void BM_Curl(benchmark::State& state) {
 }
 
 #define COIF_STYLING_BENCH(b) \
-  BENCHMARK(b)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)
+  BENCHMARK(b)                                                                                     \
+      ->Unit(benchmark::kMillisecond)                                                              \
+      ->UseRealTime()                                                                              \
+      ->MeasureProcessCPUTime()                                                                    \
+      ->Repetitions(5)                                                                             \
+      ->ReportAggregatesOnly(true)
 COIF_STYLING_BENCH(BM_SelectLasso);
 COIF_STYLING_BENCH(BM_SelectUv);
 COIF_STYLING_BENCH(BM_Cut);
