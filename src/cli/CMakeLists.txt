@@ -1,5 +1,6 @@
 add_executable(coif
   main.cpp
+  command_build.cpp
   command_check.cpp
   command_head.cpp
   command_info.cpp
@@ -9,7 +10,7 @@ add_executable(coif
   command_splines.cpp
   camera_option.cpp)
 target_link_libraries(coif PRIVATE
-  coif::core coif::project coif::head coif::imaging coif::sketch coif::surfaces coif::io coif::render
+  coif::core coif::project coif::head coif::imaging coif::sketch coif::surfaces coif::pipeline coif::io coif::render
   CLI11::CLI11 fmt::fmt glfw OpenMeshCore OpenImageIO::OpenImageIO CGAL::CGAL
   nlohmann_json::nlohmann_json glm::glm Vulkan::Vulkan)
 coif_target_warnings(coif)

@@ -29,6 +29,7 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
 
   Action action;
+  add_build_command(app, action);
   add_head_command(app, action);
   add_check_command(app, action);
   add_info_command(app, action);
