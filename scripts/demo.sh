@@ -13,6 +13,13 @@ mkdir -p "$OUT"
 
 "$COIF" check "$EXAMPLE"
 "$COIF" head --out "$OUT/head.obj"
+# The whole pipeline: photos -> orientation fields -> strokes -> guide surfaces -> volume ->
+# field -> 30k strands -> styling -> glTF (with the head as its own node).
+"$COIF" build "$EXAMPLE" --out "$OUT/long_straight.glb" --report "$OUT/long_straight_report.json"
+# Renders on lavapipe: 512 px keeps 30k strands inside its 128 MiB fragment pool.
+"$COIF" render "$OUT/long_straight.glb" --out "$OUT/long_straight.png" --width 512 --height 512
+"$COIF" render "$OUT/long_straight.glb" --out "$OUT/long_straight_back.png" --width 512 \
+  --height 512 --camera back
 
 echo
 echo "coif: results are in $OUT:"

@@ -8,7 +8,8 @@ add_executable(coif
   command_render.cpp
   command_surfaces.cpp
   command_splines.cpp
-  camera_option.cpp)
+  camera_option.cpp
+  view_camera.cpp)
 target_link_libraries(coif PRIVATE
   coif::core coif::project coif::head coif::imaging coif::sketch coif::surfaces coif::pipeline coif::io coif::render
   CLI11::CLI11 fmt::fmt glfw OpenMeshCore OpenImageIO::OpenImageIO CGAL::CGAL

@@ -17,7 +17,7 @@ std::string trim(const std::string& s) {
 Error camera_syntax(const std::string& text, const std::string& why) {
   return bad_input("--camera \"" + text + "\": " + why +
                    "; expected a preset (front, back, left, right, three-quarter) or "
-                   "\"eye X Y Z, target X Y Z, fov DEGREES\" in cm");
+                   "\"eye X Y Z, target X Y Z, fov DEGREES\" (or \"ortho HALF_HEIGHT\" instead of fov) in cm");
 }
 
 }  // namespace
@@ -43,6 +43,10 @@ Result<render::Camera> parse_camera_option(const std::string& text, const glm::v
       (key == "eye" ? has_eye : has_target) = true;
     } else if (key == "fov") {
       if (!(in >> camera.fov_y_degrees)) return camera_syntax(text, "fov needs a number");
+    } else if (key == "ortho") {
+      camera.projection = render::Projection::Orthographic;
+      if (!(in >> camera.ortho_half_height))
+        return camera_syntax(text, "ortho needs the half-height of the image in cm");
     } else {
       return camera_syntax(text, "unknown part '" + key + "'");
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Parses the --camera option shared by `coif render` and later commands: a preset name
-// (front, back, left, right, three-quarter) or "eye x y z, target x y z, fov F".
+// (front, back, left, right, three-quarter) or "eye x y z, target x y z, fov F",
+// or "eye x y z, target x y z, ortho H" for an orthographic camera H cm from centre to top.
 #include <string>
 
 #include <glm/vec3.hpp>

@@ -1,18 +1,28 @@
-// `coif render HAIR --out IMAGE.png [--width W --height H] [--camera ...] [--aov orientation]`:
-// headless rendering on whatever Vulkan device is found (lavapipe in CI).
+// `coif render PROJECT|HAIR --out IMAGE.png [--width W --height H] [--camera ...|--view V]
+// [--aov orientation]`: headless rendering on whatever Vulkan device is found (lavapipe in CI).
+// A project is built first (every stage, through the Pipeline); a hair file is drawn on the
+// canonical head.
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <fmt/core.h>
 
 #include "camera_option.h"
+#include "coif/core/progress.h"
 #include "coif/head/head_model.h"
+#include "coif/imaging/image.h"
 #include "coif/io/strands_io.h"
+#include "coif/pipeline/pipeline.h"
+#include "coif/project/project_io.h"
 #include "coif/render/hair_renderer.h"
+#include "coif/sketch/alignment.h"
+#include "coif/sketch/splines_command.h"
 #include "command.h"
+#include "view_camera.h"
 
 namespace coif::cli {
 namespace {
@@ -22,9 +32,12 @@ namespace fs = std::filesystem;
 struct RenderOptions {
   std::string input;
   std::string out;
-  std::uint32_t width = 1024;
-  std::uint32_t height = 1024;
+  std::optional<std::uint32_t> width;
+  std::optional<std::uint32_t> height;
   std::string camera = "three-quarter";
+  std::string view;
+  std::optional<int> strands;
+  std::vector<float> key_light;
   std::string aov;
   std::string aov_out;
   bool no_head = false;
@@ -65,34 +78,89 @@ int run_render(const RenderOptions& o) {
   const fs::path aov_path =
       o.aov.empty() ? fs::path() : (o.aov_out.empty() ? default_aov_path(out) : fs::path(o.aov_out));
 
-  auto strands = io::read_strands(o.input);
-  if (!strands) return report(strands.error());
+  const bool is_project = fs::path(o.input).extension() == ".coif";
+  if (!is_project && (!o.view.empty() || o.strands))
+    return report(bad_input("--view and --strands need a project (.coif), not " + o.input));
 
-  std::optional<head::HeadModel> head_model;
+  // The hair and the head: built from a project, or read from a file onto the canonical head.
+  Strands strands;
+  std::optional<head::HeadModel> own_head;
+  const head::HeadModel* head_model = nullptr;
+  std::optional<pipeline::Pipeline> built;
+  std::optional<render::Camera> view_camera;
+  std::uint32_t width = o.width.value_or(1024), height = o.height.value_or(1024);
+  if (is_project) {
+    auto doc = project::load_project(o.input);
+    if (!doc) return report(doc.error());
+    if (!o.view.empty()) {
+      auto index = sketch::find_view(*doc, o.view);
+      if (!index) return report(index.error());
+      const project::View& view = doc->views[*index];
+      auto fit = sketch::resolve_alignment(view.alignment,
+                                           "views[" + std::to_string(*index) + "].alignment");
+      if (!fit) return report(fit.error());
+      auto photo = imaging::load_image(doc->base_dir / view.photo);
+      if (!photo) return report(photo.error());
+      // The photo's own size, so the render lies pixel for pixel over it.
+      width = o.width.value_or(static_cast<std::uint32_t>(photo->width));
+      height = o.height.value_or(static_cast<std::uint32_t>(photo->height));
+      project::Alignment scaled = fit->alignment;
+      scaled.scale *= static_cast<double>(photo->height) / height;
+      view_camera = aligned_view_camera(view, scaled, width, height);
+    }
+    pipeline::PipelineOptions options;
+    options.strand_count = o.strands;
+    built.emplace(std::move(*doc), options);
+    TerminalProgress progress;
+    if (Status ok = built->update(progress); !ok) return report(ok.error());
+    strands = built->strands();
+    head_model = &built->head();
+  } else {
+    auto read = io::read_strands(o.input);
+    if (!read) return report(read.error());
+    strands = std::move(*read);
+  }
+  if (strands.strand_count() == 0) return report(bad_input(o.input + ": there is no hair to render"));
+
   HeadArrays head;
   if (!o.no_head) {
-    auto model = head::HeadModel::canonical();
-    if (!model) return report(model.error());
-    head_model.emplace(std::move(*model));
+    if (head_model == nullptr) {
+      auto model = head::HeadModel::canonical();
+      if (!model) return report(model.error());
+      own_head.emplace(std::move(*model));
+      head_model = &*own_head;
+    }
     head = head_arrays(head_model->mesh());
   }
 
   // Frame the hair and the head together.
   glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const auto& p : strands->positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  for (const auto& p : strands.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   for (const auto& p : head.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  const float aspect = static_cast<float>(o.width) / static_cast<float>(std::max(1u, o.height));
-  auto camera = parse_camera_option(o.camera, lo, hi, aspect);
+  const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1u, height));
+  auto camera = view_camera ? Result<render::Camera>(*view_camera)
+                            : parse_camera_option(o.camera, lo, hi, aspect);
   if (!camera) return report(camera.error());
 
   render::RenderSettings settings;
-  settings.width = o.width;
-  settings.height = o.height;
+  settings.width = width;
+  settings.height = height;
   settings.shadow.enabled = !o.no_shadows;
+  if (built) {
+    // The project's lights and hair colour.
+    const project::RenderParams& r = built->document().parameters.render;
+    auto light = [](const project::Light& l) {
+      return render::Light{glm::vec3(l.position), glm::vec3(l.color), static_cast<float>(l.intensity)};
+    };
+    settings.key = light(r.key_light);
+    settings.fill = light(r.fill_light);
+    settings.hair.base_color = glm::vec3(r.hair_color);
+  }
+  if (!o.key_light.empty()) settings.key.position = {o.key_light[0], o.key_light[1], o.key_light[2]};
   if (Status ok = render::validate(settings); !ok) return report(ok.error());
 
   render::Scene scene;
-  scene.strands = &*strands;
+  scene.strands = &strands;
   scene.head_positions = head.positions;
   scene.head_indices = head.indices;
   render::ContextOptions context;
@@ -100,7 +168,7 @@ int run_render(const RenderOptions& o) {
   auto stats = render::render_to_files(scene, *camera, settings, out, aov_path, context);
   if (!stats) return report(stats.error());
   fmt::print("coif: rendered {} strands to {} ({}x{}, {} fragments, {:.0f} ms on the device)\n",
-             strands->strand_count(), fs::absolute(out).string(), o.width, o.height,
+             strands.strand_count(), fs::absolute(out).string(), width, height,
              stats->fragments, stats->total_ms);
   if (!aov_path.empty()) fmt::print("coif: orientation AOV in {}\n", fs::absolute(aov_path).string());
   return kExitOk;
@@ -110,20 +178,32 @@ int run_render(const RenderOptions& o) {
 
 void add_render_command(CLI::App& app, Action& r_action) {
   CLI::App* cmd = app.add_subcommand(
-      "render", "Render hair (.glb, .gltf, .hair, .data) on the canonical head to a PNG, headless");
+      "render",
+      "Render a project's hair, or a hair file (.glb, .gltf, .hair, .data) on the canonical head, "
+      "to a PNG, headless");
   auto o = std::make_shared<RenderOptions>();
-  cmd->add_option("INPUT", o->input, "Hair file: .glb, .gltf, .hair or .data")->required();
+  cmd->add_option("INPUT", o->input, "Project (.coif) or hair file (.glb, .gltf, .hair, .data)")
+      ->required();
   cmd->add_option("--out", o->out, "Output image (.png)")->required();
-  cmd->add_option("--width", o->width, "Image width in pixels")
-      ->capture_default_str()->check(CLI::Range(1u, 16384u));
-  cmd->add_option("--height", o->height, "Image height in pixels")
-      ->capture_default_str()->check(CLI::Range(1u, 16384u));
+  cmd->add_option("--width", o->width, "Image width in pixels (default 1024, or the photo's)")
+      ->check(CLI::Range(1u, 16384u));
+  cmd->add_option("--height", o->height, "Image height in pixels (default 1024, or the photo's)")
+      ->check(CLI::Range(1u, 16384u));
+  cmd->add_option("--view", o->view,
+                  "Project only: render from this reference view's aligned camera (a side or an "
+                  "index), pixel for pixel over its photo");
+  cmd->add_option("--strands", o->strands, "Project only: number of strands to grow")
+      ->check(CLI::Range(1, 2000000));
   cmd->add_option("--camera", o->camera,
-                  "front, back, left, right, three-quarter, or \"eye X Y Z, target X Y Z, fov F\"")
-      ->capture_default_str();
+                  "front, back, left, right, three-quarter, or \"eye X Y Z, target X Y Z, fov F\" "
+                  "(\"ortho H\" for an orthographic camera H cm from centre to top)")
+      ->capture_default_str()
+      ->excludes("--view");
   cmd->add_option("--aov", o->aov,
                   "'orientation': also write the strand direction and coverage per pixel (EXR)");
   cmd->add_option("--aov-out", o->aov_out, "Where the AOV goes (default: OUT_orientation.exr)");
+  cmd->add_option("--key-light", o->key_light, "Key light position X Y Z in cm (overrides the project's)")
+      ->expected(3);
   cmd->add_flag("--no-head", o->no_head, "Draw the hair alone");
   cmd->add_flag("--no-shadows", o->no_shadows, "Skip the self-shadow pass");
   cmd->add_flag("--validation", o->validation, "Enable the Khronos validation layer");

@@ -1,6 +1,10 @@
-// The example project assets/examples/long_straight/long_straight.coif. Its photos are made by
-// another tool, so these tests load it without the photo check (ExampleLongStraight.*).
+// The example project assets/examples/long_straight/long_straight.coif and its photos (made by
+// scripts/make-example-photos.sh, strokes by scripts/make-example-strokes.py).
 #include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <fstream>
 
 #include "coif/project/project_io.h"
 #include "test_util.h"
@@ -38,21 +42,42 @@ TEST(ExampleLongStraight, LoadsAndValidates) {
   EXPECT_TRUE(validate(d));
 }
 
+// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23), or {0, 0}.
+std::array<std::uint32_t, 2> png_size(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[24] = {};
+  if (!in.read(reinterpret_cast<char*>(b), sizeof b)) return {0, 0};
+  auto be = [&](int o) {
+    return std::uint32_t(b[o]) << 24 | std::uint32_t(b[o + 1]) << 16 | std::uint32_t(b[o + 2]) << 8 |
+           std::uint32_t(b[o + 3]);
+  };
+  return {be(16), be(20)};
+}
+
+TEST(ExampleLongStraight, PhotosExistAndTheProjectChecksClean) {
+  const auto problems = check_project(example_path());
+  for (const Problem& p : problems) ADD_FAILURE() << p.text();
+}
+
 TEST(ExampleLongStraight, StrokesLieInThePhotoFrame) {
   const Document d = load_example();
   for (const View& v : d.views) {
     ASSERT_FALSE(v.strokes.empty()) << v.photo;
-    // 0..1024 px maps to about -16..16 cm.
-    const glm::dvec2 lo = photo_to_head(v.alignment, {0, 1024});
-    const glm::dvec2 hi = photo_to_head(v.alignment, {1024, 0});
-    EXPECT_NEAR(lo.x, -16.0, 1.0);
-    EXPECT_NEAR(hi.y, 16.0, 1.0);
+    const auto [w, h] = png_size(example_path().parent_path() / v.photo);
+    ASSERT_GT(w, 0u) << v.photo;
+    // The photo shows the head: its frame spans the head's width and height (cm).
+    const glm::dvec2 lo = photo_to_head(v.alignment, {0, double(h)});
+    const glm::dvec2 hi = photo_to_head(v.alignment, {double(w), 0});
+    EXPECT_LT(lo.x, -9.0);
+    EXPECT_GT(hi.x, 9.0);
+    EXPECT_GT(hi.y, 11.0);
+    EXPECT_LT(lo.y, -12.0);
     for (const Stroke& s : v.strokes)
       for (const glm::dvec2& p : s.points) {
         EXPECT_GE(p.x, 0.0);
-        EXPECT_LE(p.x, 1024.0);
+        EXPECT_LE(p.x, double(w));
         EXPECT_GE(p.y, 0.0);
-        EXPECT_LE(p.y, 1024.0);
+        EXPECT_LE(p.y, double(h));
       }
     // Landmarks agree with the alignment they document.
     for (const Landmark& l : v.alignment.landmarks) {

@@ -301,9 +301,11 @@ struct Light {
 };
 
 struct RenderParams {
-  Light key_light{{40.0, 60.0, 60.0}, {1.0, 0.97, 0.92}, 1.0, {}};   ///< "key_light"
-  Light fill_light{{-60.0, 20.0, 40.0}, {0.8, 0.85, 1.0}, 0.35, {}};  ///< "fill_light"
-  glm::dvec3 hair_color{0.28, 0.17, 0.09};  ///< "hair_color": linear RGB in [0, 1] (brown)
+  // Defaults equal the renderer's own (render::RenderSettings), so a project that says nothing
+  // renders as `coif render` of a hair file does.
+  Light key_light{{25.0, 45.0, 55.0}, {1.0, 0.96, 0.9}, 2.2, {}};     ///< "key_light"
+  Light fill_light{{-45.0, 5.0, 30.0}, {0.55, 0.65, 1.0}, 0.35, {}};  ///< "fill_light"
+  glm::dvec3 hair_color{0.11, 0.055, 0.028};  ///< "hair_color": linear RGB in [0, 1] (brown)
   Extras extras;
   bool operator==(const RenderParams&) const = default;
 };
