@@ -16,10 +16,11 @@ mkdir -p "$OUT"
 # The whole pipeline: photos -> orientation fields -> strokes -> guide surfaces -> volume ->
 # field -> 30k strands -> styling -> glTF (with the head as its own node).
 "$COIF" build "$EXAMPLE" --out "$OUT/long_straight.glb" --report "$OUT/long_straight_report.json"
-# Renders on lavapipe: 512 px keeps 30k strands inside its 128 MiB fragment pool.
+# Renders on lavapipe: these sizes keep 30k strands inside its 128 MiB fragment pool (the back
+# view has the most overlapping hair).
 "$COIF" render "$OUT/long_straight.glb" --out "$OUT/long_straight.png" --width 512 --height 512
-"$COIF" render "$OUT/long_straight.glb" --out "$OUT/long_straight_back.png" --width 512 \
-  --height 512 --camera back
+"$COIF" render "$OUT/long_straight.glb" --out "$OUT/long_straight_back.png" --width 400 \
+  --height 400 --camera back
 
 echo
 echo "coif: results are in $OUT:"

@@ -3,6 +3,6 @@
 set -euo pipefail
 source "$(dirname "$0")/env.sh"
 bash "$COIF_ROOT/scripts/install-deps.sh"
-bash "$COIF_ROOT/scripts/build.sh" "$COIF_ROOT/build"
+bash "$COIF_ROOT/scripts/build.sh" "$COIF_ROOT/build" -DCOIF_BUILD_TESTS=ON
 cd "$COIF_ROOT/build"
 ctest --output-on-failure -j "$COIF_JOBS" --timeout 900
