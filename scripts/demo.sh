@@ -16,11 +16,12 @@ mkdir -p "$OUT"
 # The whole pipeline: photos -> orientation fields -> strokes -> guide surfaces -> volume ->
 # field -> 30k strands -> styling -> glTF (with the head as its own node).
 "$COIF" build "$EXAMPLE" --out "$OUT/long_straight.glb" --report "$OUT/long_straight_report.json"
-# Renders on lavapipe: these sizes keep 30k strands inside its 128 MiB fragment pool (the back
-# view has the most overlapping hair).
+# Renders on lavapipe: 512 px keeps 30k strands inside its 128 MiB fragment pool from the
+# front and three-quarter views (the back view, with the most overlapping hair, needs fewer
+# strands or a smaller image).
 "$COIF" render "$OUT/long_straight.glb" --out "$OUT/long_straight.png" --width 512 --height 512
-"$COIF" render "$OUT/long_straight.glb" --out "$OUT/long_straight_back.png" --width 400 \
-  --height 400 --camera back
+"$COIF" render "$OUT/long_straight.glb" --out "$OUT/long_straight_front.png" --width 512 \
+  --height 512 --camera front
 
 echo
 echo "coif: results are in $OUT:"
