@@ -5,7 +5,7 @@ strokes traced along the reference hairstyle that the example's photos show.
 An artist traces strokes along the hair in each photo; here the strokes follow real strands of the
 reference hairstyle (reference/reference.coif, built by `coif build`), picked by where their roots
 sit on the scalp and projected into each view's photo with the alignment that
-scripts/make-example-photos.sh used. Standard library only.
+scripts/make-example.sh used. Standard library only.
 
 Usage: make-example-strokes.py REFERENCE.glb OUT.coif
 """
@@ -14,7 +14,7 @@ import math
 import struct
 import sys
 
-SIZE = 640                    # photo pixels (make-example-photos.sh)
+SIZE = 640                    # photo pixels (make-example.sh)
 SCALE = 48.0 / SIZE           # cm per pixel
 TRANSLATION = (-24.0, 14.0)   # head-view cm of pixel (0, 0)
 POINTS = 6                    # control points per stroke
@@ -30,7 +30,7 @@ SIDES = {
 # the subject's left, 180 = the back), neighbouring strokes of one guide surface.
 PLAN = {
     "front": [[-60.0, -45.0], [45.0, 60.0]],
-    "left": [[95.0, 115.0, 135.0]],
+    "left": [[95.0, 110.0], [125.0, 140.0]],
     "back": [[140.0, 160.0], [200.0, 220.0]],
 }
 

@@ -1,5 +1,5 @@
 // The example project assets/examples/long_straight/long_straight.coif and its photos (made by
-// scripts/make-example-photos.sh, strokes by scripts/make-example-strokes.py).
+// scripts/make-example.sh, strokes by scripts/make-example-strokes.py).
 #include <gtest/gtest.h>
 
 #include <array>
