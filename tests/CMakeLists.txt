@@ -12,6 +12,7 @@ function(coif_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE COIF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   coif_target_warnings(${name})
   gtest_discover_tests(${name}
