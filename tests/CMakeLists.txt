@@ -28,3 +28,9 @@ endforeach()
 if(COIF_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The design forbids Eigen (the sparse solve is CGAL's OpenNL). Debian installs Eigen as a
+# dependency of OpenCV's headers, so guard against a target picking it up (CGAL::Eigen3_support,
+# an include path): no compile command may mention it.
+add_test(NAME build.no_eigen
+  COMMAND sh -c "! grep -qi 'eigen3' '${CMAKE_BINARY_DIR}/compile_commands.json'")
