@@ -47,9 +47,14 @@ constexpr EnumNames<SolverKind, 2> kSolverKind{
     {{{SolverKind::Multigrid, "multigrid"}, {SolverKind::Jacobi, "jacobi"}}}};
 constexpr EnumNames<Sampling, 3> kSampling{{{{Sampling::Uniform, "uniform"},
     {Sampling::Random, "random"}, {Sampling::Jittered, "jittered"}}}};
-constexpr EnumNames<SelectionKind, 4> kSelectionKind{{{{SelectionKind::All, "all"},
-    {SelectionKind::Box, "box"}, {SelectionKind::Sphere, "sphere"},
-    {SelectionKind::Strands, "strands"}}}};
+constexpr EnumNames<SelectionKind, kSelectionKindCount> kSelectionKind{{{
+    {SelectionKind::All, "all"}, {SelectionKind::Box, "box"}, {SelectionKind::Sphere, "sphere"},
+    {SelectionKind::Strands, "strands"}, {SelectionKind::None, "none"},
+    {SelectionKind::ScreenRect, "screen_rect"}, {SelectionKind::ScreenLasso, "screen_lasso"},
+    {SelectionKind::ScreenCircle, "screen_circle"}, {SelectionKind::UvRect, "uv_rect"},
+    {SelectionKind::UvCircle, "uv_circle"}}}};
+constexpr EnumNames<SelectionTest, 2> kSelectionTest{
+    {{{SelectionTest::Root, "root"}, {SelectionTest::Any, "any"}}}};
 
 glm::dvec2 rotate(glm::dvec2 p, double degrees) {
   const double a = degrees * std::numbers::pi / 180.0;
@@ -69,6 +74,7 @@ std::string_view to_string(RegionShape v) { return kRegionShape.get(v); }
 std::string_view to_string(SolverKind v) { return kSolverKind.get(v); }
 std::string_view to_string(Sampling v) { return kSampling.get(v); }
 std::string_view to_string(SelectionKind v) { return kSelectionKind.get(v); }
+std::string_view to_string(SelectionTest v) { return kSelectionTest.get(v); }
 bool parse_enum(std::string_view t, ViewSide& r) { return kViewSide.parse(t, r); }
 bool parse_enum(std::string_view t, SplineKind& r) { return kSplineKind.parse(t, r); }
 bool parse_enum(std::string_view t, HeadKind& r) { return kHeadKind.parse(t, r); }
@@ -79,6 +85,16 @@ bool parse_enum(std::string_view t, RegionShape& r) { return kRegionShape.parse(
 bool parse_enum(std::string_view t, SolverKind& r) { return kSolverKind.parse(t, r); }
 bool parse_enum(std::string_view t, Sampling& r) { return kSampling.parse(t, r); }
 bool parse_enum(std::string_view t, SelectionKind& r) { return kSelectionKind.parse(t, r); }
+bool parse_enum(std::string_view t, SelectionTest& r) { return kSelectionTest.parse(t, r); }
+
+SelectionTest effective_test(const Selection& sel) {
+  if (sel.kind == SelectionKind::UvRect || sel.kind == SelectionKind::UvCircle)
+    return SelectionTest::Root;  // uv kinds test the root's scalp uv, whatever "test" says
+  if (sel.test) return *sel.test;
+  // Box and sphere selected strands with any point inside before "test" existed; keep that.
+  return sel.kind == SelectionKind::Box || sel.kind == SelectionKind::Sphere ? SelectionTest::Any
+                                                                             : SelectionTest::Root;
+}
 
 glm::dvec2 photo_to_head(const Alignment& a, glm::dvec2 photo_px) {
   return a.scale * rotate({photo_px.x, -photo_px.y}, a.rotation) + a.translation;

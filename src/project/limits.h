@@ -40,6 +40,11 @@ inline constexpr RealRange kLength{0.0, 500.0, true, false, "a length", " cm"};
 inline constexpr RealRange kStrandRadius{0.0, 1.0, true, false, "a radius", " cm"};
 inline constexpr RealRange kColor{0.0, 1.0, false, false, "a colour component", ""};
 inline constexpr RealRange kIntensity{0.0, 1000.0, false, false, "an intensity", ""};
+inline constexpr RealRange kViewport{0.0, 1e5, true, false, "a viewport size", " px"};
+inline constexpr RealRange kPixelRadius{0.0, 1e6, true, false, "a radius", " px"};
+inline constexpr RealRange kUv{0.0, 1.0, false, false, "a scalp uv coordinate", ""};
+// The uv square's diagonal is sqrt(2); a larger disc adds nothing.
+inline constexpr RealRange kUvRadius{0.0, 2.0, true, false, "a uv radius", ""};
 inline constexpr RealRange kYaw{-360.0, 360.0, false, false, "a yaw angle", " degrees"};
 
 inline constexpr int kMaxStrokePoints = 10000;

@@ -663,7 +663,10 @@ void read_seeds(Reader& r, const Json& j, const std::string& path, Seeds& out) {
 void read_selection(Reader& r, const Json& j, const std::string& path, Selection& out) {
   Obj o(r, j, path);
   if (!o) return;
-  o.enumeration("kind", out.kind, 4, Required);
+  o.enumeration("kind", out.kind, kSelectionKindCount, Required);
+  const bool screen = out.kind == SelectionKind::ScreenRect ||
+                      out.kind == SelectionKind::ScreenLasso ||
+                      out.kind == SelectionKind::ScreenCircle;
   if (out.kind == SelectionKind::Box) {
     o.vec3("min", out.min, Required);
     o.vec3("max", out.max, Required);
@@ -673,6 +676,42 @@ void read_selection(Reader& r, const Json& j, const std::string& path, Selection
   } else if (out.kind == SelectionKind::Strands) {
     o.indices("strands", out.strands, Required);
   }
+  if (screen) {
+    if (const Json* v = o.take("view_projection", Required,
+                               "the view's world-to-clip matrix, 16 numbers column-major"))
+      read_numbers<16>(r, *v, o.at("view_projection"), out.view_projection.data(),
+                       "16 numbers (a 4x4 matrix, column-major)");
+    if (const Json* v = o.take("viewport", Required, "[w, h] in pixels"))
+      read_vec2(r, *v, o.at("viewport"), out.viewport);
+  }
+  if (out.kind == SelectionKind::ScreenRect) {
+    if (const Json* v = o.take("rect", Required, "[x0, y0, x1, y1] in pixels")) {
+      double q[4];
+      if (read_numbers<4>(r, *v, o.at("rect"), q, "[x0, y0, x1, y1]"))
+        out.rect = {q[0], q[1], q[2], q[3]};
+    }
+  } else if (out.kind == SelectionKind::ScreenLasso) {
+    o.array("polygon", out.polygon,
+            [](Reader& rr, const Json& e, const std::string& p, glm::dvec2& v) {
+              read_vec2(rr, e, p, v);
+            },
+            Required, "an array of [x, y] points in pixels");
+  } else if (out.kind == SelectionKind::ScreenCircle) {
+    if (const Json* v = o.take("center", Required, "[x, y] in pixels"))
+      read_vec2(r, *v, o.at("center"), out.pixel_center);
+    o.number("radius", out.radius, Required);
+  } else if (out.kind == SelectionKind::UvRect) {
+    if (const Json* v = o.take("uv_min", Required, "[u, v] in [0, 1]"))
+      read_vec2(r, *v, o.at("uv_min"), out.uv_min);
+    if (const Json* v = o.take("uv_max", Required, "[u, v] in [0, 1]"))
+      read_vec2(r, *v, o.at("uv_max"), out.uv_max);
+  } else if (out.kind == SelectionKind::UvCircle) {
+    if (const Json* v = o.take("uv_center", Required, "[u, v] in [0, 1]"))
+      read_vec2(r, *v, o.at("uv_center"), out.uv_center);
+    o.number("uv_radius", out.uv_radius, Required);
+  }
+  SelectionTest test = SelectionTest::Root;
+  if (o.enumeration("test", test, 2)) out.test = test;
   o.boolean("invert", out.invert);
   out.extras = o.finish();
 }

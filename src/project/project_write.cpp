@@ -259,6 +259,32 @@ Json write(const StylingStep& s) {
   } else if (sel.kind == SelectionKind::Strands) {
     js["strands"] = sel.strands;
   }
+  const bool screen = sel.kind == SelectionKind::ScreenRect ||
+                      sel.kind == SelectionKind::ScreenLasso ||
+                      sel.kind == SelectionKind::ScreenCircle;
+  if (screen) {
+    Json m = Json::array();
+    for (double e : sel.view_projection) m.push_back(e);
+    js["view_projection"] = std::move(m);
+    js["viewport"] = vec(sel.viewport);
+  }
+  if (sel.kind == SelectionKind::ScreenRect) {
+    js["rect"] = vec(sel.rect);
+  } else if (sel.kind == SelectionKind::ScreenLasso) {
+    Json poly = Json::array();
+    for (const glm::dvec2& p : sel.polygon) poly.push_back(vec(p));
+    js["polygon"] = std::move(poly);
+  } else if (sel.kind == SelectionKind::ScreenCircle) {
+    js["center"] = vec(sel.pixel_center);
+    js["radius"] = sel.radius;
+  } else if (sel.kind == SelectionKind::UvRect) {
+    js["uv_min"] = vec(sel.uv_min);
+    js["uv_max"] = vec(sel.uv_max);
+  } else if (sel.kind == SelectionKind::UvCircle) {
+    js["uv_center"] = vec(sel.uv_center);
+    js["uv_radius"] = sel.uv_radius;
+  }
+  if (sel.test) js["test"] = name(*sel.test);
   js["invert"] = sel.invert;
   put_extras(js, sel.extras);
   j["selection"] = std::move(js);

@@ -313,6 +313,74 @@ void check_parameters(Checker& c, const Parameters& p) {
   c.vec("parameters.render.hair_color", p.render.hair_color, limits::kColor, "[r, g, b]");
 }
 
+/// The screen and uv kinds of a selection (box, sphere and strands are checked by the caller).
+void check_selection(Checker& c, const std::string& selp, const Selection& sel) {
+  const bool screen = sel.kind == SelectionKind::ScreenRect ||
+                      sel.kind == SelectionKind::ScreenLasso ||
+                      sel.kind == SelectionKind::ScreenCircle;
+  const bool uv = sel.kind == SelectionKind::UvRect || sel.kind == SelectionKind::UvCircle;
+  if (screen) {
+    for (std::size_t k = 0; k < sel.view_projection.size(); ++k)
+      if (!std::isfinite(sel.view_projection[k])) {
+        c.fail(idx(key(selp, "view_projection"), k),
+               fmt::format("expected a finite number (16 numbers, column-major), found {}",
+                           sel.view_projection[k]));
+        break;
+      }
+    // A last row of zeros puts every point at clip.w = 0: nothing could ever be selected.
+    const auto& m = sel.view_projection;
+    if (m[3] == 0.0 && m[7] == 0.0 && m[11] == 0.0 && m[15] == 0.0)
+      c.fail(key(selp, "view_projection"),
+             "expected a view-projection matrix whose last row (elements 3, 7, 11, 15 in "
+             "column-major order) is not all zero; store the view's world-to-clip matrix");
+    c.vec(key(selp, "viewport"), sel.viewport, limits::kViewport, "[w, h]");
+  }
+  switch (sel.kind) {
+    case SelectionKind::ScreenRect: {
+      if (!c.vec(key(selp, "rect"), sel.rect, limits::kPixel, "[x0, y0, x1, y1]")) break;
+      if (!(sel.rect.x < sel.rect.z) || !(sel.rect.y < sel.rect.w))
+        c.fail(key(selp, "rect"),
+               fmt::format("expected x0 < x1 and y0 < y1, found [{}, {}, {}, {}]; swap the "
+                           "corners that are the wrong way round",
+                           sel.rect.x, sel.rect.y, sel.rect.z, sel.rect.w));
+      break;
+    }
+    case SelectionKind::ScreenLasso:
+      if (sel.polygon.size() < 3) {
+        c.fail(key(selp, "polygon"),
+               fmt::format("expected at least 3 [x, y] points, found {}", sel.polygon.size()));
+        break;
+      }
+      for (std::size_t k = 0; k < sel.polygon.size(); ++k)
+        if (!c.vec(idx(key(selp, "polygon"), k), sel.polygon[k], limits::kPixel, "[x, y]"))
+          break;
+      break;
+    case SelectionKind::ScreenCircle:
+      c.vec(key(selp, "center"), sel.pixel_center, limits::kPixel, "[x, y]");
+      c.real(key(selp, "radius"), sel.radius, limits::kPixelRadius);
+      break;
+    case SelectionKind::UvRect: {
+      const bool a = c.vec(key(selp, "uv_min"), sel.uv_min, limits::kUv, "[u, v]");
+      const bool b = c.vec(key(selp, "uv_max"), sel.uv_max, limits::kUv, "[u, v]");
+      if (a && b && (!(sel.uv_min.x < sel.uv_max.x) || !(sel.uv_min.y < sel.uv_max.y)))
+        c.fail(key(selp, "uv_max"),
+               fmt::format("expected uv_max > uv_min on both axes, found uv_min [{}, {}] and "
+                           "uv_max [{}, {}]; swap the values that are the wrong way round",
+                           sel.uv_min.x, sel.uv_min.y, sel.uv_max.x, sel.uv_max.y));
+      break;
+    }
+    case SelectionKind::UvCircle:
+      c.vec(key(selp, "uv_center"), sel.uv_center, limits::kUv, "[u, v]");
+      c.real(key(selp, "uv_radius"), sel.uv_radius, limits::kUvRadius);
+      break;
+    default: break;
+  }
+  if (uv && sel.test == SelectionTest::Any)
+    c.fail(key(selp, "test"), fmt::format("a \"{}\" selection tests each strand's root on the "
+                                          "scalp only; remove \"test\" or set it to \"root\"",
+                                          to_string(sel.kind)));
+}
+
 void check_styling(Checker& c, const Document& d) {
   for (std::size_t i = 0; i < d.styling.size(); ++i) {
     const StylingStep& s = d.styling[i];
@@ -328,6 +396,7 @@ void check_styling(Checker& c, const Document& d) {
     const std::string selp = key(sp, "selection");
     if (sel.kind == SelectionKind::Box) c.box(selp, sel.min, sel.max, false);
     if (sel.kind == SelectionKind::Sphere) c.sphere(selp, sel.center, sel.radius);
+    check_selection(c, selp, sel);
     if (sel.kind == SelectionKind::Strands) {
       if (sel.strands.empty())
         c.fail(key(selp, "strands"), "expected at least one strand index, found an empty list; "

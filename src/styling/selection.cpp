@@ -13,23 +13,56 @@ namespace coif::styling {
 SelectionSpec from_project(const project::Selection& sel) {
   SelectionSpec s;
   s.invert = sel.invert;
+  // The project's default "test" per kind lives in one place (project::effective_test).
+  s.test = project::effective_test(sel) == project::SelectionTest::Any ? PointTest::AnyPoint
+                                                                      : PointTest::Root;
+  auto screen = [&](SelectKind k) {
+    s.kind = k;
+    // Column-major storage, as glm keeps it: element 4 * column + row.
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) s.view_projection[c][r] = sel.view_projection[4 * c + r];
+    s.viewport = sel.viewport;
+  };
   switch (sel.kind) {
     case project::SelectionKind::All: s.kind = SelectKind::All; break;
+    case project::SelectionKind::None: s.kind = SelectKind::None; break;
     case project::SelectionKind::Box:
       s.kind = SelectKind::Box;
-      s.test = PointTest::AnyPoint;
       s.box_min = sel.min;
       s.box_max = sel.max;
       break;
     case project::SelectionKind::Sphere:
       s.kind = SelectKind::Sphere;
-      s.test = PointTest::AnyPoint;
       s.center = sel.center;
       s.radius = sel.radius;
       break;
     case project::SelectionKind::Strands:
       s.kind = SelectKind::Strands;
       s.strands = sel.strands;
+      break;
+    case project::SelectionKind::ScreenRect:
+      screen(SelectKind::ScreenRect);
+      s.rect_min = {sel.rect.x, sel.rect.y};
+      s.rect_max = {sel.rect.z, sel.rect.w};
+      break;
+    case project::SelectionKind::ScreenLasso:
+      screen(SelectKind::ScreenLasso);
+      s.polygon = sel.polygon;
+      break;
+    case project::SelectionKind::ScreenCircle:
+      screen(SelectKind::ScreenCircle);
+      s.circle_center = sel.pixel_center;
+      s.circle_radius = sel.radius;
+      break;
+    case project::SelectionKind::UvRect:
+      s.kind = SelectKind::UvRect;
+      s.rect_min = sel.uv_min;
+      s.rect_max = sel.uv_max;
+      break;
+    case project::SelectionKind::UvCircle:
+      s.kind = SelectKind::UvCircle;
+      s.circle_center = sel.uv_center;
+      s.circle_radius = sel.uv_radius;
       break;
   }
   return s;

@@ -36,7 +36,7 @@
 //     "parameters": {"imaging": {...}, "field": {...}, "growth": {...}, "render": {...}},
 //     "seeds": {"project": 1, "growth": n (optional)},
 //     "styling": [ {"tool": "cut" (req), "params": {}, "seed": n (optional),
-//                   "selection": {"kind": "all"}} ]
+//                   "selection": {"kind": "all"}} ]  (every selection kind: see Selection)
 //   }
 // Every object may carry keys this build does not know; they are kept (see Extras).
 //
@@ -44,6 +44,7 @@
 //   "photos" for "views"; in a photo "file" for "photo" and "align" for "alignment", with
 //   "rotation" in radians instead of degrees; in a stroke "ctrl" for "points"; a top-level
 //   "seed" for "seeds": {"project": ...}; a top-level "cell_size" for "volume": {"cell_size": ...}.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -330,12 +331,49 @@ struct Seeds {
   bool operator==(const Seeds&) const = default;
 };
 
-/// Which strands a styling step acts on.
+/// Which strands a styling step acts on. A selection is stored with the step that uses it, so
+/// `coif build` replays exactly what the artist selected (issue 6). JSON keys per kind
+/// (all required unless a default is given; "invert" and "test" are accepted by every kind):
+///   "all"                                   every strand
+///   "none"                                  no strand ("invert": true = every strand)
+///   "strands":       "strands": [i, ...]    the listed strand indices, each >= 0
+///   "box":           "min", "max": [x, y, z] cm, min <= max on every axis
+///   "sphere":        "center": [x, y, z] cm, "radius": cm > 0 (the 3D brush)
+///   "screen_rect":   "view_projection", "viewport", "rect": [x0, y0, x1, y1] px, x0 < x1, y0 < y1
+///   "screen_lasso":  "view_projection", "viewport", "polygon": [[x, y], ...] px, >= 3 points
+///                    (closed implicitly, even-odd rule)
+///   "screen_circle": "view_projection", "viewport", "center": [x, y] px, "radius": px > 0
+///                    (the 2D brush)
+///   "uv_rect":       "uv_min", "uv_max": [u, v] in [0, 1], uv_min < uv_max on both axes
+///   "uv_circle":     "uv_center": [u, v] in [0, 1], "uv_radius": uv units, > 0 and <= 2
+/// Screen kinds: "view_projection" is the view's world -> clip matrix as 16 numbers in
+/// COLUMN-MAJOR order (glm / OpenGL memory layout: element 4 * column + row, so elements 12..14
+/// are the translation); "viewport": [w, h] px, both > 0. Pixels have their origin at the
+/// viewport's top-left corner, y down (mouse coordinates); see styling/selection.h for the exact
+/// projection. Depth is not tested: a lasso selects the strands under it, front and back.
+/// "test" ("root" | "any"): which points of a strand must fall in the region. Defaults, when the
+/// key is absent: box and sphere "any" (any point of the strand); screen_rect, screen_lasso and
+/// screen_circle "root" (the root only, as styling::SelectionSpec does); uv kinds always test
+/// the root's scalp uv ("any" is an error there); all, none and strands test no points and
+/// ignore it. The writer writes "test" only when it was set, so files round-trip unchanged.
 enum class SelectionKind {
-  All,      ///< "all"
-  Box,      ///< "box": strands with a point inside [min, max]
-  Sphere,   ///< "sphere": strands with a point inside the ball
-  Strands,  ///< "strands": the listed strand indices
+  All,           ///< "all"
+  Box,           ///< "box": strands with a point inside [min, max]
+  Sphere,        ///< "sphere": strands with a point inside the ball
+  Strands,       ///< "strands": the listed strand indices
+  None,          ///< "none"
+  ScreenRect,    ///< "screen_rect": pixel rectangle of a view
+  ScreenLasso,   ///< "screen_lasso": pixel polygon of a view
+  ScreenCircle,  ///< "screen_circle": pixel disc of a view
+  UvRect,        ///< "uv_rect": scalp-uv rectangle
+  UvCircle,      ///< "uv_circle": scalp-uv disc
+};
+inline constexpr int kSelectionKindCount = 10;
+
+/// "test" of a selection: which points of a strand are tested against the region.
+enum class SelectionTest {
+  Root,  ///< "root": the root only
+  Any,   ///< "any": any point of the strand
 };
 
 struct Selection {
@@ -343,12 +381,29 @@ struct Selection {
   glm::dvec3 min{0.0};                      ///< "min": cm (box)
   glm::dvec3 max{0.0};                      ///< "max": cm (box), min <= max
   glm::dvec3 center{0.0};                   ///< "center": cm (sphere)
-  double radius = 0.0;                      ///< "radius": cm (sphere), > 0
+  double radius = 0.0;                      ///< "radius": cm (sphere) or px (screen_circle), > 0
   std::vector<int> strands;                 ///< "strands": indices >= 0 (strands)
+
+  /// "view_projection" (screen kinds): world -> clip, column-major (element 4 * col + row).
+  std::array<double, 16> view_projection{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  glm::dvec2 viewport{0.0};                 ///< "viewport": [w, h] px, > 0 (screen kinds)
+  glm::dvec4 rect{0.0};                     ///< "rect": [x0, y0, x1, y1] px (screen_rect)
+  std::vector<glm::dvec2> polygon;          ///< "polygon": [[x, y], ...] px (screen_lasso)
+  glm::dvec2 pixel_center{0.0};             ///< "center": [x, y] px (screen_circle)
+  glm::dvec2 uv_min{0.0};                   ///< "uv_min": [u, v] (uv_rect)
+  glm::dvec2 uv_max{0.0};                   ///< "uv_max": [u, v] (uv_rect)
+  glm::dvec2 uv_center{0.0};                ///< "uv_center": [u, v] (uv_circle)
+  double uv_radius = 0.0;                   ///< "uv_radius": uv units (uv_circle)
+
+  std::optional<SelectionTest> test;        ///< "test": unset = the kind's default (above)
   bool invert = false;                      ///< "invert": act on the complement
   Extras extras;
   bool operator==(const Selection&) const = default;
 };
+
+/// The "test" a selection uses once its default is applied (SelectionTest::Root for the kinds
+/// that test no points or always test the root).
+SelectionTest effective_test(const Selection& sel);
 
 struct StylingStep {
   std::string tool;                   ///< "tool": lower-case name, e.g. "cut", "wisps", "curl"
@@ -394,6 +449,7 @@ std::string_view to_string(RegionShape v);
 std::string_view to_string(SolverKind v);
 std::string_view to_string(Sampling v);
 std::string_view to_string(SelectionKind v);
+std::string_view to_string(SelectionTest v);
 bool parse_enum(std::string_view text, ViewSide& r);
 bool parse_enum(std::string_view text, SplineKind& r);
 bool parse_enum(std::string_view text, HeadKind& r);
@@ -404,6 +460,7 @@ bool parse_enum(std::string_view text, RegionShape& r);
 bool parse_enum(std::string_view text, SolverKind& r);
 bool parse_enum(std::string_view text, Sampling& r);
 bool parse_enum(std::string_view text, SelectionKind& r);
+bool parse_enum(std::string_view text, SelectionTest& r);
 
 /// A path from the document (photo, mesh, map) resolved against doc.base_dir; absolute paths
 /// are returned as they are.

@@ -72,8 +72,10 @@ struct SelectionSpec {
   bool operator==(const SelectionSpec&) const = default;
 };
 
-/// The selection a project step stores ("all", "box", "sphere", "strands" + "invert"); box and
-/// sphere there select strands with any point inside (project/document.h).
+/// The selection a project step stores, every kind (project/document.h, struct Selection):
+/// the matrix is copied from its column-major array, a project "rect" [x0, y0, x1, y1] becomes
+/// rect_min/rect_max, and "test" falls back to the kind's default (box and sphere: any point;
+/// screen kinds: the root). Values are not checked here: select() and project::validate do.
 SelectionSpec from_project(const project::Selection& sel);
 
 /// Pixel coordinates of p under the spec's view (see the header comment); false when p is
