@@ -9,6 +9,7 @@
 #include "coif/core/log.h"
 #include "coif/core/parallel.h"
 #include "fill.h"
+#include "local_correction.h"
 #include "multigrid.h"
 #include "opennl_solve.h"
 #include "problem.h"
@@ -36,11 +37,29 @@ Status validate(const FieldOptions& o) {
   if (!(o.coarse_scale > 0 && o.coarse_scale <= 1))
     return bad_input(fmt::format("field solve: coarse_scale {} is outside (0, 1]; use 0.5",
                                  o.coarse_scale));
+  if (o.local_margin < 0 || o.local_margin > 64)
+    return bad_input(fmt::format("field solve: local_margin {} is outside [0, 64]; use 0 (off) "
+                                 "or about 8 cells", o.local_margin));
   if (o.cycle_gamma < 1 || o.cycle_gamma > 3)
     return bad_input(fmt::format("field solve: cycle_gamma {} is outside [1, 3]; use 1 (V-cycle) "
                                  "or 2 (W-cycle)", o.cycle_gamma));
   return {};
 }
+
+detail::MultigridOptions multigrid_options(const FieldOptions& o) {
+  detail::MultigridOptions mo;
+  mo.smoothing = o.smoothing;
+  mo.coarse_scale = o.coarse_scale;
+  mo.gamma = o.cycle_gamma;
+  return mo;
+}
+
+constexpr std::int64_t kZeroBlock = 65536;
+// A box over a quarter of the grid costs about as much as the global iterations it saves.
+constexpr double kMaxLocalFraction = 0.5;
+// The box solve stops at this relative residual of its own system: beyond it the leak across the
+// box faces dominates what the global CG still has to remove.
+constexpr double kLocalTolerance = 1e-3;
 
 double norm(const std::vector<double>& v) {
   double s = 0;
@@ -78,24 +97,17 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
   detail::Problem next = detail::build_problem(volume);
   const bool same_cells = multigrid && next.grid.dims == problem.grid.dims &&
                           next.diag == problem.diag;
-  if (same_cells) {
-    for (int c = 0; c < 3; ++c) problem.rhs[c].swap(next.rhs[c]);
-    problem.unknowns = next.unknowns;
-    problem.unreached = next.unreached;
-  } else {
-    multigrid.reset();
-    problem = std::move(next);
-  }
+  if (!same_cells) multigrid.reset();
+  // The previous system is kept until the warm start has compared it with the new one. The
+  // hierarchy refers to `problem` by address, which the move keeps.
+  detail::Problem previous = std::move(problem);
+  problem = std::move(next);
   next = detail::Problem{};
   const detail::Problem& p = problem;
   st.unknowns = p.unknowns;
   st.unreached = p.unreached;
   if (options.preconditioner == Preconditioner::Multigrid && !multigrid && p.unknowns > 0) {
-    detail::MultigridOptions mo;
-    mo.smoothing = options.smoothing;
-    mo.coarse_scale = options.coarse_scale;
-    mo.gamma = options.cycle_gamma;
-    multigrid = std::make_unique<detail::Multigrid>(p, mo);
+    multigrid = std::make_unique<detail::Multigrid>(p, multigrid_options(options));
   }
   st.reused_setup = same_cells && multigrid != nullptr;
   st.levels = options.preconditioner == Preconditioner::Multigrid && multigrid
@@ -110,18 +122,44 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
   auto hook = [&]() {
     if (progress.cancelled()) throw CancelledSolve{};
   };
+  if (warm && p.unknowns > 0) {
+    // Every vector of the solve is 0 at non-unknowns (see problem.h); the previous solution
+    // had values at cells that are no longer unknowns.
+    for (auto& x : solution)
+      parallel_for(0, p.grid.count / kZeroBlock + 1, [&](std::int64_t blk) {
+        const std::int64_t end = std::min(p.grid.count, (blk + 1) * kZeroBlock);
+        for (std::int64_t i = blk * kZeroBlock; i < end; ++i)
+          if (!p.diag[i]) x[i] = 0.0;
+      });
+    if (options.local_margin > 0 && options.preconditioner == Preconditioner::Multigrid) {
+      try {
+        const detail::LocalCorrection lc = detail::correct_locally(
+            p, previous, solution, multigrid_options(options), options.local_margin,
+            kMaxLocalFraction, kLocalTolerance, hook);
+        st.local_cells = lc.applied ? lc.box_cells : 0;
+        st.local_iterations = lc.iterations;
+      } catch (const CancelledSolve&) {
+        solution_dims = glm::ivec3(-1);
+        return cancelled("field solve cancelled by the user");
+      }
+    }
+  }
+  previous = detail::Problem{};
   for (int c = 0; c < 3; ++c) {
     std::vector<double>& x = solution[c];
     if (!warm) x.assign(size_t(p.grid.count), 0.0);
-    // Every vector of the solve is 0 at non-unknowns (see problem.h); the previous solution
-    // had values at cells that are no longer unknowns.
-    for (std::int64_t i = 0; i < p.grid.count; ++i)
-      if (!p.diag[i]) x[i] = 0.0;
     const double bnorm = norm(p.rhs[c]);
     if (p.unknowns == 0 || bnorm == 0) {
       // x = 0 solves it exactly; CG's relative test could never be met from another guess.
       std::fill(x.begin(), x.end(), 0.0);
       continue;
+    }
+    std::vector<double> res(size_t(p.grid.count));
+    if (st.warm) {
+      detail::residual(p, p.rhs[c].data(), x.data(), res.data());
+      st.start_residual[c] = norm(res) / bnorm;
+    } else {
+      st.start_residual[c] = 1.0;
     }
     detail::CgResult r;
     try {
@@ -136,7 +174,6 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
       return cancelled("field solve cancelled by the user");
     }
     st.iterations[c] = r.iterations;
-    std::vector<double> res(size_t(p.grid.count));
     detail::residual(p, p.rhs[c].data(), x.data(), res.data());
     st.residual[c] = norm(res) / bnorm;
     // OpenNL stops on its recursive residual; accept a true residual a little above it.

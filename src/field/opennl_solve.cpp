@@ -15,16 +15,72 @@ namespace coif::field::detail {
 
 /// OpenNL's vector concept over a padded grid: the same storage as std::vector<double>, with a
 /// parallel BLAS (below) instead of FullVector's serial loops.
+///
+/// The solve is bound by memory bandwidth, so the BLAS saves passes over the grid where OpenNL's
+/// CG makes two in a row over the same vectors (its loop: Ad = A d; dot(d, Ad); ...;
+/// rh = dot(r, h); scal(beta, d); axpy(1, h, d); rr = dot(r, r)):
+///  - scal is lazy: the factor is kept and applied by the next axpy into the vector in the same
+///    pass (d = beta d + h), or by any other access first;
+///  - the operator computes dot(d, Ad) while it writes Ad, and dot(r, h) computes dot(r, r) with
+///    it; each is remembered with the versions of both operands (every write bumps a vector's
+///    version) and used only if neither changed since.
+/// The arithmetic is that of the plain operations; only the summation order of the fused dot
+/// products differs (still fixed blocks in a fixed order: the same bits for any thread count).
 class GridVector {
  public:
   typedef double CoeffType;
   explicit GridVector(unsigned int n) : v_(n, 0.0) {}
   unsigned int dimension() const { return unsigned(v_.size()); }
-  double& operator[](unsigned int i) { return v_[i]; }
-  const double& operator[](unsigned int i) const { return v_[i]; }
-  double* data() { return v_.data(); }
-  const double* data() const { return v_.data(); }
-  std::vector<double>& storage() { return v_; }
+  double& operator[](unsigned int i) { return data()[i]; }
+  const double& operator[](unsigned int i) const { return data()[i]; }
+  double* data() {
+    settle();
+    ++version_;
+    return v_.data();
+  }
+  const double* data() const {
+    settle();
+    return v_.data();
+  }
+  std::vector<double>& storage() {
+    settle();
+    ++version_;
+    return v_;
+  }
+  // For the BLAS below.
+  double* raw() { return v_.data(); }
+  const double* raw() const { return v_.data(); }
+  mutable double scale = 1.0;            // pending factor of a lazy scal
+  mutable std::uint64_t version_ = 0;
+  // A remembered dot product with `partner` (this == partner: the squared norm).
+  mutable const GridVector* partner = nullptr;
+  mutable std::uint64_t version_self = 0, version_partner = 0;
+  mutable double cached = 0;
+
+  void settle() const {
+    if (scale == 1.0) return;
+    const double a = scale;
+    scale = 1.0;
+    double* v = const_cast<double*>(v_.data());
+    parallel_for(0, std::int64_t(v_.size() + kChunk - 1) / kChunk, [&](std::int64_t b) {
+      const std::int64_t end = std::min(std::int64_t(v_.size()), (b + 1) * kChunk);
+      for (std::int64_t i = b * kChunk; i < end; ++i) v[i] *= a;
+    });
+    ++version_;
+  }
+  void remember(const GridVector& other, double value) const {
+    partner = &other;
+    version_self = version_;
+    version_partner = other.version_;
+    cached = value;
+  }
+  bool recall(const GridVector& other, double& value) const {
+    if (partner != &other || version_self != version_ || version_partner != other.version_)
+      return false;
+    value = cached;
+    return true;
+  }
+  static constexpr std::int64_t kChunk = 16384;
 
  private:
   std::vector<double> v_;
@@ -49,7 +105,10 @@ void mult(const GridOperator& A, const GridVector& x, GridVector& y) {
   const double* xv = x.data();
   double* yv = y.data();
   const std::uint8_t* d = p.diag.data();
+  // dot(x, y) per slab, summed in slab order below (y is 0 outside the interior slabs).
+  std::vector<double> partial(size_t(P.dims.z + 2), 0.0);
   parallel_for(1, P.dims.z + 1, [&](std::int64_t k) {
+    double dot = 0;
     for (std::int64_t j = 1; j <= P.dims.y; ++j) {
       const std::int64_t row = j * sy + k * sz;
       const double* xr = xv + row;
@@ -62,10 +121,18 @@ void mult(const GridOperator& A, const GridVector& x, GridVector& y) {
         // the identity. Written without a branch (min(d, 1) masks the neighbours) so the loop
         // vectorizes.
         const int di = dr[i];
-        yr[i] = double(di) * xr[i] - double(std::min(di, 1)) * s;
+        const double v = double(di) * xr[i] - double(std::min(di, 1)) * s;
+        yr[i] = v;
+        dot += xr[i] * v;
       }
     }
+    partial[size_t(k)] = dot;
   });
+  double dot = 0;
+  for (double v : partial) dot += v;
+  // Ghost rows and slabs of y are never written: 0 from construction (OpenNL's work vectors)
+  // or from the caller's vector.
+  y.remember(x, dot);
 }
 
 void mult(const MultigridPC& M, const GridVector& x, GridVector& y) { M.mg->apply(x.data(), y.data()); }
@@ -99,31 +166,53 @@ class BLAS<coif::field::detail::GridVector> {
   typedef double CoeffType;
   static void axpy(double a, const VectorType& x, VectorType& y) {
     const double* xv = x.data();
-    double* yv = y.data();
-    coif::parallel_for(0, x.dimension(), [&](std::int64_t i) { yv[i] += a * xv[i]; });
+    const double b = y.scale;
+    y.scale = 1.0;
+    ++y.version_;
+    double* yv = y.raw();
+    const std::int64_t n = x.dimension(), k = VectorType::kChunk;
+    coif::parallel_for(0, (n + k - 1) / k, [&](std::int64_t c) {
+      const std::int64_t end = std::min(n, (c + 1) * k);
+      if (b == 1.0)
+        for (std::int64_t i = c * k; i < end; ++i) yv[i] += a * xv[i];
+      else
+        for (std::int64_t i = c * k; i < end; ++i) yv[i] = b * yv[i] + a * xv[i];
+    });
   }
   static void scal(double a, VectorType& x) {
-    double* xv = x.data();
-    coif::parallel_for(0, x.dimension(), [&](std::int64_t i) { xv[i] *= a; });
+    x.scale *= a;
+    ++x.version_;
   }
   static void copy(const VectorType& x, VectorType& y) {
     std::memcpy(y.data(), x.data(), sizeof(double) * x.dimension());
   }
   static double dot(const VectorType& x, const VectorType& y) {
     using coif::field::detail::kBlock;
+    double s = 0;
+    if (y.recall(x, s) || x.recall(y, s)) return s;
     const std::int64_t n = x.dimension();
     const std::int64_t blocks = (n + kBlock - 1) / kBlock;
-    std::vector<double> partial(size_t(blocks), 0.0);
+    const bool self = &x == &y;
+    std::vector<double> partial(size_t(blocks), 0.0), partial_xx(size_t(blocks), 0.0);
     const double* xv = x.data();
     const double* yv = y.data();
     coif::parallel_for(0, blocks, [&](std::int64_t b) {
       const std::int64_t end = std::min(n, (b + 1) * kBlock);
-      double s = 0;
-      for (std::int64_t i = b * kBlock; i < end; ++i) s += xv[i] * yv[i];
-      partial[size_t(b)] = s;
+      double sxy = 0, sxx = 0;
+      for (std::int64_t i = b * kBlock; i < end; ++i) {
+        sxy += xv[i] * yv[i];
+        sxx += xv[i] * xv[i];
+      }
+      partial[size_t(b)] = sxy;
+      partial_xx[size_t(b)] = sxx;
     });
-    double s = 0;
-    for (double v : partial) s += v;
+    double sxx = 0;
+    for (size_t b = 0; b < partial.size(); ++b) {
+      s += partial[b];
+      sxx += partial_xx[b];
+    }
+    // CG asks for (r, r) right after (r, h): x's squared norm comes with the same pass.
+    if (!self) x.remember(x, sxx);
     return s;
   }
 };

@@ -228,6 +228,41 @@ TEST(FieldSolve, WarmStartAfterAStrokeEditTakesFewerIterations) {
   EXPECT_TRUE(fresh.converged);
 }
 
+// The warm start's local box solve (src/field/local_correction.h) must leave the stopping rule
+// as it was: the final true residual at tolerance on every component, the same field as a solve
+// without it, and a smaller residual for the global CG to start from.
+TEST(FieldSolve, LocalCorrectionAfterAStrokeEditKeepsTheToleranceAndHelps) {
+  const Volume before = test::bench_volume(48);
+  const Volume moved = test::bench_volume(48, {0.0, 0.0, 0.5, 10.0});  // one stroke moved
+  FieldOptions plain_options;
+  plain_options.local_margin = 0;
+  FieldSolver local, plain(plain_options);
+  ASSERT_TRUE(local.solve(before).has_value());
+  ASSERT_TRUE(plain.solve(before).has_value());
+  EXPECT_EQ(local.stats().local_cells, 0);   // a cold solve has nothing to repair
+  ASSERT_TRUE(local.solve(moved).has_value());
+  ASSERT_TRUE(plain.solve(moved).has_value());
+  const FieldStats& a = local.stats();
+  const FieldStats& b = plain.stats();
+  ASSERT_TRUE(a.warm && b.warm);
+  EXPECT_TRUE(a.converged);
+  EXPECT_GT(a.local_cells, 0);
+  EXPECT_LT(a.local_cells, moved.grid.count() / 2) << "the box should cover the edit, not the grid";
+  EXPECT_GT(a.local_iterations, 0);
+  EXPECT_EQ(b.local_cells, 0);
+  const std::vector<glm::dvec3> xa = local.unnormalised(), xb = plain.unnormalised();
+  const glm::dvec3 rel = relative_residual(moved, xa);
+  double worst = 0;
+  for (size_t i = 0; i < xa.size(); ++i) worst = std::max(worst, glm::length(xa[i] - xb[i]));
+  EXPECT_LT(worst, 1e-4);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LE(rel[c], 2e-6) << "component " << c;
+    EXPECT_NEAR(rel[c], a.residual[c], 1e-9);
+    EXPECT_LT(a.start_residual[c] * 10, b.start_residual[c]) << "component " << c;
+    EXPECT_LE(a.iterations[c], b.iterations[c]) << "component " << c;
+  }
+}
+
 TEST(FieldSolve, RefusesAVolumeWithoutConstraintsAndBadOptions) {
   const Volume v = empty_volume({4, 4, 4});
   auto f = solve_field(v);
@@ -245,6 +280,11 @@ TEST(FieldSolve, RefusesAVolumeWithoutConstraintsAndBadOptions) {
   o = {};
   o.smoothing = 0;
   EXPECT_FALSE(solve_field(c, o).has_value());
+  o = {};
+  o.local_margin = -1;
+  auto bad = solve_field(c, o);
+  ASSERT_FALSE(bad.has_value());
+  EXPECT_NE(bad.error().message.find("local_margin"), std::string::npos);
   // A single constraint in an otherwise free box gives its direction everywhere.
   auto g = solve_field(c);
   ASSERT_TRUE(g.has_value());

@@ -38,6 +38,10 @@ struct FieldOptions {
   int cycle_gamma = 2;          ///< coarse corrections per coarse level: 1 V-cycle, 2 W-cycle
   /// FieldSolver only: start from the previous solution when the grid is the same.
   bool warm_start = true;
+  /// FieldSolver warm starts only: before the global CG, solve the residual equation in a box
+  /// around the cells whose kind or Dirichlet data changed, this many cells wider than them on
+  /// every side (0: off). See src/field/local_correction.h.
+  int local_margin = 8;
 };
 
 struct FieldStats {
@@ -50,6 +54,9 @@ struct FieldStats {
   int levels = 0;                         ///< multigrid levels (1 for Jacobi)
   bool reused_setup = false;              ///< FieldSolver reused the previous hierarchy
   bool warm = false;                      ///< started from the previous solution
+  double start_residual[3] = {1, 1, 1};   ///< relative residual the global CG started from
+  std::int64_t local_cells = 0;           ///< cells of the warm start's local box (0: none)
+  int local_iterations = 0;               ///< CG iterations in that box, all components
   double setup_seconds = 0;               ///< system assembly + hierarchy
   double solve_seconds = 0;               ///< the three CG solves
   double total_seconds = 0;               ///< including normalisation and fill
@@ -65,9 +72,13 @@ Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOp
 
 /// For repeated solves (the GUI after each stroke edit): keeps the multigrid hierarchy, reused
 /// while the cells' kinds stay the same, and the last solution, used as the starting guess of
-/// the next solve on the same grid. The gain is bounded by the stopping rule: CG stops at
-/// |r| <= tolerance |b|, and a stroke edit leaves |r| ~ 1e-2 |b|, so a re-solve still needs about
-/// 4 of the 6 orders of magnitude (measured: 25 iterations against 33 cold at 100^3).
+/// the next solve on the same grid. After an edit the old solution's residual sits on the
+/// changed cells (moving one stroke leaves |r| ~ 0.3 |b|, mostly at cells that changed kind);
+/// a box solve around them (FieldOptions::local_margin, src/field/local_correction.h) takes it
+/// to ~2e-3 |b|, and the global CG still has to remove that to |r| <= tolerance |b|: the
+/// correction an edit makes is global (it reaches every cell the stroke's constraints
+/// influence), so the box cannot remove it all (measured at 100^3: 19 global iterations plus
+/// 15 in a 76k-cell box, against 25 without the box and 33 cold).
 class FieldSolver {
  public:
   explicit FieldSolver(FieldOptions options = {});

@@ -42,6 +42,15 @@ const coif::volume::Volume& scene(int n, int edit = 0) {
   return *cache[{n, edit}];
 }
 
+// CPU seconds of the whole process (all threads), user + system: less sensitive than wall time
+// to other jobs on a shared machine.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 double max_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -52,6 +61,11 @@ void report(benchmark::State& state, const FieldStats& st) {
   state.counters["iters"] = st.iterations[0] + st.iterations[1] + st.iterations[2];
   state.counters["max_res"] = std::max({st.residual[0], st.residual[1], st.residual[2]});
   state.counters["setup_s"] = st.setup_seconds;
+  state.counters["solve_s"] = st.solve_seconds;
+  state.counters["start_res"] = std::max({st.start_residual[0], st.start_residual[1],
+                                          st.start_residual[2]});
+  state.counters["box_cells"] = double(st.local_cells);
+  state.counters["box_iters"] = st.local_iterations;
   state.counters["unknowns"] = double(st.unknowns);
   state.counters["solver_MB"] = double(st.solver_bytes) / 1e6;
   state.counters["maxrss_MB"] = max_rss_mb();
@@ -66,30 +80,40 @@ void FieldCold(benchmark::State& state, Preconditioner pc) {
   o.preconditioner = pc;
   o.max_iterations = 20000;
   FieldStats st;
+  double cpu = 0;
   for (auto _ : state) {
+    const double c0 = cpu_seconds();
     auto f = coif::field::solve_field(v, o, &st);
+    cpu += cpu_seconds() - c0;
     if (!f) { state.SkipWithError(f.error().message.c_str()); return; }
     benchmark::DoNotOptimize(f->direction.data());
   }
   report(state, st);
+  state.counters["cpu_s"] = cpu / double(state.iterations());
 }
 
 void FieldWarm(benchmark::State& state) {
   const int n = int(state.range(0));
   const auto& base = scene(n);
   const auto& moved = scene(n, int(state.range(1)));
-  FieldSolver solver;
+  FieldOptions o;
+  if (state.range(2) >= 0) o.local_margin = int(state.range(2));
+  FieldSolver solver(o);
   FieldStats st;
+  double cpu = 0;
   for (auto _ : state) {
     state.PauseTiming();
     (void)solver.solve(base);
     state.ResumeTiming();
+    const double c0 = cpu_seconds();
     auto f = solver.solve(moved);
+    cpu += cpu_seconds() - c0;
     if (!f) { state.SkipWithError(f.error().message.c_str()); return; }
     st = solver.stats();
     benchmark::DoNotOptimize(f->direction.data());
   }
   report(state, st);
+  state.counters["cpu_s"] = cpu / double(state.iterations());
   state.counters["reused_setup"] = st.reused_setup;
 }
 
@@ -97,7 +121,7 @@ void FieldWarm(benchmark::State& state) {
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
     ->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
     ->ReportAggregatesOnly(true)->Iterations(1);
-BENCHMARK(FieldWarm)->Args({100, 1})->Args({100, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
+BENCHMARK(FieldWarm)->Args({100, 1, -1})->Args({100, 2, -1})->Args({100, 1, 0})->Args({100, 1, 4})->Args({100, 1, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
     ->ReportAggregatesOnly(true)->Iterations(1);
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
     ->Arg(128)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)
