@@ -145,6 +145,8 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
     }
   }
   previous = detail::Problem{};
+  detail::CgWorkspace workspace;                 // OpenNL's work vectors, shared by the components
+  std::vector<double> res(size_t(p.grid.count));
   for (int c = 0; c < 3; ++c) {
     std::vector<double>& x = solution[c];
     if (!warm) x.assign(size_t(p.grid.count), 0.0);
@@ -154,7 +156,6 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
       std::fill(x.begin(), x.end(), 0.0);
       continue;
     }
-    std::vector<double> res(size_t(p.grid.count));
     if (st.warm) {
       detail::residual(p, p.rhs[c].data(), x.data(), res.data());
       st.start_residual[c] = norm(res) / bnorm;
@@ -165,7 +166,7 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
     try {
       if (options.preconditioner == Preconditioner::Multigrid)
         r = detail::solve_multigrid_cg(p, *multigrid, p.rhs[c], x, options.tolerance,
-                                       options.max_iterations, hook);
+                                       options.max_iterations, hook, &workspace);
       else
         r = detail::solve_jacobi_cg(p, p.rhs[c], x, options.tolerance, options.max_iterations,
                                     hook, &jacobi_bytes);

@@ -26,10 +26,25 @@ namespace coif::field::detail {
 ///    version) and used only if neither changed since.
 /// The arithmetic is that of the plain operations; only the summation order of the fused dot
 /// products differs (still fixed blocks in a fixed order: the same bits for any thread count).
+// Work vectors of the solves in progress on this thread (see CgWorkspace).
+thread_local CgWorkspace* t_workspace = nullptr;
+
 class GridVector {
  public:
   typedef double CoeffType;
-  explicit GridVector(unsigned int n) : v_(n, 0.0) {}
+  explicit GridVector(unsigned int n) {
+    if (!take(n)) v_.assign(n, 0.0);
+    else std::fill(v_.begin(), v_.end(), 0.0);
+  }
+  GridVector(const GridVector& o) {
+    o.settle();
+    if (!take(o.dimension())) v_ = o.v_;
+    else std::memcpy(v_.data(), o.v_.data(), sizeof(double) * v_.size());
+  }
+  GridVector& operator=(const GridVector&) = delete;
+  ~GridVector() {
+    if (t_workspace != nullptr && !v_.empty()) t_workspace->spare.push_back(std::move(v_));
+  }
   unsigned int dimension() const { return unsigned(v_.size()); }
   double& operator[](unsigned int i) { return data()[i]; }
   const double& operator[](unsigned int i) const { return data()[i]; }
@@ -84,6 +99,20 @@ class GridVector {
 
  private:
   std::vector<double> v_;
+
+  // Reuses a spare vector of the right size: a fresh 8 MB vector costs its page faults and the
+  // kernel's zeroing on every solve, about a tenth of a 100^3 solve.
+  bool take(unsigned int n) {
+    if (t_workspace == nullptr || n == 0) return false;
+    auto& spare = t_workspace->spare;
+    for (size_t i = spare.size(); i-- > 0;)
+      if (spare[i].size() == n) {
+        v_ = std::move(spare[i]);
+        spare.erase(spare.begin() + std::ptrdiff_t(i));
+        return true;
+      }
+    return false;
+  }
 };
 
 /// The matrix-free operator, with OpenNL's `dimension()` and `mult(A, x, y)` (below).
@@ -223,10 +252,16 @@ namespace coif::field::detail {
 
 CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, const std::vector<double>& b,
                             std::vector<double>& x, double tolerance, int max_iterations,
-                            const IterationHook& hook) {
+                            const IterationHook& hook, CgWorkspace* workspace) {
   const unsigned n = unsigned(p.grid.count);
-  GridVector bv(0), xv(0);
-  bv.storage() = b;
+  CgWorkspace* const outer = t_workspace;
+  t_workspace = workspace;
+  struct Restore {
+    CgWorkspace* outer;
+    ~Restore() { t_workspace = outer; }
+  } restore{outer};
+  GridVector bv(n), xv(0);
+  std::memcpy(bv.data(), b.data(), sizeof(double) * n);
   xv.storage().swap(x);
   int calls = 0;
   IterationHook counting = [&]() {

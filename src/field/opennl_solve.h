@@ -15,6 +15,13 @@ struct CgResult {
   bool converged = false;
 };
 
+/// Spare work vectors, reused by the CG solves given the same workspace (OpenNL's CG makes four
+/// grid-sized vectors per solve). Keep one for the duration of a field solve, not longer: it
+/// holds its vectors until destroyed.
+struct CgWorkspace {
+  std::vector<std::vector<double>> spare;
+};
+
 /// Called once per CG iteration; throwing from it stops the solve (used for cancellation).
 using IterationHook = std::function<void()>;
 
@@ -23,7 +30,7 @@ using IterationHook = std::function<void()>;
 /// starting guess on entry.
 CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, const std::vector<double>& b,
                             std::vector<double>& x, double tolerance, int max_iterations,
-                            const IterationHook& hook);
+                            const IterationHook& hook, CgWorkspace* workspace = nullptr);
 
 /// The baseline: OpenNL's SparseMatrix over the unknowns and its Jacobi_Preconditioner. x is the
 /// starting guess on entry (padded, like b).
