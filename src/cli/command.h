@@ -26,5 +26,6 @@ void add_render_command(CLI::App& app, Action& r_action);
 void add_surfaces_command(CLI::App& app, Action& r_action);
 void add_splines_command(CLI::App& app, Action& r_action);
 void add_build_command(CLI::App& app, Action& r_action);
+void add_score_command(CLI::App& app, Action& r_action);
 
 }  // namespace coif::cli

@@ -165,8 +165,15 @@ int run_render(const RenderOptions& o) {
   scene.head_indices = head.indices;
   render::ContextOptions context;
   context.validation = o.validation;
+  context.validation_log = std::make_shared<render::ValidationLog>();
   auto stats = render::render_to_files(scene, *camera, settings, out, aov_path, context);
   if (!stats) return report(stats.error());
+  // With the layer on, any validation message is a bug in Coif, whatever the image looks like
+  // (CI renders with --validation).
+  if (const int n = context.validation_log->count(); n > 0)
+    return report(internal_error(fmt::format(
+        "the Vulkan validation layer reported {} message(s) while rendering; first: {}", n,
+        context.validation_log->counted_messages().front())));
   fmt::print("coif: rendered {} strands to {} ({}x{}, {} fragments, {:.0f} ms on the device)\n",
              strands.strand_count(), fs::absolute(out).string(), width, height,
              stats->fragments, stats->total_ms);

@@ -37,6 +37,7 @@ int run(int argc, char** argv) {
   add_render_command(app, action);
   add_surfaces_command(app, action);
   add_splines_command(app, action);
+  add_score_command(app, action);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "run_command.h"
 
@@ -50,7 +51,8 @@ std::string minimal_project(const std::string& photo) {
 }
 
 TEST(Cli, HelpForEverySubcommandExitsZero) {
-  for (const std::string sub : {"", "head", "check", "info"}) {
+  for (const std::string sub :
+       {"", "build", "head", "check", "info", "orient", "render", "splines", "surfaces"}) {
     std::vector<std::string> args;
     if (!sub.empty()) args.push_back(sub);
     args.push_back("--help");
@@ -134,6 +136,81 @@ TEST(Cli, CheckReportsTheBadFieldByItsPath) {
   r = run_coif({"check", (dir / "does-not-exist.coif").string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("does-not-exist.coif"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+fs::path example_project() {
+  return fs::path(COIF_SOURCE_DIR) / "assets" / "examples" / "long_straight" / "long_straight.coif";
+}
+
+// Width and height from a PNG's IHDR chunk.
+std::pair<unsigned, unsigned> png_size(const fs::path& path) {
+  const std::string b = read_file(path);
+  if (b.size() < 24) return {0, 0};
+  auto be = [&](size_t o) {
+    return unsigned(static_cast<unsigned char>(b[o])) << 24 |
+           unsigned(static_cast<unsigned char>(b[o + 1])) << 16 |
+           unsigned(static_cast<unsigned char>(b[o + 2])) << 8 |
+           unsigned(static_cast<unsigned char>(b[o + 3]));
+  };
+  return {be(16), be(20)};
+}
+
+TEST(Cli, RenderBuildsAProjectWithTheValidationLayerOn) {
+  const fs::path dir = temp_dir("render");
+  const fs::path png = dir / "hair.png";
+  const CommandResult r =
+      run_coif({"render", example_project().string(), "--strands", "1500", "--width", "192",
+                "--height", "160", "--validation", "--aov", "orientation", "--out", png.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(png_size(png), (std::pair<unsigned, unsigned>{192, 160}));
+  EXPECT_TRUE(fs::exists(dir / "hair_orientation.exr"));
+  EXPECT_EQ(r.err.find("VUID"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, RenderFromAViewLiesOverItsPhoto) {
+  const fs::path dir = temp_dir("render-view");
+  const fs::path png = dir / "front.png";
+  const CommandResult r = run_coif({"render", example_project().string(), "--strands", "800",
+                                    "--view", "front", "--out", png.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path photo = example_project().parent_path() / "front.png";
+  EXPECT_EQ(png_size(png), png_size(photo));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, RenderRefusesBadInput) {
+  const fs::path dir = temp_dir("render-bad");
+  const std::string project = example_project().string();
+  EXPECT_EQ(run_coif({"render", project, "--out", (dir / "x.jpg").string()}).status, 1);
+  EXPECT_EQ(run_coif({"render", project, "--view", "top", "--out", (dir / "x.png").string()}).status,
+            1);
+  EXPECT_EQ(run_coif({"render", project, "--camera", "eye 1 2, target 0 0 0",
+                      "--out", (dir / "x.png").string()}).status, 1);
+  const CommandResult missing = run_coif({"render", (dir / "none.glb").string(),
+                                          "--out", (dir / "x.png").string()});
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.err.find("none.glb"), std::string::npos) << missing.err;
+  EXPECT_EQ(run_coif({"render", (dir / "none.glb").string(), "--view", "front",
+                      "--out", (dir / "x.png").string()}).status, 1);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, BuildWritesTheRequestedStrandsAndRefusesBadInput) {
+  const fs::path dir = temp_dir("build");
+  const fs::path glb = dir / "hair.glb";
+  const CommandResult r = run_coif({"build", example_project().string(), "--strands", "700",
+                                    "--out", glb.string(), "--report", (dir / "r.json").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_file(dir / "r.json").find("growth"), std::string::npos);
+  EXPECT_NE(r.out.find("700 strands"), std::string::npos) << r.out;
+  EXPECT_EQ(run_coif({"build", example_project().string(), "--out", (dir / "h.obj").string()})
+                .status, 1);
+  write_file(dir / "bad.coif", "{\"format\": \"coif-project\", \"version\": \"9.0\"}");
+  const CommandResult future = run_coif({"build", (dir / "bad.coif").string(), "--out", glb.string()});
+  EXPECT_EQ(future.status, 1);
+  EXPECT_NE(future.err.find("newer"), std::string::npos) << future.err;
   fs::remove_all(dir);
 }
 
