@@ -21,6 +21,9 @@ namespace coif::field::detail {
 /// rh = dot(r, h); scal(beta, d); axpy(1, h, d); rr = dot(r, r)):
 ///  - scal is lazy: the factor is kept and applied by the next axpy into the vector in the same
 ///    pass (d = beta d + h), or by any other access first;
+///  - axpy into an unscaled vector is lazy too: y += a x is kept until y is read or x is about to
+///    change, which in CG makes the solution update x -= alpha d ride along the pass that
+///    rewrites d (every vector that changes first settles the one depending on it);
 ///  - the operator computes dot(d, Ad) while it writes Ad, and dot(r, h) computes dot(r, r) with
 ///    it; each is remembered with the versions of both operands (every write bumps a vector's
 ///    version) and used only if neither changed since.
@@ -43,6 +46,8 @@ class GridVector {
   }
   GridVector& operator=(const GridVector&) = delete;
   ~GridVector() {
+    release();                       // a vector still reading this one gets its update now
+    if (pend_src != nullptr) pend_src->dependent = nullptr;
     if (t_workspace != nullptr && !v_.empty()) t_workspace->spare.push_back(std::move(v_));
   }
   unsigned int dimension() const { return unsigned(v_.size()); }
@@ -50,6 +55,7 @@ class GridVector {
   const double& operator[](unsigned int i) const { return data()[i]; }
   double* data() {
     settle();
+    release();
     ++version_;
     return v_.data();
   }
@@ -59,6 +65,7 @@ class GridVector {
   }
   std::vector<double>& storage() {
     settle();
+    release();
     ++version_;
     return v_;
   }
@@ -71,9 +78,37 @@ class GridVector {
   mutable const GridVector* partner = nullptr;
   mutable std::uint64_t version_self = 0, version_partner = 0;
   mutable double cached = 0;
+  // A lazy axpy: this += pend_a * (pend_src's stored values, unchanged since: a vector settles
+  // its `dependent` before its stored values change). The logical value is
+  // scale * (stored + pend_a * pend_src): deferral happens only at scale 1.
+  mutable const GridVector* pend_src = nullptr;
+  mutable double pend_a = 0;
+  mutable const GridVector* dependent = nullptr;
+
+  /// Settles the vector whose pending update reads this one (before this one's storage changes).
+  void release() const {
+    if (dependent != nullptr) dependent->apply_pending();
+  }
+  void apply_pending() const {
+    if (pend_src == nullptr) return;
+    release();
+    const GridVector* src = pend_src;
+    const double a = pend_a;
+    pend_src = nullptr;
+    src->dependent = nullptr;
+    double* v = const_cast<double*>(v_.data());
+    const double* sv = src->v_.data();
+    parallel_for(0, std::int64_t(v_.size() + kChunk - 1) / kChunk, [&](std::int64_t b) {
+      const std::int64_t end = std::min(std::int64_t(v_.size()), (b + 1) * kChunk);
+      for (std::int64_t i = b * kChunk; i < end; ++i) v[i] += a * sv[i];
+    });
+    ++version_;
+  }
 
   void settle() const {
+    apply_pending();
     if (scale == 1.0) return;
+    release();
     const double a = scale;
     scale = 1.0;
     double* v = const_cast<double*>(v_.data());
@@ -195,15 +230,42 @@ class BLAS<coif::field::detail::GridVector> {
   typedef double CoeffType;
   static void axpy(double a, const VectorType& x, VectorType& y) {
     const double* xv = x.data();
+    if (y.scale == 1.0) {
+      // Deferred (see GridVector): y's stored values stay as they are until it is read.
+      y.settle();
+      y.release();
+      x.release();
+      y.pend_src = &x;
+      y.pend_a = a;
+      x.dependent = &y;
+      ++y.version_;
+      return;
+    }
+    // y = b y + a x in one pass, with the update that reads y's old values riding along.
+    y.apply_pending();
     const double b = y.scale;
     y.scale = 1.0;
+    const VectorType* dep = y.dependent;
+    double da = 0;
+    double* dv = nullptr;
+    if (dep != nullptr) {
+      dep->release();
+      da = dep->pend_a;
+      dv = const_cast<double*>(dep->raw());
+      dep->pend_src = nullptr;
+      ++dep->version_;
+      y.dependent = nullptr;
+    }
     ++y.version_;
     double* yv = y.raw();
     const std::int64_t n = x.dimension(), k = VectorType::kChunk;
     coif::parallel_for(0, (n + k - 1) / k, [&](std::int64_t c) {
       const std::int64_t end = std::min(n, (c + 1) * k);
-      if (b == 1.0)
-        for (std::int64_t i = c * k; i < end; ++i) yv[i] += a * xv[i];
+      if (dv != nullptr)
+        for (std::int64_t i = c * k; i < end; ++i) {
+          dv[i] += da * yv[i];
+          yv[i] = b * yv[i] + a * xv[i];
+        }
       else
         for (std::int64_t i = c * k; i < end; ++i) yv[i] = b * yv[i] + a * xv[i];
     });
