@@ -155,16 +155,15 @@ int run_score(const ScoreOptions& o) {
       log::warning("{}: {} hair fragments did not fit the renderer's pool; coverage may be low",
                    where, frame->stats.dropped_fragments);
 
-    auto score = score_view(field, *region, frame->orientation, o.params);
+    auto silhouette = rendered_silhouette(frame->orientation, photo.width, photo.height, o.params);
+    if (!silhouette) return report(silhouette.error());
+    auto score = score_view(field, *region, *silhouette, frame->orientation, o.params);
     if (!score) return report(score.error());
     rows.push_back({v, std::string(project::to_string(view.side)), view.photo, *score});
 
     if (!o.masks.empty()) {
-      std::vector<std::uint8_t> silhouette(frame->orientation.size() / 2);
-      for (std::size_t i = 0; i < silhouette.size(); ++i)
-        silhouette[i] = frame->orientation[2 * i + 1] >= o.params.coverage;
       const fs::path dir(o.masks);
-      for (auto [mask, name] : {std::pair{&*region, "photo_hair"}, std::pair{&silhouette, "rendered_hair"}})
+      for (auto [mask, name] : {std::pair{&*region, "photo_hair"}, std::pair{&*silhouette, "rendered_hair"}})
         if (Status ok = write_mask(*mask, photo.width, photo.height,
                                    dir / fmt::format("view{}_{}.png", v, name));
             !ok)
@@ -197,6 +196,7 @@ int run_score(const ScoreOptions& o) {
     j["project"] = o.project;
     j["strands"] = strands.strand_count();
     j["thresholds"] = {{"confidence", o.params.confidence}, {"coverage", o.params.coverage},
+                       {"silhouette_coverage", o.params.silhouette_coverage},
                        {"texture", o.params.texture}};
     j["views"] = nlohmann::json::array();
     for (const ViewRow& r : rows)
@@ -242,6 +242,14 @@ void add_score_command(CLI::App& app, Action& r_action) {
   cmd->add_option("--confidence", o->params.confidence,
                   "Photo orientation confidence that counts as confident hair")
       ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  cmd->add_option("--coverage", o->params.coverage,
+                  "Rendered hair coverage where strand directions are compared")
+      ->check(CLI::Range(0.001f, 1.0f))
+      ->capture_default_str();
+  cmd->add_option("--silhouette-coverage", o->params.silhouette_coverage,
+                  "Rendered hair coverage that starts the silhouette (closed afterwards)")
+      ->check(CLI::Range(0.001f, 1.0f))
       ->capture_default_str();
   cmd->add_option("--texture", o->params.texture,
                   "Fine-texture RMS (gray levels in [0, 1]) that marks hair in a photo without alpha")

@@ -86,24 +86,39 @@ Result<std::vector<std::uint8_t>> photo_hair_region(const imaging::Image& photo,
   return region;
 }
 
+Result<std::vector<std::uint8_t>> rendered_silhouette(const std::vector<float>& aov, int width,
+                                                      int height, const ScoreParams& params) {
+  const std::size_t n = static_cast<std::size_t>(std::max(0, width)) * std::max(0, height);
+  if (n == 0 || aov.size() != 2 * n)
+    return bad_input(fmt::format("score: the rendered orientation has {} values, expected {} ({}x{}x2)",
+                                 aov.size(), 2 * n, width, height));
+  std::vector<std::uint8_t> silhouette(n);
+  for (std::size_t i = 0; i < n; ++i) silhouette[i] = aov[2 * i + 1] >= params.silhouette_coverage;
+  cv::Mat mask(height, width, CV_8U, silhouette.data());
+  morph(mask, cv::MORPH_CLOSE, params.close_radius);
+  if (mask.data != silhouette.data()) std::memcpy(silhouette.data(), mask.data, n);
+  return silhouette;
+}
+
 Result<ViewScore> score_view(const imaging::OrientationField& field,
                              const std::vector<std::uint8_t>& region,
+                             const std::vector<std::uint8_t>& silhouette,
                              const std::vector<float>& aov, const ScoreParams& params) {
   const std::size_t n = static_cast<std::size_t>(field.width) * field.height;
-  if (field.empty() || region.size() != n || aov.size() != 2 * n)
+  if (field.empty() || region.size() != n || silhouette.size() != n || aov.size() != 2 * n)
     return bad_input(fmt::format(
-        "score: the photo field is {}x{} ({} pixels) but the hair region has {} and the "
-        "rendered orientation {} values (expected {})",
-        field.width, field.height, n, region.size(), aov.size(), 2 * n));
+        "score: the photo field is {}x{} ({} pixels) but the hair region has {}, the rendered "
+        "silhouette {} and the rendered orientation {} values (expected {})",
+        field.width, field.height, n, region.size(), silhouette.size(), aov.size(), 2 * n));
   ViewScore s;
   double sum = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool rendered = aov[2 * i + 1] >= params.coverage;
+    const bool rendered = silhouette[i] != 0;
     const bool photo = region[i] != 0;
     s.rendered_hair += rendered;
     s.photo_hair += photo;
     s.intersection += rendered && photo;
-    if (rendered && photo && field.confidence[i] >= params.confidence) {
+    if (aov[2 * i + 1] >= params.coverage && photo && field.confidence[i] >= params.confidence) {
       sum += imaging::angle_difference(aov[2 * i], field.angle[i]);
       ++s.compared;
     }

@@ -8,9 +8,12 @@
 //                 project's imaging parameters), over the pixels that are confident hair in the
 //                 photo (field confidence >= ScoreParams::confidence AND inside the photo's hair
 //                 region) and covered by rendered hair (AOV coverage >= ScoreParams::coverage).
-//   IoU           intersection over union of the rendered hair's silhouette (coverage >=
-//                 ScoreParams::coverage; the head is drawn, so hair behind it is occluded, but
-//                 only hair counts) and the photo's hair region.
+//   IoU           intersection over union of the rendered hair's silhouette and the photo's
+//                 hair region. The silhouette is where the AOV coverage is >=
+//                 ScoreParams::silhouette_coverage, closed like the photo's region (below) so
+//                 that the gaps between sparse strands count as hair, as they do in the photo:
+//                 otherwise the IoU would measure strand density, not shape. The head is drawn,
+//                 so hair behind it is occluded, but only hair counts (the AOV's coverage).
 //
 // The photo's hair region (photo_hair_region()). A general photo does not say where its hair
 // is, so it is estimated, and this is the weakest part of the score:
@@ -39,6 +42,9 @@ namespace coif::cli {
 struct ScoreParams {
   float confidence = 0.3f;   ///< photo field confidence for "confident hair", [0, 1]
   float coverage = 0.5f;     ///< rendered hair coverage for "covered by hair", (0, 1]
+  /// Rendered coverage that starts the silhouette (before the close), (0, 1]. Low, because
+  /// the photo's region counts translucent hair too (a fringe over the face still has texture).
+  float silhouette_coverage = 0.1f;
   float texture = 0.006f;    ///< high-pass RMS (gray levels in [0, 1]) for "hair texture"
   float texture_sigma = 1.5f;  ///< px, the blur the high-pass subtracts
   /// px, the window of the RMS: small, so that one strong edge (a shoulder against the
@@ -67,11 +73,18 @@ struct ViewScore {
   std::int64_t intersection = 0;   ///< pixels in both
 };
 
-/// Scores one view. `region` is photo_hair_region()'s mask, `aov` the renderer's orientation
-/// AOV at the photo's size (width*height*2: angle in [0, pi), coverage in [0, 1]).
+/// The rendered hair's silhouette: width*height bytes, 1 inside (see the header comment).
+/// `aov` is width*height*2 (angle, coverage); BadInput when its size is not that.
+Result<std::vector<std::uint8_t>> rendered_silhouette(const std::vector<float>& aov, int width,
+                                                      int height, const ScoreParams& params = {});
+
+/// Scores one view. `region` is photo_hair_region()'s mask, `silhouette` rendered_silhouette()'s,
+/// `aov` the renderer's orientation AOV at the photo's size (width*height*2: angle in [0, pi),
+/// coverage in [0, 1]); angles are compared where aov coverage >= params.coverage.
 /// BadInput when the sizes disagree.
 Result<ViewScore> score_view(const imaging::OrientationField& field,
                              const std::vector<std::uint8_t>& region,
+                             const std::vector<std::uint8_t>& silhouette,
                              const std::vector<float>& aov, const ScoreParams& params = {});
 
 }  // namespace coif::cli
