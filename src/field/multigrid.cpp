@@ -94,7 +94,7 @@ Multigrid::Multigrid(const Problem& problem, const MultigridOptions& options)
     dims = (dims + 1) / 2;
     auto level = std::make_unique<Level>();
     level->grid = Padded(dims);
-    level->parallel = cells(dims) >= options.parallel_cells;
+    level->parallel = cells(dims) >= options.parallel_coarse_cells;
     const bool par_src = coarse_.empty() ? cells(F.dims) >= options.parallel_cells
                                          : coarse_.back()->parallel;
     Level& c = *level;

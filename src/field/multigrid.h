@@ -33,7 +33,11 @@ struct MultigridOptions {
   /// piecewise-constant aggregation needs for a level-independent rate; coarse levels are cheap).
   int gamma = 2;
   std::int64_t coarsest_cells = 64;    ///< coarsen until a level has at most this many cells
-  std::int64_t parallel_cells = 32768; ///< levels with fewer cells run serially
+  std::int64_t parallel_cells = 32768;  ///< a finest level with fewer cells runs serially
+  /// Coarse levels with fewer cells run serially. On 2 hyperthreads a 50^3 level (the first
+  /// coarse level at 100^3: eight 3 MB sweeps per preconditioner application) loses more to
+  /// fork/join than it gains: serial, the 100^3 cold solve took 0.40-0.48 s against 0.56 s.
+  std::int64_t parallel_coarse_cells = 262144;
 };
 
 class Multigrid {

@@ -7,9 +7,17 @@
 // residual |b - A x| / |b| <= tolerance. The result is normalised and holes are filled (see
 // OrientationField).
 //
-// Preconditioners: Multigrid (default) is a symmetric geometric V-cycle over the voxel grid
+// Preconditioners: Multigrid (default) is a symmetric geometric W-cycle over the voxel grid
 // with a matrix-free operator; Jacobi is OpenNL's own Jacobi preconditioner on OpenNL's
-// SparseMatrix, the baseline (about 50x slower at 100^3).
+// SparseMatrix, the baseline (about 60x slower at 100^3).
+//
+// Cost: the multigrid solve is bound by memory bandwidth (a 100^3 grid vector is 8.5 MB, and
+// each CG iteration streams about twenty of them). OpenNL's CG loop is kept, and its vector type
+// (src/field/opennl_solve.cpp) saves passes: dot products computed by the pass that writes their
+// operand, lazy scal and axpy merged into the next pass over the same vector, work vectors reused
+// across the three components instead of page-faulted in for each (together ~15% less CPU time
+// than plain BLAS passes). The three components are solved one after the other: in lock-step they
+// would share only the 1-byte cell codes per cell, against 8-byte values per vector and component.
 //
 // Free cells that no constraint can reach through free cells (pockets sealed by removed cells)
 // are not solved; they are filled like removed cells.

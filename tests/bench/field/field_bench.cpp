@@ -3,10 +3,15 @@
 // to a relative residual of 1e-6 on all three components.
 //   FieldCold/Multigrid/N   cold one-off solve (solve_field), N^3 cells
 //   FieldCold/Jacobi/100    the baseline: OpenNL's Jacobi-PCG on OpenNL's SparseMatrix
-//   FieldWarm/100/1         FieldSolver re-solve, warm from the last field, after moving one
+//   FieldWarm/100/1/-1      FieldSolver re-solve, warm from the last field, after moving one
 //                           stroke (the curtain's middle spline pushed out 0.5 cm, flow turned 10 deg)
-//   FieldWarm/100/2         the same after perturbing a whole surface (curtain shifted 0.1 cm and
+//   FieldWarm/100/2/-1      the same after perturbing a whole surface (curtain shifted 0.1 cm and
 //                           its flow turned 3 degrees)
+//   FieldWarm/100/1/M       the one-stroke edit with FieldOptions::local_margin = M (0: no local
+//                           box solve before the global CG; -1 above: the default)
+// Counters: iters (global CG iterations, all components), start_res (largest relative residual
+// the global CG started from), box_cells / box_iters (the warm start's local solve), cpu_s (CPU
+// seconds of all threads per solve: compare it when the machine is shared).
 // Every case repeats and reports medians (the CPU is shared with other builds: noisy). The
 // summary at the end gives the speed-up and warm/cold ratio from the medians of this one run.
 #include <benchmark/benchmark.h>
@@ -121,7 +126,7 @@ void FieldWarm(benchmark::State& state) {
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
     ->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
     ->ReportAggregatesOnly(true)->Iterations(1);
-BENCHMARK(FieldWarm)->Args({100, 1, -1})->Args({100, 2, -1})->Args({100, 1, 0})->Args({100, 1, 4})->Args({100, 1, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
+BENCHMARK(FieldWarm)->Args({100, 1, -1})->Args({100, 2, -1})->Args({100, 1, 0})->Args({100, 1, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
     ->ReportAggregatesOnly(true)->Iterations(1);
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
     ->Arg(128)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)
@@ -134,9 +139,13 @@ BENCHMARK_CAPTURE(FieldCold, Jacobi, Preconditioner::Jacobi)
 class Summary : public benchmark::ConsoleReporter {
  public:
   std::map<std::string, double> median_ms;
+  std::map<std::string, std::map<std::string, double>> counters;
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
-      if (r.aggregate_name == "median") median_ms[r.run_name.str()] = r.GetAdjustedRealTime();
+      if (r.aggregate_name == "median") {
+        median_ms[r.run_name.str()] = r.GetAdjustedRealTime();
+        for (const auto& [k, c] : r.counters) counters[r.run_name.str()][k] = c.value;
+      }
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -152,14 +161,32 @@ int main(int argc, char** argv) {
       if (name.rfind(prefix, 0) == 0) return ms;
     return 0.0;
   };
+  auto counter = [&](const std::string& prefix, const std::string& key) {
+    for (const auto& [name, c] : summary.counters)
+      if (name.rfind(prefix, 0) == 0 && c.count(key)) return c.at(key);
+    return 0.0;
+  };
   const double mg = get("FieldCold/Multigrid/100"), jac = get("FieldCold/Jacobi/100"),
-               warm = get("FieldWarm/100/1"), warm_all = get("FieldWarm/100/2");
-  std::printf("\nsummary (medians of this run, %d threads):\n", coif::thread_count());
-  if (mg > 0) std::printf("  multigrid cold 100^3: %.0f ms\n", mg);
+               warm = get("FieldWarm/100/1/-1"), warm_all = get("FieldWarm/100/2/-1"),
+               warm_plain = get("FieldWarm/100/1/0");
+  std::printf("\nsummary (medians of this run, %d threads; targets: cold 100^3 <= 500 ms, warm "
+              "after one stroke <= 30%% of cold):\n", coif::thread_count());
+  if (mg > 0)
+    std::printf("  multigrid cold 100^3: %.0f ms (%.0f ms CPU), %.0f CG iterations\n", mg,
+                1e3 * counter("FieldCold/Multigrid/100", "cpu_s"),
+                counter("FieldCold/Multigrid/100", "iters"));
   if (mg > 0 && jac > 0) std::printf("  Jacobi baseline: %.0f ms, multigrid %.1fx faster\n", jac, jac / mg);
   if (mg > 0 && warm > 0)
-    std::printf("  warm re-solve after moving one stroke: %.0f ms = %.0f%% of cold\n", warm,
-                100 * warm / mg);
+    std::printf("  warm re-solve after moving one stroke: %.0f ms = %.0f%% of cold (%.0f ms CPU); "
+                "local box %.0f cells, %.0f box + %.0f global iterations from |r| = %.1e |b|\n",
+                warm, 100 * warm / mg, 1e3 * counter("FieldWarm/100/1/-1", "cpu_s"),
+                counter("FieldWarm/100/1/-1", "box_cells"),
+                counter("FieldWarm/100/1/-1", "box_iters"), counter("FieldWarm/100/1/-1", "iters"),
+                counter("FieldWarm/100/1/-1", "start_res"));
+  if (mg > 0 && warm_plain > 0)
+    std::printf("    without the box: %.0f ms = %.0f%% of cold, %.0f iterations from |r| = %.1e |b|\n",
+                warm_plain, 100 * warm_plain / mg, counter("FieldWarm/100/1/0", "iters"),
+                counter("FieldWarm/100/1/0", "start_res"));
   if (mg > 0 && warm_all > 0)
     std::printf("  warm re-solve after perturbing a whole surface: %.0f ms = %.0f%% of cold\n",
                 warm_all, 100 * warm_all / mg);
