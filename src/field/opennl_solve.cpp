@@ -150,6 +150,21 @@ class GridVector {
   }
 };
 
+/// sum x[i] y[i] over [0, n) with four interleaved partial sums (independent add chains), added
+/// in a fixed order: the same bits for the same inputs.
+inline double dot4(const double* x, const double* y, std::int64_t n) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  std::int64_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += x[i] * y[i];
+    s1 += x[i + 1] * y[i + 1];
+    s2 += x[i + 2] * y[i + 2];
+    s3 += x[i + 3] * y[i + 3];
+  }
+  for (; i < n; ++i) s0 += x[i] * y[i];
+  return (s0 + s1) + (s2 + s3);
+}
+
 /// The matrix-free operator, with OpenNL's `dimension()` and `mult(A, x, y)` (below).
 struct GridOperator {
   const Problem* problem;
@@ -185,10 +200,11 @@ void mult(const GridOperator& A, const GridVector& x, GridVector& y) {
         // the identity. Written without a branch (min(d, 1) masks the neighbours) so the loop
         // vectorizes.
         const int di = dr[i];
-        const double v = double(di) * xr[i] - double(std::min(di, 1)) * s;
-        yr[i] = v;
-        dot += xr[i] * v;
+        yr[i] = double(di) * xr[i] - double(std::min(di, 1)) * s;
       }
+      // The row's share of dot(x, y), from L1 and in a separate loop so the stencil loop above
+      // vectorizes (an in-order reduction would keep it scalar).
+      dot += dot4(xr + 1, yr + 1, P.dims.x);
     }
     partial[size_t(k)] = dot;
   });
@@ -289,13 +305,11 @@ class BLAS<coif::field::detail::GridVector> {
     const double* yv = y.data();
     coif::parallel_for(0, blocks, [&](std::int64_t b) {
       const std::int64_t end = std::min(n, (b + 1) * kBlock);
-      double sxy = 0, sxx = 0;
-      for (std::int64_t i = b * kBlock; i < end; ++i) {
-        sxy += xv[i] * yv[i];
-        sxx += xv[i] * xv[i];
-      }
-      partial[size_t(b)] = sxy;
-      partial_xx[size_t(b)] = sxx;
+      const std::int64_t i0 = b * kBlock;
+      partial[size_t(b)] = coif::field::detail::dot4(xv + i0, yv + i0, end - i0);
+      // The block is in L1/L2 now: the second product costs no memory traffic.
+      partial_xx[size_t(b)] = self ? partial[size_t(b)]
+                                   : coif::field::detail::dot4(xv + i0, xv + i0, end - i0);
     });
     double sxx = 0;
     for (size_t b = 0; b < partial.size(); ++b) {
