@@ -39,7 +39,7 @@ Status validate(const FieldOptions& o) {
                                  o.coarse_scale));
   if (o.local_margin < 0 || o.local_margin > 64)
     return bad_input(fmt::format("field solve: local_margin {} is outside [0, 64]; use 0 (off) "
-                                 "or about 8 cells", o.local_margin));
+                                 "or about 16 cells", o.local_margin));
   if (o.cycle_gamma < 1 || o.cycle_gamma > 3)
     return bad_input(fmt::format("field solve: cycle_gamma {} is outside [1, 3]; use 1 (V-cycle) "
                                  "or 2 (W-cycle)", o.cycle_gamma));

@@ -234,9 +234,11 @@ TEST(FieldSolve, WarmStartAfterAStrokeEditTakesFewerIterations) {
 TEST(FieldSolve, LocalCorrectionAfterAStrokeEditKeepsTheToleranceAndHelps) {
   const Volume before = test::bench_volume(48);
   const Volume moved = test::bench_volume(48, {0.0, 0.0, 0.5, 10.0});  // one stroke moved
-  FieldOptions plain_options;
+  FieldOptions plain_options, local_options;
   plain_options.local_margin = 0;
-  FieldSolver local, plain(plain_options);
+  local_options.local_margin = 6;   // the default 16 is sized for 100^3: at 48^3 the box would
+                                    // exceed half the grid and be skipped
+  FieldSolver local(local_options), plain(plain_options);
   ASSERT_TRUE(local.solve(before).has_value());
   ASSERT_TRUE(plain.solve(before).has_value());
   EXPECT_EQ(local.stats().local_cells, 0);   // a cold solve has nothing to repair

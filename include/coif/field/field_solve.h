@@ -49,7 +49,7 @@ struct FieldOptions {
   /// FieldSolver warm starts only: before the global CG, solve the residual equation in a box
   /// around the cells whose kind or Dirichlet data changed, this many cells wider than them on
   /// every side (0: off). See src/field/local_correction.h.
-  int local_margin = 8;
+  int local_margin = 16;
 };
 
 struct FieldStats {
@@ -83,10 +83,12 @@ Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOp
 /// the next solve on the same grid. After an edit the old solution's residual sits on the
 /// changed cells (moving one stroke leaves |r| ~ 0.3 |b|, mostly at cells that changed kind);
 /// a box solve around them (FieldOptions::local_margin, src/field/local_correction.h) takes it
-/// to ~2e-3 |b|, and the global CG still has to remove that to |r| <= tolerance |b|: the
+/// to ~5e-4 |b|, and the global CG still has to remove that to |r| <= tolerance |b|: the
 /// correction an edit makes is global (it reaches every cell the stroke's constraints
-/// influence), so the box cannot remove it all (measured at 100^3: 19 global iterations plus
-/// 15 in a 76k-cell box, against 25 without the box and 33 cold).
+/// influence), so the box cannot remove it all. Measured at 100^3 (2 threads): 16 global
+/// iterations plus 16 in a 200k-cell box, against 25 without the box and 33 cold; wall time
+/// ~55% of a cold solve (the 30% goal is not met: that would need the global CG to start near
+/// 1e-5 |b|).
 class FieldSolver {
  public:
   explicit FieldSolver(FieldOptions options = {});

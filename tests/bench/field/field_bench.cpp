@@ -126,7 +126,7 @@ void FieldWarm(benchmark::State& state) {
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
     ->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
     ->ReportAggregatesOnly(true)->Iterations(1);
-BENCHMARK(FieldWarm)->Args({100, 1, -1})->Args({100, 2, -1})->Args({100, 1, 0})->Args({100, 1, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
+BENCHMARK(FieldWarm)->Args({100, 1, -1})->Args({100, 2, -1})->Args({100, 1, 0})->Args({100, 1, 8})->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
     ->ReportAggregatesOnly(true)->Iterations(1);
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
     ->Arg(128)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)
