@@ -1,5 +1,7 @@
 #include "coif/styling/styling_step.h"
 
+#include "coif/styling/body_collision.h"
+
 #include <array>
 #include <cmath>
 #include <set>
@@ -261,6 +263,7 @@ Status apply_styling_step(Strands& strands, const project::StylingStep& step, st
   if (!prep) return prep.error();
   Strands work = strands;
   COIF_TRY(run(work, *prep, index, ctx));
+  if (ctx.head) push_out_of_body(work, *ctx.head);
   strands = std::move(work);
   return {};
 }
@@ -275,7 +278,11 @@ Status apply_styling_steps(Strands& strands, std::span<const project::StylingSte
     prepared.push_back(std::move(*prep));
   }
   Strands work = strands;
-  for (std::size_t i = 0; i < prepared.size(); ++i) COIF_TRY(run(work, prepared[i], i, ctx));
+  for (std::size_t i = 0; i < prepared.size(); ++i) {
+    COIF_TRY(run(work, prepared[i], i, ctx));
+    // After every step, so the next tool starts from hair that lies outside the body.
+    if (ctx.head) push_out_of_body(work, *ctx.head);
+  }
   strands = std::move(work);
   return {};
 }
