@@ -1,5 +1,7 @@
 #include "coif/head/mesh_io.h"
 
+#include "coif/core/atomic_write.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -157,35 +159,22 @@ Status write_mesh(const TriMesh& mesh, const std::filesystem::path& path) {
   if (!is_supported_mesh_extension(path))
     return bad_input(fmt::format("{}: unsupported mesh format '{}'; use .obj, .ply, .off or .stl",
                                  name, path.extension().string()));
-  std::error_code ec;
-  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(folder, ec))
-    return not_found(fmt::format("{}: the folder '{}' does not exist; create it first", name, folder.string()));
-  // Same folder (so rename is atomic), same extension (OpenMesh picks the writer by it).
-  const std::filesystem::path temp =
-      folder / fmt::format(".{}.tmp{}{}", path.stem().string(), static_cast<long>(::getpid()), path.extension().string());
   OpenMesh::IO::Options options = OpenMesh::IO::Options::Default;
   if (lower_extension(path) != ".stl" && mesh.has_vertex_normals()) options += OpenMesh::IO::Options::VertexNormal;
-  bool ok = false;
-  std::string messages;
-  {
-    CaptureOpenMeshMessages capture;
-    ok = OpenMesh::IO::write_mesh(mesh, temp.string(), options, 10);
-    messages = capture.errors();
-  }
-  if (!ok) {
-    std::filesystem::remove(temp, ec);
+  // The temporary file keeps the extension: OpenMesh picks the writer by it.
+  return write_file_atomically(path, [&](const std::filesystem::path& temp) -> Status {
+    bool ok = false;
+    std::string messages;
+    {
+      CaptureOpenMeshMessages capture;
+      ok = OpenMesh::IO::write_mesh(mesh, temp.string(), options, 10);
+      messages = capture.errors();
+    }
+    if (ok) return {};
     return io_error(fmt::format("{}: could not write the mesh{}; check that the folder is writable "
                                 "and the disk is not full",
                                 name, messages.empty() ? "" : " (" + messages + ")"));
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    return io_error(fmt::format("{}: could not replace the file ({})", name, ec.message()));
-  }
-  return {};
+  });
 }
 
 }  // namespace coif::head

@@ -8,7 +8,7 @@
 
 #include "coif/core/log.h"
 #include "coif/growth/growth_settings.h"
-#include "coif/pipeline/head_body.h"
+#include "coif/volume/head_body.h"
 #include "coif/pipeline/project_volume.h"
 #include "coif/volume/constraints.h"
 #include "coif/volume/volume_edit.h"
@@ -227,7 +227,7 @@ struct Pipeline::Impl {
       grid.error().prepend("volume");
       return grid.error();
     }
-    HeadBody body(*head);
+    volume::HeadBody body(*head);
     if (!base_volume || base_head_generation != head_generation ||
         !same_grid(base_volume->grid, *grid)) {
       auto v = volume::make_volume(*spec, &body, progress);

@@ -1,52 +1,26 @@
 #include "coif/render/image_io.h"
 
-#include <atomic>
-#include <system_error>
+#include "coif/core/atomic_write.h"
 
 #include <fmt/format.h>
 #include <OpenImageIO/imageio.h>
-#include <unistd.h>
 
 namespace coif::render {
 namespace {
 
-// A temporary name in the destination's folder (so the rename cannot cross file systems) that
-// keeps the extension, because OpenImageIO picks the format from it.
-std::filesystem::path temporary_beside(const std::filesystem::path& path) {
-  static std::atomic<unsigned> serial{0};
-  std::filesystem::path tmp = path;
-  tmp.replace_filename(fmt::format(".{}.tmp-{}-{}{}", path.stem().string(), ::getpid(),
-                                   serial.fetch_add(1), path.extension().string()));
-  return tmp;
-}
-
+// The format follows the destination's extension (a .png name gets PNG even though OpenImageIO
+// writes to the temporary name, which keeps the extension).
 Status write_atomically(const std::filesystem::path& path, const OIIO::ImageSpec& spec,
                         OIIO::TypeDesc type, const void* pixels) {
-  const std::filesystem::path folder =
-      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec))
-    return io_error(fmt::format("{}: the folder {} does not exist: create it first",
-                                path.string(), folder.string()));
-  const std::filesystem::path tmp = temporary_beside(path);
   auto out = OIIO::ImageOutput::create(path.string());
   if (!out)
     return bad_input(fmt::format("{}: OpenImageIO cannot write this file type ({}): use .png or .exr",
                                  path.string(), OIIO::geterror()));
-  if (!out->open(tmp.string(), spec) || !out->write_image(type, pixels) || !out->close()) {
-    const std::string why = out->geterror();
-    out.reset();
-    std::filesystem::remove(tmp, ec);
-    return io_error(fmt::format("{}: writing failed: {}", path.string(), why));
-  }
-  out.reset();
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return io_error(fmt::format("{}: could not move the finished file into place: {}",
-                                path.string(), ec.message()));
-  }
-  return {};
+  return write_file_atomically(path, [&](const std::filesystem::path& tmp) -> Status {
+    if (!out->open(tmp.string(), spec) || !out->write_image(type, pixels) || !out->close())
+      return io_error(fmt::format("{}: writing failed: {}", path.string(), out->geterror()));
+    return {};
+  });
 }
 
 }  // namespace

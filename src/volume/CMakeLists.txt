@@ -1,3 +1,3 @@
 coif_add_stage(volume
   SOURCES volume.cpp volume_edit.cpp triangle_box.cpp voxelize.cpp constraints.cpp
-  PUBLIC_DEPS coif::core glm::glm)
+  PUBLIC_DEPS coif::core coif::head glm::glm)

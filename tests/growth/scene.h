@@ -10,22 +10,12 @@
 #include "coif/field/field_solve.h"
 #include "coif/head/head_model.h"
 #include "coif/volume/constraints.h"
+#include "coif/volume/head_body.h"
 #include "coif/volume/volume.h"
 
 namespace coif::test {
 
-class HeadBody final : public volume::BodyQuery {
- public:
-  explicit HeadBody(const head::HeadModel& h) : head_(h) {}
-  bool inside(const glm::dvec3& p) const override { return head_.inside(p); }
-  volume::BodyPoint closest(const glm::dvec3& p) const override {
-    const head::SurfacePoint s = head_.closest(p);
-    return {s.point, s.normal, static_cast<volume::BodyPart>(s.part)};
-  }
-
- private:
-  const head::HeadModel& head_;
-};
+using volume::HeadBody;
 
 struct GrowthScene {
   head::HeadModel head;

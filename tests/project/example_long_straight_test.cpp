@@ -81,9 +81,9 @@ TEST(ExampleLongStraight, StrokesLieInThePhotoFrame) {
       }
     // Landmarks agree with the alignment they document.
     for (const Landmark& l : v.alignment.landmarks) {
-      const glm::dvec2 h = photo_to_head(v.alignment, l.photo);
-      EXPECT_NEAR(h.x, l.head.x, 1e-9);
-      EXPECT_NEAR(h.y, l.head.y, 1e-9);
+      const glm::dvec2 mapped = photo_to_head(v.alignment, l.photo);
+      EXPECT_NEAR(mapped.x, l.head.x, 1e-9);
+      EXPECT_NEAR(mapped.y, l.head.y, 1e-9);
     }
   }
 }
