@@ -133,8 +133,11 @@ Result<MeshFile> read_mesh(const std::filesystem::path& path) {
   const std::string problems = describe_problems(check);
   if (!problems.empty()) return bad_input(fmt::format("{}: {}", name, problems));
 
-  const bool face_uv = options.face_has_texcoord();
-  const bool vertex_uv = options.vertex_has_texcoord();
+  // STL has no texture coordinates by definition, but OpenMesh's STL reader leaves the requested
+  // texcoord flags set, which would pass zeros off as uv.
+  const bool has_uv_format = lower_extension(path) != ".stl";
+  const bool face_uv = has_uv_format && options.face_has_texcoord();
+  const bool vertex_uv = has_uv_format && options.vertex_has_texcoord();
   if (face_uv || vertex_uv) {
     out.corner_uv.reserve(mesh.n_faces());
     for (auto f : mesh.faces()) {

@@ -183,6 +183,13 @@ TEST_F(MeshFiles, BadScalpSpecsAreExplained) {
   auto no_uv = HeadModel::load(plain, by_uv);
   ASSERT_FALSE(no_uv);
   EXPECT_THAT(no_uv.error().message, HasSubstr("plain.obj: the mesh has no texture coordinates"));
+  // STL cannot carry texture coordinates at all; OpenMesh's reader must not make zeros of them.
+  auto plain_mesh = read_mesh(plain);
+  ASSERT_TRUE(plain_mesh);
+  ASSERT_TRUE(write_mesh(plain_mesh->mesh, dir_ / "plain.stl"));
+  auto stl_uv = HeadModel::load(dir_ / "plain.stl", by_uv);
+  ASSERT_FALSE(stl_uv);
+  EXPECT_THAT(stl_uv.error().message, HasSubstr("plain.stl: the mesh has no texture coordinates"));
   ScalpSpec out_of_range;
   out_of_range.vertices = {0, 1, 100000};
   auto bad_index = HeadModel::load(plain, out_of_range);
