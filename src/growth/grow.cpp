@@ -93,8 +93,6 @@ double distance_bound(const volume::Grid& g, const std::vector<float>& dist, con
   return best;
 }
 
-enum class Stop : std::uint8_t { Length, Edge, Deleted, Body };
-
 }  // namespace
 
 // field::sample_neighbourhood's rule (Gaussian weights exp(-|p - c|^2 / h^2) over the 3x3x3
@@ -136,147 +134,158 @@ glm::dvec3 sample_direction(const field::OrientationField& f, const glm::dvec3& 
   return field::sample(f, p);
 }
 
-Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& volume,
-                             const field::OrientationField& field,
-                             std::span<const Follicle> follicles, const ScalarMap& length_map,
-                             const GrowOptions& options, GrowStats* r_stats, Progress& progress) {
+StrandGrower::StrandGrower(const head::HeadModel& head, const volume::Volume& volume,
+                           const field::OrientationField& field, const GrowOptions& options)
+    : head_(&head), volume_(&volume), field_(&field), options_(options) {}
+
+Result<StrandGrower> StrandGrower::create(const head::HeadModel& head,
+                                          const volume::Volume& volume,
+                                          const field::OrientationField& field,
+                                          const GrowOptions& options) {
   COIF_TRY(check_options(options));
   const volume::Grid& g = volume.grid;
   if (g.dims != field.grid.dims || g.origin != field.grid.origin || g.cell != field.grid.cell ||
       std::int64_t(volume.kind.size()) != g.count() ||
       std::int64_t(field.direction.size()) != g.count())
     return internal_error("growth: the orientation field was not solved on this volume's grid");
+  StrandGrower grower(head, volume, field, options);
+  grower.step_ = options.step > 0 ? options.step : 0.5 * g.cell;
+  const int reach = std::max(1, int(std::ceil(grower.step_ / g.cell)));
+  grower.near_ = near_body_cells(head, g, reach);
+  grower.centre_dist_ = centre_distances(head, g, grower.near_);
+  return grower;
+}
+
+std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) const {
+  if (!(target > 0)) return std::nullopt;
+  const volume::Grid& g = volume_->grid;
+  const glm::dvec3 root = f.point + options_.root_offset * f.normal;
+  const glm::ivec3 root_cell = g.cell_of(root);
+  if (!g.contains(root_cell) || (volume_->marks[g.index(root_cell)] & volume::kDeleted) ||
+      head_->inside(root))
+    return std::nullopt;
+  const double step = step_;
+  std::vector<glm::dvec3> poly;
+  poly.reserve(std::size_t(target / step) + 2);
+  poly.push_back(root);
+  glm::dvec3 p = root, d = f.normal;
+  GrownStrand out;
+  double travelled = 0;
+  while (travelled < target * (1 - 1e-12)) {
+    const double h = std::min(step, target - travelled);
+    const glm::dvec3 q = p + h * d;
+    const glm::ivec3 cq = g.cell_of(q);
+    if (!g.contains(cq)) { out.stop = GrowStop::Edge; break; }
+    const std::int64_t iq = g.index(cq);
+    if (volume_->marks[iq] & volume::kDeleted) { out.stop = GrowStop::Deleted; break; }
+    const glm::ivec3 cp = g.cell_of(p);  // inside the grid: p was accepted
+    if ((near_[g.index(cp)] || near_[iq]) &&
+        distance_bound(g, centre_dist_, p) <= h * (1 + 1e-9)) {
+      ++out.body_tests;
+      if (head_->ray_cast(p, d, h)) { out.stop = GrowStop::Body; break; }
+    }
+    poly.push_back(q);
+    travelled += h;
+    p = q;
+    glm::dvec3 next = sample_direction(*field_, p, options_.sampling);
+    if (glm::dot(next, d) < 0) next = -next;
+    const double len = glm::length(next);
+    if (len > 1e-9) d = next / len;
+  }
+  out.steps = std::int64_t(poly.size()) - 1;
+  if (poly.size() < 2) return std::nullopt;
+  out.length = travelled;
+  std::vector<glm::dvec3> res;
+  std::span<const glm::dvec3> final_points = poly;
+  if (options_.points_per_strand >= 2) {
+    res.reserve(std::size_t(options_.points_per_strand));
+    resample_polyline(poly, options_.points_per_strand, res);
+    final_points = res;
+  }
+  out.points.reserve(final_points.size());
+  for (const glm::dvec3& v : final_points) out.points.emplace_back(v);
+  // Radius by arc-length fraction along the output points.
+  double len = 0;
+  for (std::size_t i = 1; i < out.points.size(); ++i)
+    len += glm::length(glm::dvec3(out.points[i] - out.points[i - 1]));
+  out.radius.resize(out.points.size());
+  double at = 0;
+  for (std::size_t i = 0; i < out.points.size(); ++i) {
+    if (i > 0) at += glm::length(glm::dvec3(out.points[i] - out.points[i - 1]));
+    const double t = len > 0 ? std::min(at / len, 1.0) : 0.0;
+    out.radius[i] = float(taper_radius(t, options_.root_radius, options_.tip_radius));
+  }
+  return out;
+}
+
+Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& volume,
+                             const field::OrientationField& field,
+                             std::span<const Follicle> follicles, const ScalarMap& length_map,
+                             const GrowOptions& options, GrowStats* r_stats, Progress& progress) {
+  auto made = StrandGrower::create(head, volume, field, options);
+  if (!made) return made.error();
+  const StrandGrower& grower = *made;
   ProgressStage stage(progress, "growth");
 
-  const double step = options.step > 0 ? options.step : 0.5 * g.cell;
-  const int reach = std::max(1, int(std::ceil(step / g.cell)));
-  const std::vector<std::uint8_t> near = near_body_cells(head, g, reach);
-  const std::vector<float> centre_dist = centre_distances(head, g, near);
-  const int points = options.points_per_strand;
-
   const std::int64_t n = std::int64_t(follicles.size());
-  std::vector<std::vector<glm::vec3>> out_points(n);
-  std::vector<double> out_length(n, 0.0);
-  std::atomic<std::int64_t> steps{0}, tests{0}, dropped{0}, bald{0}, done{0};
-  std::atomic<std::int64_t> stops[4] = {0, 0, 0, 0};
+  std::vector<std::optional<GrownStrand>> grown(static_cast<std::size_t>(n));
+  std::atomic<std::int64_t> bald{0}, done{0};
 
   parallel_for_dynamic(0, n, [&](std::int64_t s) {
     if (progress.cancelled()) return;
     const Follicle& f = follicles[s];
     const double target = options.length * double(length_map.sample(f.uv));
-    if (!(target > 0)) {
-      bald.fetch_add(1, std::memory_order_relaxed);
-      return;
-    }
-    const glm::dvec3 root = f.point + options.root_offset * f.normal;
-    const glm::ivec3 root_cell = g.cell_of(root);
-    if (!g.contains(root_cell) || (volume.marks[g.index(root_cell)] & volume::kDeleted) ||
-        head.inside(root)) {
-      dropped.fetch_add(1, std::memory_order_relaxed);
-      return;
-    }
-    std::vector<glm::dvec3> poly;
-    poly.reserve(std::size_t(target / step) + 2);
-    poly.push_back(root);
-    glm::dvec3 p = root, d = f.normal;
-    double travelled = 0;
-    std::int64_t local_tests = 0;
-    Stop stop = Stop::Length;
-    while (travelled < target * (1 - 1e-12)) {
-      const double h = std::min(step, target - travelled);
-      const glm::dvec3 q = p + h * d;
-      const glm::ivec3 cq = g.cell_of(q);
-      if (!g.contains(cq)) { stop = Stop::Edge; break; }
-      const std::int64_t iq = g.index(cq);
-      if (volume.marks[iq] & volume::kDeleted) { stop = Stop::Deleted; break; }
-      const glm::ivec3 cp = g.cell_of(p);  // inside the grid: p was accepted
-      if ((near[g.index(cp)] || near[iq]) && distance_bound(g, centre_dist, p) <= h * (1 + 1e-9)) {
-        ++local_tests;
-        if (head.ray_cast(p, d, h)) { stop = Stop::Body; break; }
-      }
-      poly.push_back(q);
-      travelled += h;
-      p = q;
-      glm::dvec3 next = sample_direction(field, p, options.sampling);
-      if (glm::dot(next, d) < 0) next = -next;
-      const double len = glm::length(next);
-      if (len > 1e-9) d = next / len;
-    }
-    steps.fetch_add(std::int64_t(poly.size()) - 1, std::memory_order_relaxed);
-    tests.fetch_add(local_tests, std::memory_order_relaxed);
-    if (poly.size() < 2) {
-      dropped.fetch_add(1, std::memory_order_relaxed);
-    } else {
-      stops[int(stop)].fetch_add(1, std::memory_order_relaxed);
-      std::vector<glm::dvec3> res;
-      std::span<const glm::dvec3> final_points = poly;
-      if (points >= 2) {
-        res.reserve(points);
-        resample_polyline(poly, points, res);
-        final_points = res;
-      }
-      auto& dst = out_points[s];
-      dst.reserve(final_points.size());
-      for (const glm::dvec3& v : final_points) dst.emplace_back(v);
-      out_length[s] = travelled;
-    }
+    if (!(target > 0)) bald.fetch_add(1, std::memory_order_relaxed);
+    else grown[std::size_t(s)] = grower.grow(f, target);
     const std::int64_t k = done.fetch_add(1, std::memory_order_relaxed) + 1;
     if ((k & 1023) == 0) progress.update(double(k) / double(n));
   });
   if (progress.cancelled()) return cancelled();
 
   // Assemble in follicle order (deterministic whatever the schedule).
+  GrowStats st;
   Strands strands;
   strands.offsets.assign(1, 0);
-  std::int64_t total = 0, kept = 0;
+  std::int64_t total = 0;
   double length_sum = 0;
-  for (std::int64_t s = 0; s < n; ++s) {
-    if (out_points[s].empty()) continue;
-    total += std::int64_t(out_points[s].size());
-    strands.offsets.push_back(std::uint32_t(total));
-    length_sum += out_length[s];
-    ++kept;
+  std::int64_t stops[4] = {0, 0, 0, 0};
+  for (const auto& g : grown) {
+    if (!g) continue;
+    total += std::int64_t(g->points.size());
+    strands.offsets.push_back(std::uint32_t(std::min<std::int64_t>(total, UINT32_MAX)));
+    length_sum += g->length;
+    st.steps += g->steps;
+    st.body_tests += g->body_tests;
+    ++stops[int(g->stop)];
+    ++st.strands;
   }
   if (total > std::int64_t(UINT32_MAX))
     return bad_input(fmt::format("{} strand points exceed the 4 billion a strand set can hold: "
                                  "lower the strand count or the points per strand", total));
   strands.positions.resize(std::size_t(total));
   strands.radius.resize(std::size_t(total));
-  std::vector<std::int64_t> slot(n, -1);
+  std::vector<std::int64_t> slot(std::size_t(n), -1);
   for (std::int64_t s = 0, k = 0; s < n; ++s)
-    if (!out_points[s].empty()) slot[s] = k++;
+    if (grown[std::size_t(s)]) slot[std::size_t(s)] = k++;
   parallel_for(0, n, [&](std::int64_t s) {
-    if (slot[s] < 0) return;
-    const std::size_t first = strands.offsets[slot[s]];
-    const auto& src = out_points[s];
-    // Radius by arc-length fraction along the output points.
-    double len = 0;
-    for (std::size_t i = 1; i < src.size(); ++i) len += glm::length(src[i] - src[i - 1]);
-    double at = 0;
-    for (std::size_t i = 0; i < src.size(); ++i) {
-      if (i > 0) at += glm::length(src[i] - src[i - 1]);
-      strands.positions[first + i] = src[i];
-      const double t = len > 0 ? std::min(at / len, 1.0) : 0.0;
-      strands.radius[first + i] = float(taper_radius(t, options.root_radius, options.tip_radius));
-    }
+    if (slot[std::size_t(s)] < 0) return;
+    const GrownStrand& g = *grown[std::size_t(s)];
+    std::copy(g.points.begin(), g.points.end(),
+              strands.positions.begin() + strands.offsets[std::size_t(slot[std::size_t(s)])]);
+    std::copy(g.radius.begin(), g.radius.end(),
+              strands.radius.begin() + strands.offsets[std::size_t(slot[std::size_t(s)])]);
   });
 
-  if (r_stats) {
-    GrowStats& st = *r_stats;
-    st = {};
-    st.strands = kept;
-    st.points = total;
-    st.steps = steps.load();
-    st.stopped_length = stops[int(Stop::Length)].load();
-    st.stopped_edge = stops[int(Stop::Edge)].load();
-    st.stopped_deleted = stops[int(Stop::Deleted)].load();
-    st.stopped_body = stops[int(Stop::Body)].load();
-    st.dropped = dropped.load();
-    st.bald = bald.load();
-    st.body_tests = tests.load();
-    st.mean_length = kept > 0 ? length_sum / double(kept) : 0.0;
-  }
-  if (kept == 0)
+  st.points = total;
+  st.stopped_length = stops[int(GrowStop::Length)];
+  st.stopped_edge = stops[int(GrowStop::Edge)];
+  st.stopped_deleted = stops[int(GrowStop::Deleted)];
+  st.stopped_body = stops[int(GrowStop::Body)];
+  st.bald = bald.load();
+  st.dropped = n - st.bald - st.strands;
+  st.mean_length = st.strands > 0 ? length_sum / double(st.strands) : 0.0;
+  if (r_stats) *r_stats = st;
+  if (st.strands == 0)
     return bad_input(fmt::format(
         "no strand could grow from {} follicles: every one was bald (length map 0), outside the "
         "volume, in deleted cells or blocked by the body at its first step",

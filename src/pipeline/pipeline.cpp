@@ -118,6 +118,7 @@ struct Pipeline::Impl {
   std::optional<field::OrientationField> field;
 
   std::optional<Strands> grown, styled;
+  growth::GrowOptions grow_options;  // of the last growth run: styling grows new strands alike
   StageReport reports[kPipelineStageCount];
 
   Impl(project::Document d, PipelineOptions o) : doc(std::move(d)), options(o) {
@@ -287,6 +288,7 @@ struct Pipeline::Impl {
       return s.error();
     }
     grown = std::move(*s);
+    grow_options = settings->grow;
     reports[int(PipelineStage::Growth)].sizes = {
         {"follicles", double(st.follicles.placed)},
         {"strands", double(st.grow.strands)},
@@ -310,6 +312,8 @@ struct Pipeline::Impl {
     styling::ToolContext ctx;
     ctx.head = &*head;
     ctx.field = &*field;
+    ctx.volume = &*volume;
+    ctx.growth = grow_options;
     ctx.project_seed = doc.seeds.project;
     COIF_TRY(styling::apply_styling_steps(s, doc.styling, ctx));
 #else

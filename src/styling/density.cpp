@@ -10,6 +10,7 @@
 #include "coif/core/parallel.h"
 #include "coif/head/head_model.h"
 #include "coif/styling/random.h"
+#include "coif/styling/strand_ops.h"
 
 namespace coif::styling {
 
@@ -125,14 +126,14 @@ Result<DensityReport> adjust_density(Strands& strands, const Mask& mask,
   }
   if (rep.target == rep.before) return rep;
 
-  if (!ctx.field)
-    return bad_input("density: adding strands needs the 3D orientation field to grow them; "
-                     "none was given (solve the field first)");
+  if (!ctx.field || !ctx.volume)
+    return bad_input("density: adding strands needs the volume and its 3D orientation field to "
+                     "grow them; none was given (solve the field first)");
   if (!(max_density > 0.0))
     return bad_input("density: the uv region does not cover any scalp; move it inside [0,1]^2");
 
   // New strands look like the region's own (medians), else the growth defaults.
-  GrowStrandParams g = params.growth;
+  NewStrandShape g = params.growth;
   {
     std::vector<double> len, pts, r0, r1;
     for (std::size_t i : members) {
@@ -141,18 +142,26 @@ Result<DensityReport> adjust_density(Strands& strands, const Mask& mask,
       r0.push_back(strands.radius[strands.offsets[i]]);
       r1.push_back(strands.radius[strands.offsets[i + 1] - 1]);
     }
-    const GrowStrandParams d;
-    if (g.length <= 0.0) g.length = median(len, d.length);
-    if (g.points <= 0) g.points = int(median(pts, d.points));
-    if (g.root_radius <= 0.0) g.root_radius = median(r0, d.root_radius);
-    if (g.tip_radius <= 0.0) g.tip_radius = median(r1, d.tip_radius);
+    if (g.length <= 0.0) g.length = median(len, 25.0);
+    if (g.points <= 0) g.points = int(median(pts, 32.0));
+    if (g.root_radius <= 0.0) g.root_radius = median(r0, 0.006);
+    if (g.tip_radius <= 0.0) g.tip_radius = median(r1, 0.002);
     g.length = std::max(g.length, 1e-3);
     g.points = std::max(g.points, 2);
   }
 
+  growth::GrowOptions options = ctx.growth;
+  options.length = g.length;
+  options.points_per_strand = g.points;
+  options.root_radius = g.root_radius;
+  options.tip_radius = g.tip_radius;
+  auto made = growth::StrandGrower::create(head, *ctx.volume, *ctx.field, options);
+  if (!made) return made.error();
+  const growth::StrandGrower& grower = *made;
+
   // Follicle k tries draws (k, 0), (k, 1), ...: independent of the thread schedule.
   const int missing = rep.target - rep.before;
-  std::vector<std::optional<StrandPatch>> grown(static_cast<std::size_t>(missing));
+  std::vector<std::optional<growth::GrownStrand>> grown(static_cast<std::size_t>(missing));
   const double envelope = max_density * 1.05;  // midpoint maxima underestimate slightly
   parallel_for_dynamic(0, missing, [&](std::int64_t k) {
     for (int attempt = 0; attempt < 20; ++attempt) {
@@ -166,7 +175,7 @@ Result<DensityReport> adjust_density(Strands& strands, const Mask& mask,
         if (uniform01(params.seed, 3 * std::uint64_t(k) + 2, stream) * envelope > a) continue;
         const auto sp = head.uv_to_scalp(uv);
         if (!sp) continue;
-        grown[std::size_t(k)] = grow_strand(*ctx.field, &head, sp->point, sp->normal, g);
+        grown[std::size_t(k)] = grower.grow(growth::Follicle{uv, sp->point, sp->normal}, g.length);
         break;
       }
       if (grown[std::size_t(k)]) return;
@@ -176,16 +185,17 @@ Result<DensityReport> adjust_density(Strands& strands, const Mask& mask,
   for (std::size_t k = 0; k < grown.size(); ++k) {
     auto& s = grown[k];
     if (!s) continue;
+    std::vector<glm::vec3> color;
     if (has_color) {
       // Colour profile (by normalised arc length) of a strand of the region, else of strand 0.
       const std::size_t donor = members.empty() ? 0 : members[k % members.size()];
-      std::vector<double> t(s->positions.size());
+      std::vector<double> t(s->points.size());
       for (std::size_t j = 0; j < t.size(); ++j) t[j] = double(j) / double(t.size() - 1);
       StrandPatch tmp;
       retaper(strands, donor, t, tmp);
-      s->color = std::move(tmp.color);
+      color = std::move(tmp.color);
     }
-    strands.add_strand(s->positions, s->radius, s->color);
+    strands.add_strand(s->points, s->radius, color);
     ++rep.added;
   }
   if (rep.added < missing)

@@ -65,7 +65,7 @@ TEST(Density, OnlySelectedStrandsAreRemoved) {
 TEST(Density, AddsGrownStrandsInTheRegion) {
   const head::HeadModel& h = test::canonical_head();
   const Strands before = test::head_strands(200, 16);
-  ToolContext ctx{&h, &test::head_field()};
+  ToolContext ctx = test::head_context();
   DensityParams p;
   p.region.shape = UvRegion::Shape::Circle;
   p.region.center = {0.5, 0.5};
@@ -81,7 +81,11 @@ TEST(Density, AddsGrownStrandsInTheRegion) {
   for (std::size_t i = before.strand_count(); i < a.strand_count(); ++i) {
     const auto uv = h.scalp_to_uv(glm::dvec3(a.positions[a.offsets[i]]));
     ASSERT_TRUE(uv);
-    EXPECT_TRUE(p.region.contains(*uv));
+    // Roots sit growth's root_offset (0.005 cm) above the skin, so their uv may lie a hair
+    // outside the region's edge.
+    UvRegion near_region = p.region;
+    near_region.radius += 1e-3;
+    EXPECT_TRUE(near_region.contains(*uv));
     EXPECT_EQ(a.points_in(i), 16u);  // the region's median
     for (const auto& q : a.strand_positions(i).subspan(1)) EXPECT_FALSE(h.inside(glm::dvec3(q)));
   }
@@ -90,10 +94,50 @@ TEST(Density, AddsGrownStrandsInTheRegion) {
   EXPECT_TRUE(test::identical(a, b));
   // Without the field nothing can grow: a clear error and the strands unchanged.
   Strands c = before;
-  auto bad = adjust_density(c, select_all(before), p, ToolContext{&h, nullptr});
+  ToolContext no_field = ctx;
+  no_field.field = nullptr;
+  no_field.volume = nullptr;
+  auto bad = adjust_density(c, select_all(before), p, no_field);
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().message.find("field"), std::string::npos);
   EXPECT_TRUE(test::identical(c, before));
+}
+
+}  // namespace
+}  // namespace coif::styling
+
+namespace coif::styling {
+namespace {
+
+// New strands grow by the growth stage's rule over the volume, so they respect what the user
+// pruned: no point of an added strand lies in a deleted cell (a bare field march would not know).
+TEST(Density, AddedStrandsStopAtDeletedCells) {
+  const head::HeadModel& h = test::canonical_head();
+  volume::Volume pruned = test::head_volume();
+  const volume::Grid& g = pruned.grid;
+  // Delete every cell more than 8 cm below the scalp centre: the strands must end above it.
+  const double floor_y = h.scalp_center().y - 8.0;
+  for (std::int64_t i = 0; i < g.count(); ++i)
+    if (g.center(g.coords(i)).y < floor_y) pruned.marks[std::size_t(i)] |= volume::kDeleted;
+  ToolContext ctx = test::head_context();
+  ctx.volume = &pruned;
+  const Strands before = test::head_strands(100, 16);
+  DensityParams p;
+  p.region.shape = UvRegion::Shape::Circle;
+  p.region.center = {0.5, 0.6};
+  p.region.radius = 0.25;
+  p.density = 3.0;
+  p.growth.length = 30.0;
+  Strands a = before;
+  auto r = adjust_density(a, select_all(before), p, ctx);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_GT(r->added, 0);
+  for (std::size_t i = before.strand_count(); i < a.strand_count(); ++i)
+    for (const glm::vec3& q : a.strand_positions(i)) {
+      const glm::ivec3 c = g.cell_of(glm::dvec3(q));
+      ASSERT_TRUE(g.contains(c));
+      EXPECT_FALSE(pruned.marks[std::size_t(g.index(c))] & volume::kDeleted) << "strand " << i;
+    }
 }
 
 }  // namespace

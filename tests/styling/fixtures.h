@@ -1,7 +1,8 @@
 #pragma once
 // Strands for the styling tests, made without the growth stage: analytic strands hanging from a
-// sphere, straight strands hanging from a plane, and strands grown with styling::grow_strand on
-// the canonical head through a synthetic "hair falls outwards then down" field.
+// sphere, straight strands hanging from a plane, and strands grown by the growth stage's rule
+// (growth::StrandGrower) on the canonical head through a synthetic "hair falls outwards then
+// down" field instead of a solved one.
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -13,7 +14,10 @@
 #include "coif/field/orientation_field.h"
 #include "coif/growth/strands.h"
 #include "coif/head/head_model.h"
-#include "coif/styling/grow_strand.h"
+#include "coif/growth/grow.h"
+#include "coif/volume/head_body.h"
+#include "coif/volume/volume.h"
+#include "coif/styling/context.h"
 #include "coif/styling/random.h"
 #include "coif/styling/selection.h"
 #include "coif/styling/strand_ops.h"
@@ -80,16 +84,29 @@ inline const head::HeadModel& canonical_head() {
   return *h;
 }
 
-/// A field over the head's box (+5 cm): outwards from the scalp centre near the head, turning
-/// to straight down ~4 cm out; cell 1 cm.
+/// The canonical head's volume: its box + 5 cm, 1 cm cells, cells inside the head removed.
+inline const volume::Volume& head_volume() {
+  static std::unique_ptr<volume::Volume> v = [] {
+    const head::HeadModel& h = canonical_head();
+    volume::VolumeSpec spec;
+    spec.box_min = h.bounds_min() - 5.0;
+    spec.box_max = h.bounds_max() + 5.0;
+    spec.cell_size = 1.0;
+    const volume::HeadBody body(h);
+    auto r = volume::make_volume(spec, &body);
+    if (!r) throw std::runtime_error(r.error().message);
+    return std::make_unique<volume::Volume>(std::move(*r));
+  }();
+  return *v;
+}
+
+/// A field on head_volume()'s grid: outwards from the scalp centre near the head, turning to
+/// straight down ~4 cm out.
 inline const field::OrientationField& head_field() {
   static std::unique_ptr<field::OrientationField> f = [] {
     const head::HeadModel& h = canonical_head();
     auto out = std::make_unique<field::OrientationField>();
-    const glm::dvec3 lo = h.bounds_min() - 5.0, hi = h.bounds_max() + 5.0;
-    out->grid.origin = lo;
-    out->grid.cell = 1.0;
-    out->grid.dims = glm::ivec3(glm::ceil(hi - lo));
+    out->grid = head_volume().grid;
     const glm::dvec3 c = h.scalp_center();
     out->direction.resize(std::size_t(out->grid.count()));
     out->own.assign(std::size_t(out->grid.count()), 1);
@@ -106,21 +123,33 @@ inline const field::OrientationField& head_field() {
   return *f;
 }
 
+/// The context the tools get in the pipeline, on the test head, volume and field.
+inline styling::ToolContext head_context() {
+  styling::ToolContext ctx;
+  ctx.head = &canonical_head();
+  ctx.field = &head_field();
+  ctx.volume = &head_volume();
+  return ctx;
+}
+
 /// Strands grown on the canonical head from a jittered uv grid (about `count` of them).
 inline Strands head_strands(int count, int points, double length = 20.0) {
   const head::HeadModel& h = canonical_head();
   Strands s;
   const int side = int(std::ceil(std::sqrt(double(count))));
-  styling::GrowStrandParams g;
+  growth::GrowOptions g;
   g.length = length;
-  g.points = points;
+  g.points_per_strand = points;
+  g.sampling = growth::FieldSampling::Trilinear;
+  auto grower = growth::StrandGrower::create(h, head_volume(), head_field(), g);
+  if (!grower) throw std::runtime_error(grower.error().message);
   for (int i = 0; i < side * side && int(s.strand_count()) < count; ++i) {
     const glm::dvec2 uv((i % side + 0.5 + 0.4 * (styling::uniform01(3, i, 0) - 0.5)) / side,
                         (i / side + 0.5 + 0.4 * (styling::uniform01(3, i, 1) - 0.5)) / side * 0.95);
     const auto sp = h.uv_to_scalp(uv);
     if (!sp) continue;
-    const auto st = styling::grow_strand(head_field(), &h, sp->point, sp->normal, g);
-    if (st) s.add_strand(st->positions, st->radius);
+    const auto st = grower->grow(growth::Follicle{uv, sp->point, sp->normal}, length);
+    if (st) s.add_strand(st->points, st->radius);
   }
   return s;
 }

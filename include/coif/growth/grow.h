@@ -24,7 +24,9 @@
 //
 // Deterministic (no randomness here; follicle order is kept) and parallel over strands.
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <vector>
 
 #include "coif/core/progress.h"
 #include "coif/core/result.h"
@@ -89,5 +91,49 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
                              std::span<const Follicle> follicles, const ScalarMap& length_map,
                              const GrowOptions& options, GrowStats* r_stats = nullptr,
                              Progress& progress = null_progress());
+
+/// Why one strand stopped growing.
+enum class GrowStop : std::uint8_t { Length, Edge, Deleted, Body };
+
+/// One strand as the growth rule traced it: points resampled to points_per_strand (or every
+/// step when that is 0) and their radii tapered root to tip.
+struct GrownStrand {
+  std::vector<glm::vec3> points;
+  std::vector<float> radius;
+  double length = 0;            ///< cm travelled
+  GrowStop stop = GrowStop::Length;
+  std::int64_t steps = 0;       ///< steps taken
+  std::int64_t body_tests = 0;  ///< segment ray casts against the body
+};
+
+/// The growth rule above for one follicle at a time, with the tables of cells near the body
+/// and their distances computed once. grow_strands uses it for every follicle; the density
+/// styling tool uses it for the strands it adds, so they grow exactly like the others.
+/// Keeps references to head, volume and field: they must outlive it. grow() is thread-safe.
+class StrandGrower {
+ public:
+  /// BadInput for options out of range; Internal when field and volume grids differ.
+  static Result<StrandGrower> create(const head::HeadModel& head, const volume::Volume& volume,
+                                     const field::OrientationField& field,
+                                     const GrowOptions& options);
+
+  /// Grows the strand of `follicle` to `target_length` cm (the length map already applied).
+  /// nullopt when it cannot grow at all: a target of 0 (bald), a root outside the volume, in
+  /// a deleted cell or inside the body, or blocked at its first step.
+  std::optional<GrownStrand> grow(const Follicle& follicle, double target_length) const;
+
+  const GrowOptions& options() const { return options_; }
+
+ private:
+  StrandGrower(const head::HeadModel& head, const volume::Volume& volume,
+               const field::OrientationField& field, const GrowOptions& options);
+  const head::HeadModel* head_;
+  const volume::Volume* volume_;
+  const field::OrientationField* field_;
+  GrowOptions options_;
+  double step_ = 0;
+  std::vector<std::uint8_t> near_;   ///< per cell: a step starting here may meet the body
+  std::vector<float> centre_dist_;   ///< per near cell: distance of its centre to the body
+};
 
 }  // namespace coif::growth

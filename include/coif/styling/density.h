@@ -10,11 +10,13 @@
 //   - Too many: the strands to remove are drawn without replacement (a seeded Fisher-Yates
 //     shuffle of the candidates in index order), the others keep their order.
 //   - Too few: new follicles are drawn uniformly by area over the region (rejection sampling of
-//     uv against the area density, counter-based random numbers from the seed) and grown with
-//     grow_strand along ctx.field; new strands are appended after the existing ones. Their
-//     length, point count and radii default to the medians of the region's existing strands
-//     (or GrowStrandParams' defaults when the region is empty). A follicle that cannot grow is
-//     replaced by another draw (at most 20 draws per missing strand).
+//     uv against the area density, counter-based random numbers from the seed) and grown by the
+//     growth stage's rule (growth::StrandGrower over ctx.volume and ctx.field, with ctx.growth's
+//     step, sampling and root offset), exactly like the strands `coif build` grows; new strands
+//     are appended after the existing ones. Their length, point count and radii default to the
+//     medians of the region's existing strands (or NewStrandShape's defaults when the region is
+//     empty). A follicle that cannot grow is replaced by another draw (at most 20 draws per
+//     missing strand).
 // uv regions do not wrap around the seam at the back of the head (u = 0 / 1).
 #include <cstdint>
 
@@ -23,7 +25,6 @@
 #include "coif/core/result.h"
 #include "coif/growth/strands.h"
 #include "coif/styling/context.h"
-#include "coif/styling/grow_strand.h"
 #include "coif/styling/selection.h"
 
 namespace coif::styling {
@@ -38,11 +39,19 @@ struct UvRegion {
   bool contains(const glm::dvec2& uv) const;
 };
 
+/// Length, point count and radii of the strands the tool adds; each <= 0 means "the median of
+/// the region's strands" (or the default on the right when the region has none).
+struct NewStrandShape {
+  double length = 0.0;       ///< cm (default 25)
+  int points = 0;            ///< (default 32)
+  double root_radius = 0.0;  ///< cm (default 0.006)
+  double tip_radius = 0.0;   ///< cm (default 0.002)
+};
+
 struct DensityParams {
   UvRegion region;
   double density = 100.0;  ///< target strands per cm^2 of scalp, >= 0
-  /// Growth of new strands; length/points/radii <= 0 mean "median of the region's strands".
-  GrowStrandParams growth{0.0, 0.0, 0, 0.0, 0.0, 100000};
+  NewStrandShape growth;
   std::uint64_t seed = 1;
 };
 
@@ -56,7 +65,7 @@ struct DensityReport {
 
 Status check(const DensityParams& params);
 
-/// Needs ctx.head (uv) and, to add strands, ctx.field. Unselected strands are never removed
+/// Needs ctx.head (uv) and, to add strands, ctx.volume and ctx.field. Unselected strands are never removed
 /// nor changed; the mask selects the candidates for removal.
 Result<DensityReport> adjust_density(Strands& strands, const Mask& mask,
                                      const DensityParams& params, const ToolContext& ctx);

@@ -1,5 +1,5 @@
 // Styling tools at production size (issue 6): 30k strands of 64 points grown on the canonical
-// head (tests/styling/fixtures.h: grow_strand through a synthetic outward-then-down field).
+// head (tests/styling/fixtures.h: the growth rule through a synthetic outward-then-down field).
 // Budgets on 2 cores: every tool <= 0.5 s, wisps with k = 500 <= 3 s. Each case repeats
 // (5 repetitions) and reports the median: the CPU is shared with other builds, so single runs
 // are noisy. "Time" is wall time, "CPU" the whole process' CPU time (both threads): on an idle
@@ -29,13 +29,13 @@ using namespace coif::styling;
 const Strands& input() {
   static const Strands s = [] {
     Strands h = test::head_strands(30000, 64, 20.0);
-    // Every strand 64 points (grow_strand resamples to `points`).
+    // Every strand 64 points (the grower resamples to points_per_strand).
     return h;
   }();
   return s;
 }
 
-ToolContext context() { return ToolContext{&test::canonical_head(), &test::head_field(), 1}; }
+ToolContext context() { return test::head_context(); }
 
 template <class F>
 void run(benchmark::State& state, F&& tool) {
