@@ -67,21 +67,6 @@ VKAPI_ATTR VkBool32 VKAPI_CALL debug_callback(VkDebugUtilsMessageSeverityFlagBit
   return VK_FALSE;  // never abort the call: the spec reserves VK_TRUE for layer testing
 }
 
-VkDebugUtilsMessengerCreateInfoEXT messenger_info(ValidationLog* log) {
-  VkDebugUtilsMessengerCreateInfoEXT info{};
-  info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
-  // INFO is asked for so it reaches log::debug; VERBOSE is too noisy to be worth formatting.
-  info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT |
-                         VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                         VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                     VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-  info.pfnUserCallback = debug_callback;
-  info.pUserData = log;
-  return info;
-}
-
 bool has_extension(const std::vector<VkExtensionProperties>& exts, const char* name) {
   return std::any_of(exts.begin(), exts.end(), [&](const VkExtensionProperties& e) {
     return std::strcmp(e.extensionName, name) == 0;
@@ -185,6 +170,22 @@ Candidate examine(VkPhysicalDevice device, const VkPhysicalDeviceFeatures& requi
 }
 
 }  // namespace
+
+VkDebugUtilsMessengerCreateInfoEXT validation_messenger_info(ValidationLog* log) {
+  VkDebugUtilsMessengerCreateInfoEXT info{};
+  info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
+  // INFO is asked for so it reaches log::debug; VERBOSE is too noisy to be worth formatting.
+  info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_INFO_BIT_EXT |
+                         VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                         VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  info.pfnUserCallback = debug_callback;
+  info.pUserData = log;
+  return info;
+}
+
 
 std::string to_string(VkResult result) {
   switch (result) {
@@ -365,7 +366,7 @@ Result<VulkanContext> create_vulkan_context(const ContextOptions& options) {
     flags |= VK_INSTANCE_CREATE_ENUMERATE_PORTABILITY_BIT_KHR;
   }
 
-  VkDebugUtilsMessengerCreateInfoEXT debug_info = messenger_info(ctx.validation_log.get());
+  VkDebugUtilsMessengerCreateInfoEXT debug_info = validation_messenger_info(ctx.validation_log.get());
   VkValidationFeatureEnableEXT sync_feature =
       VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
   VkValidationFeaturesEXT validation_features{};

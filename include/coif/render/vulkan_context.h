@@ -57,6 +57,11 @@ class ValidationLog {
   std::vector<std::string> kept_;
 };
 
+/// The debug messenger Coif installs: info, warnings and errors of every type go to `log`
+/// (which must outlive the messenger), and to coif::log. For windowed contexts (the app) that
+/// create their own instance.
+VkDebugUtilsMessengerCreateInfoEXT validation_messenger_info(ValidationLog* log);
+
 struct ContextOptions {
   /// Enables VK_LAYER_KHRONOS_validation and the debug messenger. The environment variable
   /// COIF_VK_VALIDATION=1 turns it on as well (and =0 does not turn it off when this is true).
