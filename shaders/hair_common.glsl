@@ -25,6 +25,8 @@ layout(std140, set = 0, binding = 0) uniform Frame {
   vec4 skin;           // rgb skin colour of the head mesh
   vec4 shadow;         // x fibre spacing (cm), y absorption per fibre, z light depth range (cm), w enabled
   vec4 shadow_params;  // x head depth bias (cm), y shadow map size (texels), z PCF radius (texels)
+  vec4 model;         // x strand density (fibres per drawn strand), y shading model (0 Kajiya-Kay,
+                       // 1 Marschner), z Marschner roughness, w Marschner cuticle shift (radians)
   uvec4 counts;        // x node capacity, y per-point colour present, z point count
 } frame;
 

@@ -22,6 +22,8 @@ void main() {
   float edge = clamp(v_half_px + 0.5 - abs(v_edge_px), 0.0, 1.0);
   float alpha = edge * clamp(v_coverage, 0.0, 1.0) * frame.hair_color.a;
   if (alpha < 1.0 / 1024.0) return;
+  // Level of detail: this fragment stands for `density` fibres, whose transmittance multiplies.
+  if (frame.model.x != 1.0) alpha = 1.0 - pow(max(1.0 - alpha, 0.0), frame.model.x);
   vec3 color = shade_hair(v_world, normalize(v_tangent), v_color, v_light);
 
   uint index = atomicAdd(node_count, 1u);

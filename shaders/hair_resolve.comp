@@ -11,6 +11,9 @@
 #include "ppll.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
+// y: first row of the band being resolved, z: one past its last row (the hair is drawn in
+// horizontal bands when the node pool cannot hold the whole frame).
+layout(push_constant) uniform Push { uvec4 v; } pc;
 layout(constant_id = 0) const uint K = 8;
 
 layout(set = 0, binding = 9) uniform sampler2D head_color;
@@ -48,9 +51,9 @@ void add_tail(Node n) {
 }
 
 void main() {
-  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 px = ivec2(gl_GlobalInvocationID.xy) + ivec2(0, int(pc.v.y));
   ivec2 size = ivec2(frame.cam[1].viewport.xy);
-  if (px.x >= size.x || px.y >= size.y) return;
+  if (px.x >= size.x || px.y >= min(size.y, int(pc.v.z))) return;
   uint pixel = uint(px.y * size.x + px.x);
 
   tail_rgb[0] = 0u; tail_rgb[1] = 0u; tail_rgb[2] = 0u;

@@ -32,10 +32,11 @@ struct FrameConstants {
   glm::vec4 key_pos, key_color, fill_pos, fill_color, ambient;
   glm::vec4 hair_color, spec1, spec2, hair_params, skin;
   glm::vec4 shadow, shadow_params;
+  glm::vec4 model;
   glm::uvec4 counts;
 };
 static_assert(sizeof(CameraGPU) == 128);
-static_assert(sizeof(FrameConstants) == 2 * 128 + 13 * 16);
+static_assert(sizeof(FrameConstants) == 2 * 128 + 14 * 16);
 
 constexpr VkDeviceSize kNodeBytes = 20;  // struct Node in shaders/ppll.glsl
 constexpr std::uint32_t kMaxK = 32;
@@ -113,6 +114,19 @@ Status validate(const RenderSettings& s) {
       return bad_input(fmt::format("render settings: shadow.pcf_radius = {} must be in 0..4",
                                    s.shadow.pcf_radius));
   }
+  if (!(s.strand_density >= 1.0f) || !std::isfinite(s.strand_density))
+    return bad_input(fmt::format(
+        "render settings: strand_density = {} must be a number >= 1 (fibres per drawn strand)",
+        s.strand_density));
+  if (s.shading_model != ShadingModel::KajiyaKay && s.shading_model != ShadingModel::Marschner)
+    return bad_input(fmt::format("render settings: shading_model = {} is neither KajiyaKay (0) nor Marschner (1)",
+                                 static_cast<std::uint32_t>(s.shading_model)));
+  if (!(s.hair.marschner_roughness > 0.0f && s.hair.marschner_roughness <= 1.0f) ||
+      !std::isfinite(s.hair.marschner_shift) || std::abs(s.hair.marschner_shift) > 0.5f)
+    return bad_input(fmt::format(
+        "render settings: hair.marschner_roughness = {} must be in (0, 1] and hair.marschner_shift "
+        "= {} in [-0.5, 0.5] radians",
+        s.hair.marschner_roughness, s.hair.marschner_shift));
   if (!(s.exposure > 0.0f) || !std::isfinite(s.exposure))
     return bad_input(fmt::format("render settings: exposure = {} must be a positive number", s.exposure));
   if (!finite3(s.key.position) || !finite3(s.fill.position))
@@ -585,18 +599,22 @@ CameraGPU camera_constants(const Camera& cam, float aspect, float near_cm, float
   return g;
 }
 
+// Rows [y0, y1) of the w x h target (y1 == 0: all rows): the render area and the scissor, the
+// viewport always the whole target so a band rasterises exactly the pixels the whole would.
 void begin_pass(VkCommandBuffer cmd, VkRenderPass rp, VkFramebuffer fb, std::uint32_t w,
-                std::uint32_t h, std::span<const VkClearValue> clears) {
+                std::uint32_t h, std::span<const VkClearValue> clears, std::uint32_t y0 = 0,
+                std::uint32_t y1 = 0) {
+  if (y1 == 0) y1 = h;
   VkRenderPassBeginInfo bi{};
   bi.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
   bi.renderPass = rp;
   bi.framebuffer = fb;
-  bi.renderArea = {{0, 0}, {w, h}};
+  bi.renderArea = {{0, static_cast<std::int32_t>(y0)}, {w, y1 - y0}};
   bi.clearValueCount = static_cast<std::uint32_t>(clears.size());
   bi.pClearValues = clears.data();
   vkCmdBeginRenderPass(cmd, &bi, VK_SUBPASS_CONTENTS_INLINE);
   VkViewport vp{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
-  VkRect2D sc{{0, 0}, {w, h}};
+  VkRect2D sc{{0, static_cast<std::int32_t>(y0)}, {w, y1 - y0}};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &sc);
 }
@@ -622,25 +640,49 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
           "scene strands: {} strands with {} points exceed the renderer's limits (2^30 strands, "
           "2^31 points): render fewer strands",
           s.strand_count(), s.point_count()));
-    pts.resize(s.point_count());
-    info.resize(s.point_count());
-    if (!s.color.empty()) cols.resize(s.point_count());
-    hair_idx.reserve((s.point_count() - s.strand_count()) * 6);
-    for (std::size_t i = 0; i < s.strand_count(); ++i) {
+    // The strands drawn, in order; a subset is packed densely (point q below), while the
+    // strand index in point_info stays the original one.
+    const bool all = scene.strand_subset.empty();
+    const std::size_t drawn = all ? s.strand_count() : scene.strand_subset.size();
+    std::size_t drawn_points = all ? s.point_count() : 0;
+    if (!all) {
+      std::vector<bool> seen(s.strand_count(), false);
+      for (std::size_t k = 0; k < drawn; ++k) {
+        const std::uint32_t i = scene.strand_subset[k];
+        if (i >= s.strand_count())
+          return bad_input(fmt::format(
+              "scene strand_subset: entry {} is strand {} but there are {} strands: pass indices "
+              "from lod_subset() of these strands",
+              k, i, s.strand_count()));
+        if (seen[i])
+          return bad_input(fmt::format("scene strand_subset: strand {} appears twice (entry {})", i, k));
+        seen[i] = true;
+        drawn_points += s.points_in(i);
+      }
+    }
+    pts.resize(drawn_points);
+    info.resize(drawn_points);
+    if (!s.color.empty()) cols.resize(drawn_points);
+    hair_idx.reserve((drawn_points - drawn) * 6);
+    std::uint32_t q = 0;
+    for (std::size_t k = 0; k < drawn; ++k) {
+      const std::size_t i = all ? k : scene.strand_subset[k];
       const std::uint32_t b = s.offsets[i], e = s.offsets[i + 1];
-      for (std::uint32_t p = b; p < e; ++p) {
-        pts[p] = glm::vec4(s.positions[p], s.radius[p]);
-        info[p] = static_cast<std::uint32_t>(i) << 2 | (p == b ? 1u : 0u) | (p + 1 == e ? 2u : 0u);
-        if (!cols.empty()) cols[p] = glm::vec4(s.color[p], 1.0f);
-        bounds.add(s.positions[p]);
+      for (std::uint32_t p = b; p < e; ++p, ++q) {
+        pts[q] = glm::vec4(s.positions[p], s.radius[p]);
+        info[q] = static_cast<std::uint32_t>(i) << 2 | (p == b ? 1u : 0u) | (p + 1 == e ? 2u : 0u);
+        if (!cols.empty()) cols[q] = glm::vec4(s.color[p], 1.0f);
         if (p + 1 < e) {
-          // Provoking (first) vertex of both triangles is a vertex of point p, so the flat
-          // segment id is p.
-          const std::uint32_t v = 2 * p;
+          // Provoking (first) vertex of both triangles is a vertex of point q, so the flat
+          // segment id is q.
+          const std::uint32_t v = 2 * q;
           hair_idx.insert(hair_idx.end(), {v, v + 1, v + 2, v + 1, v + 3, v + 2});
         }
       }
     }
+    // Bounds (and so the light's frustum and the depth range) from all strands, so a subset
+    // is framed and shadowed exactly as the whole groom.
+    for (const glm::vec3& p : s.positions) bounds.add(p);
   }
   const std::size_t nv = scene.head_positions.size();
   if (scene.head_indices.size() % 3 != 0)
@@ -713,7 +755,11 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   const std::uint32_t S = settings.shadow.enabled ? settings.shadow.map_size : 16;
 
   FrameConstants fc{};
-  fc.cam[0] = camera_constants(light, 1.0f, radius, 3.0f * radius, S, S, 1.0f);
+  // A thinned groom (strand_density > 1) would leave gaps between its fibres in the light's
+  // first-fibre depth map, and light would leak through where the whole groom shadows: its
+  // fibres are drawn that much wider there (up to 8 texels), covering about the same texels.
+  fc.cam[0] = camera_constants(light, 1.0f, radius, 3.0f * radius, S, S,
+                               std::clamp(settings.strand_density, 1.0f, 8.0f));
   fc.cam[1] = camera_constants(camera, aspect, near_cm, far_cm, W, H, settings.min_ribbon_width_px);
   fc.key_pos = glm::vec4(settings.key.position, 1.0f);
   fc.key_color = glm::vec4(settings.key.color * settings.key.intensity, 0.0f);
@@ -729,6 +775,8 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   fc.shadow = {settings.shadow.fibre_spacing_cm, settings.shadow.absorption, 2.0f * radius,
                settings.shadow.enabled ? 1.0f : 0.0f};
   fc.shadow_params = {settings.shadow.head_bias_cm, float(S), float(settings.shadow.pcf_radius), 0.0f};
+  fc.model = {settings.strand_density, static_cast<float>(static_cast<std::uint32_t>(settings.shading_model)),
+              hs.marschner_roughness, hs.marschner_shift};
 
   // ---- Resources ----
   COIF_TRY(ensure_resolve(settings.k_nearest));
@@ -767,148 +815,214 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   Image out;
   out.width = W;
   out.height = H;
-  std::uint32_t needed = 0;
-  for (int attempt = 1;; ++attempt) {
-    COIF_TRY(ensure_buffer(nodes, VkDeviceSize(capacity) * kNodeBytes,
+  const std::uint32_t head_index_count = static_cast<std::uint32_t>(scene.head_indices.size());
+  const std::uint32_t hair_index_count = static_cast<std::uint32_t>(hair_idx.size());
+  auto push = [&](VkCommandBuffer cmd, std::uint32_t which, std::uint32_t y0 = 0,
+                  std::uint32_t y1 = 0) {
+    const std::uint32_t pc[4] = {which, y0, y1, 0};
+    vkCmdPushConstants(cmd, layout, kAllStages, 0, sizeof pc, pc);
+  };
+  auto draw_head = [&](VkCommandBuffer cmd) {
+    const VkDeviceSize zero = 0;
+    const VkBuffer vb = head_vertices.buffer;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+    vkCmdBindIndexBuffer(cmd, head_indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, head_index_count, 1, 0, 0, 0);
+  };
+  auto draw_hair = [&](VkCommandBuffer cmd) {
+    vkCmdBindIndexBuffer(cmd, hair_indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, hair_index_count, 1, 0, 0, 0);
+  };
+  auto stamp = [&](VkCommandBuffer cmd, std::uint32_t i,
+                   VkPipelineStageFlagBits stage = VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT) {
+    if (has_timestamps) record_timestamp(cmd, timestamps, i, stage);
+  };
+  auto begin_frame = [&](VkCommandBuffer cmd) {
+    // Everything the previous submission (or an upload) wrote or read is done before this one.
+    record_barrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_ACCESS_MEMORY_WRITE_BIT,
+                   VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                   VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT);
+    if (has_timestamps) record_reset(cmd, timestamps);
+    stamp(cmd, 0, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+  };
+  // Passes 1 and 2: the shadow maps and the opaque head; their images stay valid for every band.
+  auto record_shadow_and_head = [&](VkCommandBuffer cmd) {
+    VkClearValue depth_clear{};
+    depth_clear.depthStencil = {1.0f, 0};
+    // Shadow maps from the key light (cleared to "nothing" when shadows are off).
+    begin_pass(cmd, rp_depth, fb_shadow_head, S, S, {&depth_clear, 1});
+    if (settings.shadow.enabled && has_head) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_shadow_head);
+      push(cmd, 0);
+      draw_head(cmd);
+    }
+    vkCmdEndRenderPass(cmd);
+    begin_pass(cmd, rp_depth, fb_shadow_hair, S, S, {&depth_clear, 1});
+    if (settings.shadow.enabled && has_hair) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_shadow_hair);
+      push(cmd, 0);
+      draw_hair(cmd);
+    }
+    vkCmdEndRenderPass(cmd);
+    stamp(cmd, 1);
+    VkClearValue head_clears[2]{};
+    head_clears[0].color = {{settings.background.r, settings.background.g, settings.background.b,
+                             settings.background.a}};
+    head_clears[1].depthStencil = {1.0f, 0};
+    begin_pass(cmd, rp_head, fb_head, W, H, head_clears);
+    if (has_head) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_head);
+      push(cmd, 1);
+      draw_head(cmd);
+    }
+    vkCmdEndRenderPass(cmd);
+    stamp(cmd, 2);
+  };
+  // Passes 3 and 4 for the rows [y0, y1): empty lists, the hair fragments (scissored to the
+  // band), and the resolve of the band's rows.
+  auto record_band = [&](VkCommandBuffer cmd, std::uint32_t y0, std::uint32_t y1) {
+    record_image_barrier(cmd, heads, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                         VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_ACCESS_MEMORY_WRITE_BIT,
+                         VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+    VkClearColorValue empty{};
+    empty.uint32[0] = 0xffffffffu;
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdClearColorImage(cmd, heads.image, VK_IMAGE_LAYOUT_GENERAL, &empty, 1, &range);
+    vkCmdFillBuffer(cmd, counter.buffer, 0, 16, 0);
+    record_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+    begin_pass(cmd, rp_hair, fb_hair, W, H, {}, y0, y1);
+    if (has_hair) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_hair);
+      push(cmd, 1);
+      draw_hair(cmd);
+    }
+    vkCmdEndRenderPass(cmd);
+    stamp(cmd, 3);
+    record_barrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe_resolve);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+    push(cmd, 1, y0, y1);
+    vkCmdDispatch(cmd, group_count(W, 8), group_count(y1 - y0, 8), 1);
+    stamp(cmd, 4);
+    record_barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                   VK_ACCESS_SHADER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                   VK_ACCESS_HOST_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT);
+  };
+  auto use_pool = [&](std::uint32_t nodes_wanted) -> Status {
+    COIF_TRY(ensure_buffer(nodes, VkDeviceSize(nodes_wanted) * kNodeBytes,
                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal));
-    node_capacity = capacity;
-    fc.counts = {capacity, cols.empty() ? 0u : 1u, static_cast<std::uint32_t>(pts.size()), 0u};
+    node_capacity = nodes_wanted;
+    fc.counts = {nodes_wanted, cols.empty() ? 0u : 1u, static_cast<std::uint32_t>(pts.size()), 0u};
     // The previous submission has finished (every submit waits), so the host may write.
     std::memcpy(ubo.mapped, &fc, sizeof fc);
     write_descriptors();
-
-    const std::uint32_t head_index_count = static_cast<std::uint32_t>(scene.head_indices.size());
-    const std::uint32_t hair_index_count = static_cast<std::uint32_t>(hair_idx.size());
-    auto push_camera = [&](VkCommandBuffer cmd, std::uint32_t which) {
-      const std::uint32_t pc[4] = {which, 0, 0, 0};
-      vkCmdPushConstants(cmd, layout, kAllStages, 0, sizeof pc, pc);
-    };
-    auto draw_head = [&](VkCommandBuffer cmd) {
-      const VkDeviceSize zero = 0;
-      const VkBuffer vb = head_vertices.buffer;
-      vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
-      vkCmdBindIndexBuffer(cmd, head_indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-      vkCmdDrawIndexed(cmd, head_index_count, 1, 0, 0, 0);
-    };
-    auto draw_hair = [&](VkCommandBuffer cmd) {
-      vkCmdBindIndexBuffer(cmd, hair_indices.buffer, 0, VK_INDEX_TYPE_UINT32);
-      vkCmdDrawIndexed(cmd, hair_index_count, 1, 0, 0, 0);
-    };
-    auto stamp = [&](VkCommandBuffer cmd, std::uint32_t i) {
-      if (has_timestamps) record_timestamp(cmd, timestamps, i);
-    };
-
-    COIF_TRY(submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-      // Everything the previous frame (or an upload) wrote or read is done before this frame.
-      record_barrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_ACCESS_MEMORY_WRITE_BIT,
-                     VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
-                     VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT);
-      if (has_timestamps) {
-        record_reset(cmd, timestamps);
-        record_timestamp(cmd, timestamps, 0, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
-      }
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
-      VkClearValue depth_clear{};
-      depth_clear.depthStencil = {1.0f, 0};
-      // 1. Shadow maps from the key light (cleared to "nothing" when shadows are off).
-      begin_pass(cmd, rp_depth, fb_shadow_head, S, S, {&depth_clear, 1});
-      if (settings.shadow.enabled && has_head) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_shadow_head);
-        push_camera(cmd, 0);
-        draw_head(cmd);
-      }
-      vkCmdEndRenderPass(cmd);
-      begin_pass(cmd, rp_depth, fb_shadow_hair, S, S, {&depth_clear, 1});
-      if (settings.shadow.enabled && has_hair) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_shadow_hair);
-        push_camera(cmd, 0);
-        draw_hair(cmd);
-      }
-      vkCmdEndRenderPass(cmd);
-      stamp(cmd, 1);
-      // 2. The opaque head over the background.
-      VkClearValue head_clears[2]{};
-      head_clears[0].color = {{settings.background.r, settings.background.g,
-                               settings.background.b, settings.background.a}};
-      head_clears[1].depthStencil = {1.0f, 0};
-      begin_pass(cmd, rp_head, fb_head, W, H, head_clears);
-      if (has_head) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_head);
-        push_camera(cmd, 1);
-        draw_head(cmd);
-      }
-      vkCmdEndRenderPass(cmd);
-      stamp(cmd, 2);
-      // 3. Empty lists, then the hair fragments.
-      record_image_barrier(cmd, heads, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                           VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_ACCESS_MEMORY_WRITE_BIT,
-                           VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
-      VkClearColorValue empty{};
-      empty.uint32[0] = 0xffffffffu;
-      VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-      vkCmdClearColorImage(cmd, heads.image, VK_IMAGE_LAYOUT_GENERAL, &empty, 1, &range);
-      vkCmdFillBuffer(cmd, counter.buffer, 0, 16, 0);
-      record_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-      begin_pass(cmd, rp_hair, fb_hair, W, H, {});
-      if (has_hair) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_hair);
-        push_camera(cmd, 1);
-        draw_hair(cmd);
-      }
-      vkCmdEndRenderPass(cmd);
-      stamp(cmd, 3);
-      // 4. Resolve.
-      record_barrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe_resolve);
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-      push_camera(cmd, 1);
-      vkCmdDispatch(cmd, group_count(W, 8), group_count(H, 8), 1);
-      stamp(cmd, 4);
-      record_barrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-                     VK_ACCESS_SHADER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                     VK_ACCESS_HOST_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT);
-    }));
-
+    return {};
+  };
+  auto read_count = [&]() -> Result<std::uint32_t> {
     std::uint32_t count = 0;
     COIF_TRY(download(ctx, counter, std::as_writable_bytes(std::span(&count, 1))));
-    needed = count;
-    out.stats.attempts = static_cast<std::uint32_t>(attempt);
-    out.stats.fragments = count;
-    out.stats.node_capacity = capacity;
-    if (count <= capacity || capacity >= max_nodes) break;
+    return count;
+  };
+  auto pass_times = [&]() -> std::vector<double> {
+    if (!has_timestamps) return {};
+    auto t = read_timestamps_ns(ctx, timestamps);
+    return t && t->size() == kTimestampCount ? *t : std::vector<double>{};
+  };
+
+  // Whole frame in one submission, growing the pool (and rendering again) while it can.
+  std::uint32_t needed = 0;
+  std::uint32_t attempts = 0;
+  std::vector<double> t;
+  for (;;) {
+    COIF_TRY(use_pool(capacity));
+    COIF_TRY(submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+      begin_frame(cmd);
+      record_shadow_and_head(cmd);
+      record_band(cmd, 0, H);
+    }));
+    ++attempts;
+    auto count = read_count();
+    if (!count) return count.error();
+    needed = *count;
+    t = pass_times();
+    if (needed <= capacity || capacity >= max_nodes) break;
+    if (needed > max_nodes) break;  // no pool holds it: bands below
     // Grow with a quarter of headroom so a slightly busier next frame fits too.
-    const std::uint64_t grown = std::uint64_t(count) + count / 4 + 1024;
-    log::debug("hair renderer: {} fragments overflowed a pool of {} nodes; growing to {}", count,
+    const std::uint64_t grown = std::uint64_t(needed) + needed / 4 + 1024;
+    log::debug("hair renderer: {} fragments overflowed a pool of {} nodes; growing to {}", needed,
                capacity, std::min<std::uint64_t>(grown, max_nodes));
     capacity = static_cast<std::uint32_t>(std::min<std::uint64_t>(grown, max_nodes));
   }
-  if (needed > out.stats.node_capacity) {
-    out.stats.dropped_fragments = needed - out.stats.node_capacity;
-    log::warning(
-        "hair renderer: the frame has {} hair fragments but the node pool holds at most {} "
-        "({} bytes, RenderSettings::max_node_bytes / maxStorageBufferRange of {}); {} fragments "
-        "were left out: render fewer strands, a smaller image, or raise max_node_bytes",
-        needed, out.stats.node_capacity, VkDeviceSize(out.stats.node_capacity) * kNodeBytes,
-        ctx.device_name(), out.stats.dropped_fragments);
+  out.stats.fragments = needed;
+  if (t.size() == kTimestampCount) {
+    out.stats.shadow_ms = (t[1] - t[0]) * 1e-6;
+    out.stats.head_ms = (t[2] - t[1]) * 1e-6;
+    out.stats.hair_fill_ms = (t[3] - t[2]) * 1e-6;
+    out.stats.resolve_ms = (t[4] - t[3]) * 1e-6;
   }
 
-  if (has_timestamps) {
-    auto t = read_timestamps_ns(ctx, timestamps);
-    if (t && t->size() == kTimestampCount) {
-      const auto& v = *t;
-      out.stats.shadow_ms = (v[1] - v[0]) * 1e-6;
-      out.stats.head_ms = (v[2] - v[1]) * 1e-6;
-      out.stats.hair_fill_ms = (v[3] - v[2]) * 1e-6;
-      out.stats.resolve_ms = (v[4] - v[3]) * 1e-6;
-      out.stats.total_ms = (v[4] - v[0]) * 1e-6;
+  if (needed > capacity) {
+    // Even the largest pool cannot hold the frame: draw and resolve it in horizontal bands,
+    // each with the whole pool. The head and shadow images of the first submission stay. Bands
+    // start even in height, sized from the whole frame's count with headroom for the uneven
+    // spread of hair over the rows; a band that still overflows is halved and drawn again.
+    const std::uint64_t band_count = std::min<std::uint64_t>(
+        H, (std::uint64_t(needed) * 3 / 2 + max_nodes - 1) / max_nodes);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> todo;  // [y0, y1), drawn from the back
+    for (std::uint64_t b = band_count; b-- > 0;)
+      todo.emplace_back(static_cast<std::uint32_t>(H * b / band_count),
+                        static_cast<std::uint32_t>(H * (b + 1) / band_count));
+    capacity = max_nodes;
+    COIF_TRY(use_pool(capacity));
+    out.stats.hair_fill_ms = out.stats.resolve_ms = 0.0;
+    out.stats.bands = 0;
+    std::uint32_t dropped = 0;
+    while (!todo.empty()) {
+      const auto [y0, y1] = todo.back();
+      todo.pop_back();
+      COIF_TRY(submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+        begin_frame(cmd);
+        stamp(cmd, 1, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+        stamp(cmd, 2, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+        record_band(cmd, y0, y1);
+      }));
+      ++attempts;
+      auto count = read_count();
+      if (!count) return count.error();
+      const std::vector<double> bt = pass_times();
+      if (bt.size() == kTimestampCount) {
+        out.stats.hair_fill_ms += (bt[3] - bt[2]) * 1e-6;
+        out.stats.resolve_ms += (bt[4] - bt[3]) * 1e-6;
+      }
+      if (*count > capacity && y1 - y0 > 1) {
+        const std::uint32_t mid = y0 + (y1 - y0) / 2;
+        todo.emplace_back(mid, y1);
+        todo.emplace_back(y0, mid);
+        continue;
+      }
+      if (*count > capacity) dropped += *count - capacity;  // one row alone overflows
+      ++out.stats.bands;
     }
+    log::debug("hair renderer: {} fragments drawn in {} bands of at most {} nodes", needed,
+               out.stats.bands, capacity);
+    out.stats.dropped_fragments = dropped;
+    if (dropped > 0)
+      log::warning(
+          "hair renderer: one image row has more hair fragments than the node pool holds ({} "
+          "nodes, {} bytes, RenderSettings::max_node_bytes / maxStorageBufferRange of {}); {} "
+          "fragments were left out: render fewer strands or raise max_node_bytes",
+          capacity, VkDeviceSize(capacity) * kNodeBytes, ctx.device_name(), dropped);
   }
-
+  out.stats.node_capacity = capacity;
+  out.stats.attempts = attempts;
+  out.stats.total_ms = out.stats.shadow_ms + out.stats.head_ms + out.stats.hair_fill_ms +
+                       out.stats.resolve_ms;
   const std::size_t pixels = std::size_t(W) * H;
   out.linear.resize(pixels * 4);
   COIF_TRY(download(ctx, out_color, std::as_writable_bytes(std::span(out.linear))));

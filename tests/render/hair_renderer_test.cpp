@@ -220,16 +220,100 @@ TEST_F(HairRendererTest, ATinyNodePoolGrowsAndGivesTheSameImage) {
   EXPECT_EQ(small->rgba, big.rgba);
 }
 
-TEST_F(HairRendererTest, APoolCappedBelowTheFrameReportsDroppedFragments) {
+TEST_F(HairRendererTest, APoolCappedBelowTheFrameDrawsBandsAndGivesTheSameImage) {
+  const auto head = make_sphere({0, 0, 0}, 8.0f, 16, 24);
+  const Strands hair = make_hair(HairStyle::Wavy, 600, 8.0f, 3);
+  RenderSettings s = small_settings(96, 80);
+  const Camera cam = frame_bounds(ViewPreset::ThreeQuarter, {-10, -14, -10}, {10, 10, 10}, 96.0f / 80.0f);
+  const Image whole = render(make_scene(&hair, &head), cam, s);
+  ASSERT_EQ(whole.stats.bands, 1u);
+  ASSERT_EQ(whole.stats.dropped_fragments, 0u);
+  ASSERT_GT(whole.stats.fragments, 2000u);
+
+  // A pool of a sixth of the frame's fragments: at least 6 bands, nothing dropped, and the
+  // same pixels, since every pixel's list is the same whichever band it is resolved in.
+  auto fresh = HairRenderer::create(validated_lavapipe_options(log_));
+  ASSERT_TRUE(fresh) << fresh.error().message;
+  s.max_node_bytes = 20ull * (whole.stats.fragments / 6);
+  coif::log::ScopedCapture capture;
+  auto banded = fresh->render(make_scene(&hair, &head), cam, s);
+  ASSERT_TRUE(banded) << banded.error().message;
+  EXPECT_GE(banded->stats.bands, 6u);
+  EXPECT_EQ(banded->stats.dropped_fragments, 0u);
+  EXPECT_EQ(banded->stats.fragments, whole.stats.fragments);
+  EXPECT_EQ(banded->stats.node_capacity, whole.stats.fragments / 6);
+  EXPECT_EQ(capture.count(coif::log::Level::Warning), 0) << capture.text();
+  EXPECT_EQ(banded->rgba, whole.rgba);
+  EXPECT_TRUE(banded->linear == whole.linear);
+  EXPECT_TRUE(banded->orientation == whole.orientation);
+}
+
+TEST_F(HairRendererTest, APoolSmallerThanOneRowReportsDroppedFragments) {
   const Strands hair = make_hair(HairStyle::Straight, 200, 8.0f, 3);
   RenderSettings s = small_settings(64, 64);
-  s.max_node_bytes = 20 * 100;
+  s.max_node_bytes = 20 * 3;  // 3 nodes: some single rows hold more fragments
   const Camera cam = frame_bounds(ViewPreset::Front, {-10, -14, -10}, {10, 10, 10}, 1.0f);
   coif::log::ScopedCapture capture;
   const Image img = render(make_scene(&hair, nullptr), cam, s);
-  EXPECT_EQ(img.stats.node_capacity, 100u);
-  EXPECT_EQ(img.stats.dropped_fragments, img.stats.fragments - 100u);
+  EXPECT_EQ(img.stats.node_capacity, 3u);
+  EXPECT_GT(img.stats.dropped_fragments, 0u);
+  EXPECT_LT(img.stats.dropped_fragments, img.stats.fragments);
   EXPECT_EQ(capture.count(coif::log::Level::Warning), 1) << capture.text();
+}
+
+TEST_F(HairRendererTest, MarschnerShadingDiffersFromKajiyaKayAndStaysFinite) {
+  const auto head = make_sphere({0, 0, 0}, 8.0f, 16, 24);
+  const Strands hair = make_hair(HairStyle::Wavy, 800, 8.0f, 11);
+  RenderSettings s = small_settings();
+  const Camera cam = frame_bounds(ViewPreset::ThreeQuarter, {-10, -14, -10}, {10, 10, 10}, 1.0f);
+  const Image kk = render(make_scene(&hair, &head), cam, s);
+  s.shading_model = ShadingModel::Marschner;
+  const Image m = render(make_scene(&hair, &head), cam, s);
+  for (float v : m.linear) ASSERT_TRUE(std::isfinite(v));
+  double diff = 0.0;
+  std::size_t hair_px = 0;
+  for (std::size_t i = 0; i < std::size_t(m.width) * m.height; ++i) {
+    if (m.orientation[i * 2 + 1] < 0.5f) continue;
+    ++hair_px;
+    for (int c = 0; c < 3; ++c) diff += std::abs(m.linear[i * 4 + c] - kk.linear[i * 4 + c]);
+  }
+  ASSERT_GT(hair_px, 500u);
+  const double l_m = mean_hair_luminance(m), l_kk = mean_hair_luminance(kk);
+  EXPECT_GT(diff / (3.0 * hair_px), 0.02 * l_kk) << "Marschner looks the same as Kajiya-Kay";
+  // Same colour family: neither black nor blown out next to the cheap model.
+  EXPECT_GT(l_m, 0.25 * l_kk);
+  EXPECT_LT(l_m, 4.0 * l_kk);
+  // The model is as shadowed as the other.
+  s.shadow.enabled = false;
+  EXPECT_LT(l_m, mean_hair_luminance(render(make_scene(&hair, &head), cam, s)));
+  // Only the coverage of a pixel, not its shading, is in the AOV.
+  EXPECT_TRUE(m.orientation == kk.orientation);
+}
+
+TEST_F(HairRendererTest, AStrandSubsetDrawsOnlyThoseStrands) {
+  Strands two = line_strand({1, 0, 0}, 0.2f, {0, 3, 0});
+  const Strands lower = line_strand({1, 0, 0}, 0.2f, {0, -3, 0});
+  two.add_strand(lower.positions, lower.radius);
+  RenderSettings s = small_settings();
+  s.shadow.enabled = false;
+  const std::vector<std::uint32_t> only_lower{1};
+  Scene scene = make_scene(&two, nullptr);
+  scene.strand_subset = only_lower;
+  const Image img = render(scene, ortho_front(), s);
+  // Rows: y = +3 cm is row 64 - 3/20*128 ~ 45, y = -3 cm row ~ 83.
+  auto row_coverage = [&](int y) {
+    double c = 0.0;
+    for (int x = 0; x < 128; ++x) c += img.orientation[(std::size_t(y) * 128 + x) * 2 + 1];
+    return c;
+  };
+  EXPECT_LT(row_coverage(45), 0.01);
+  EXPECT_GT(row_coverage(83), 20.0);
+
+  const std::vector<std::uint32_t> out_of_range{2};
+  scene.strand_subset = out_of_range;
+  auto r = renderer_->render(scene, ortho_front(), s);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("strand_subset"), std::string::npos) << r.error().message;
 }
 
 TEST_F(HairRendererTest, MoreNearestFragmentsChangeOnlyThickOverlaps) {
@@ -254,6 +338,11 @@ TEST_F(HairRendererTest, BadInputIsRejectedWithTheFieldNamed) {
   auto r = renderer_->render({}, ortho_front(), s);
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("k_nearest"), std::string::npos);
+  s = small_settings();
+  s.strand_density = 0.5f;
+  r = renderer_->render({}, ortho_front(), s);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("strand_density"), std::string::npos);
 
   const std::vector<glm::vec3> tri{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   const std::vector<std::uint32_t> bad{0, 1, 3};

@@ -13,8 +13,11 @@
 //      vertex shader) and appended to its pixel's list;
 //   4. resolve (compute): K nearest sorted and blended, tail averaged, head image behind.
 // The node pool never drops fragments silently: when the frame needed more nodes than the pool
-// holds, the renderer grows the pool and renders again (up to maxStorageBufferRange), and
-// reports what it could not keep (RenderStats::dropped_fragments and a warning) past that.
+// holds, the renderer grows the pool and renders again (up to maxStorageBufferRange); past
+// that it draws and resolves the hair in horizontal bands (scissor), each with the whole pool,
+// and only a single image row with more fragments than the pool is reported as dropped
+// (RenderStats::dropped_fragments and a warning). Level of detail for interactive frames:
+// coif/render/level_of_detail.h.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -43,6 +46,10 @@ struct Scene {
   std::span<const glm::vec3> head_positions;
   std::span<const glm::vec3> head_normals;
   std::span<const std::uint32_t> head_indices;
+  /// Empty: every strand. Else the indices (each < #strands, any order, no repeats) of the
+  /// strands to draw, without copying the strands: the level of detail's lod_subset(). Strand
+  /// colour variation follows the original index, so a subset looks like a thinning of the whole.
+  std::span<const std::uint32_t> strand_subset;
 };
 
 struct Light {
@@ -65,6 +72,21 @@ struct HairShading {
   float secondary_exponent = 24.0f;
   float secondary_shift = -0.12f;
   float color_variation = 0.15f;  ///< per-strand brightness variation, fraction in [0, 1)
+  /// ShadingModel::Marschner only: longitudinal roughness (radians-like, Karis's beta = r^2)
+  /// and the cuticle tilt alpha (radians) that shifts R toward the root and TT/TRT toward the tip.
+  float marschner_roughness = 0.35f;
+  float marschner_shift = 0.035f;
+};
+
+/// How fibres reflect light.
+enum class ShadingModel : std::uint32_t {
+  /// Kajiya-Kay diffuse and two shifted specular lobes (Scheuermann 2004): cheap, the default.
+  KajiyaKay = 0,
+  /// A Marschner-style approximation (Marschner et al. 2003 as fitted by Karis, "Physically
+  /// Based Hair Shading in Unreal", 2016): R, TT (back-lit glow) and TRT lobes, each a
+  /// longitudinal Gaussian times an azimuthal term with Fresnel and the hair colour as
+  /// absorption, plus the Kajiya-Kay diffuse for multiple scattering. The quality option.
+  Marschner = 1,
 };
 
 struct ShadowSettings {
@@ -93,7 +115,15 @@ struct RenderSettings {
   /// Nodes in the first pool; 0: 4 per pixel. Grows on overflow up to max_node_bytes.
   std::uint32_t initial_node_capacity = 0;
   /// Largest node pool in bytes; 0: the device's maxStorageBufferRange (128 MiB on lavapipe).
+  /// When even that pool cannot hold the frame's fragments, the hair is drawn and resolved in
+  /// horizontal bands (scissored), each with the whole pool, so nothing is dropped; the image
+  /// is the same as with one large enough pool.
   std::uint64_t max_node_bytes = 0;
+  ShadingModel shading_model = ShadingModel::KajiyaKay;
+  /// Fibres each drawn strand stands for, >= 1 (level of detail: 1 / strand fraction). A
+  /// fragment's alpha a becomes 1 - (1 - a)^strand_density, the transmittance of that many
+  /// fibres, so a thinned groom covers the pixels about as much as the whole one.
+  float strand_density = 1.0f;
   bool orientation_aov = false;  ///< fill Image::orientation
   float exposure = 1.0f;         ///< multiplies linear colour before the 8-bit sRGB encoding
   /// Compresses highlights with the ACES filmic curve (Narkowicz's fit) before the sRGB
@@ -106,7 +136,9 @@ struct RenderStats {
   std::uint32_t node_capacity = 0;      ///< pool size of the last attempt, nodes
   std::uint32_t dropped_fragments = 0;  ///< fragments that did not fit the largest pool
   std::uint32_t attempts = 0;           ///< renders needed (more than 1 after pool growth)
-  /// GPU time of the last attempt's passes, ms (0 without timestamps).
+  std::uint32_t bands = 1;              ///< horizontal bands the hair was drawn in (pool too small)
+  /// GPU time of the last attempt's passes, ms (0 without timestamps); with bands, the fill and
+  /// resolve times are summed over the bands.
   double shadow_ms = 0.0, head_ms = 0.0, hair_fill_ms = 0.0, resolve_ms = 0.0, total_ms = 0.0;
 };
 
