@@ -1,0 +1,214 @@
+#include "coif/session/autosave.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "coif/core/atomic_write.h"
+#include "coif/core/log.h"
+#include "coif/project/project_io.h"
+
+namespace coif::session {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path absolute_or_same(const fs::path& p) {
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec);
+  return ec ? p : a.lexically_normal();
+}
+
+bool same_file(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) {
+    const bool eq = fs::equivalent(a, b, ec);
+    if (!ec) return eq;
+  }
+  return absolute_or_same(a) == absolute_or_same(b);
+}
+
+Result<std::string> read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return not_found(fmt::format("{}: cannot open the file", path.string()));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return io_error(fmt::format("{}: cannot read the file", path.string()));
+  return ss.str();
+}
+
+Status write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) return io_error(fmt::format("{}: cannot create the file", path.string()));
+  out.write(text.data(), std::streamsize(text.size()));
+  out.flush();
+  if (!out) return io_error(fmt::format("{}: cannot write the file (disk full?)", path.string()));
+  return {};
+}
+
+WallClock::time_point to_wall(fs::file_time_type t) {
+  return std::chrono::time_point_cast<WallClock::duration>(std::chrono::file_clock::to_sys(t));
+}
+
+void remove_quietly(const fs::path& p) {
+  std::error_code ec;
+  fs::remove(p, ec);
+  if (ec) log::warning("{}: cannot delete the autosave: {}", p.string(), ec.message());
+}
+
+}  // namespace
+
+Result<fs::path> untitled_autosave_dir(const AutosaveOptions& options) {
+  if (options.untitled_dir) return *options.untitled_dir;
+  // XDG Base Directory: a relative value is invalid and must be ignored.
+  if (const char* xdg = std::getenv("XDG_STATE_HOME"); xdg && fs::path(xdg).is_absolute())
+    return fs::path(xdg) / "coif";
+  if (const char* home = std::getenv("HOME"); home && fs::path(home).is_absolute())
+    return fs::path(home) / ".local" / "state" / "coif";
+  return not_found(
+      "no folder for the autosave of an untitled project: neither XDG_STATE_HOME nor HOME is "
+      "set to an absolute path; set one, or save the project to give it a folder");
+}
+
+Result<fs::path> autosave_path(const std::optional<fs::path>& project,
+                               const AutosaveOptions& options) {
+  if (!project) {
+    auto dir = untitled_autosave_dir(options);
+    if (!dir) return dir.error();
+    return *dir / "untitled.autosave.coif";
+  }
+  // "hair.coif" -> "hair.autosave.coif"; a project without the extension keeps its whole name.
+  fs::path name = project->filename();
+  const std::string stem = name.extension() == project::kFileExtension ? name.stem().string()
+                                                                       : name.string();
+  return project->parent_path() / (stem + ".autosave.coif");
+}
+
+Status write_autosave(const project::Document& doc, const std::optional<fs::path>& project,
+                      const fs::path& path) {
+  if (project && same_file(*project, path))
+    return internal_error(fmt::format(
+        "{}: the autosave would overwrite the project itself; refusing", path.string()));
+  std::error_code ec;
+  if (path.has_parent_path()) {
+    fs::create_directories(path.parent_path(), ec);
+    if (ec)
+      return io_error(fmt::format("{}: cannot create the folder for the autosave: {}",
+                                  path.parent_path().string(), ec.message()));
+  }
+  project::Document copy = doc;
+  const fs::path base =
+      absolute_or_same(doc.base_dir.empty() ? fs::current_path(ec) : doc.base_dir);
+  nlohmann::json record = {{"base_dir", base.generic_string()}, {"project", nullptr}};
+  if (project) record["project"] = absolute_or_same(*project).generic_string();
+  copy.extras[kAutosaveKey] = record.dump();
+  const std::string text = project::to_json(copy);
+  return write_file_atomically(path, [&](const fs::path& tmp) { return write_text(tmp, text); });
+}
+
+Result<project::Document> read_autosave(const fs::path& path) {
+  auto text = read_text(path);
+  if (!text) return text.error();
+  auto doc = project::parse_project(*text, path.string(), path.parent_path());
+  if (!doc) return doc.error();
+  if (auto it = doc->extras.find(kAutosaveKey); it != doc->extras.end()) {
+    const nlohmann::json record = nlohmann::json::parse(it->second, nullptr, false);
+    if (record.is_object() && record.contains("base_dir") && record["base_dir"].is_string())
+      doc->base_dir = fs::path(record["base_dir"].get<std::string>());
+    doc->extras.erase(it);
+  }
+  return doc;
+}
+
+std::optional<Recovery> find_recovery(const std::optional<fs::path>& project,
+                                      const AutosaveOptions& options) {
+  auto where = autosave_path(project, options);
+  if (!where) return std::nullopt;
+  std::error_code ec;
+  if (!fs::is_regular_file(*where, ec)) return std::nullopt;
+  const auto saved = fs::last_write_time(*where, ec);
+  if (ec) return std::nullopt;
+  auto autosaved = read_autosave(*where);
+  if (!autosaved) {
+    log::warning("ignoring an autosave that cannot be read: {}", autosaved.error().message);
+    return std::nullopt;
+  }
+  Recovery r{*where, project, to_wall(saved)};
+  if (!project || !fs::exists(*project, ec)) return r;  // nothing else holds this work
+  const auto project_time = fs::last_write_time(*project, ec);
+  if (ec) return r;
+  if (saved <= project_time) return std::nullopt;  // the project was saved after the autosave
+  project::LoadOptions lo;
+  lo.check_files = false;
+  auto current = project::load_project(*project, lo);
+  // A project that no longer reads (a crash while saving?) makes the autosave all the more
+  // worth offering.
+  if (current && *current == *autosaved) return std::nullopt;
+  return r;
+}
+
+Autosave::Autosave(AutosaveOptions options) : options_(std::move(options)) {
+  if (options_.interval.count() <= 0) options_.interval = std::chrono::seconds(120);
+}
+
+Status Autosave::write_now(const EditSession& session) {
+  if (!session.is_modified()) return {};
+  auto path = autosave_path(session.path(), options_);
+  if (!path) return path.error();
+  COIF_TRY(write_autosave(session.document(), session.path(), *path));
+  // After Save As the session's autosave moved: the old one (often the untitled one) is stale.
+  if (written_ && !same_file(*written_, *path)) remove_quietly(*written_);
+  written_ = *path;
+  written_revision_ = session.revision();
+  pending_since_.reset();
+  return {};
+}
+
+Result<bool> Autosave::tick(const EditSession& session, WallClock::time_point now) {
+  if (!session.is_modified()) {
+    // Saved, or undone back to the saved state: an autosave of ours is now stale.
+    pending_since_.reset();
+    written_revision_.reset();
+    if (written_) {
+      remove_quietly(*written_);
+      written_.reset();
+    }
+    return false;
+  }
+  if (written_revision_ == session.revision()) {
+    pending_since_.reset();
+    return false;
+  }
+  if (!pending_since_) pending_since_ = now;
+  if (now - *pending_since_ < options_.interval) return false;
+  if (auto s = write_now(session); !s) {
+    pending_since_ = now;  // retry one interval later, not every frame
+    return s.error();
+  }
+  return true;
+}
+
+Status Autosave::recover(EditSession& session, const Recovery& recovery) {
+  auto doc = read_autosave(recovery.autosave);
+  if (!doc) return doc.error();
+  session.reset(std::move(*doc), recovery.project, true);
+  written_ = recovery.autosave;
+  written_revision_ = session.revision();
+  pending_since_.reset();
+  return {};
+}
+
+void Autosave::discard(const EditSession& session) {
+  if (auto path = autosave_path(session.path(), options_)) remove_quietly(*path);
+  if (written_) remove_quietly(*written_);
+  written_.reset();
+  written_revision_.reset();
+  pending_since_.reset();
+}
+
+}  // namespace coif::session
