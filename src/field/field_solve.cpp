@@ -61,11 +61,6 @@ constexpr double kMaxLocalFraction = 0.5;
 // box faces dominates what the global CG still has to remove.
 constexpr double kLocalTolerance = 1e-3;
 
-double norm(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x * x;
-  return std::sqrt(s);
-}
 
 }  // namespace
 
@@ -146,22 +141,26 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
   }
   previous = detail::Problem{};
   detail::CgWorkspace workspace;                 // OpenNL's work vectors, shared by the components
-  std::vector<double> res(size_t(p.grid.count));
+  // Start residuals (warm) and |b| of the three components in one pass. The stopping rule is
+  // OpenNL's |r| <= tolerance |b| with the |b| of the system, warm or cold: a warm solve
+  // stops at the same absolute residual as a cold one, not at tolerance times its own
+  // (smaller) starting residual.
+  double bnorm[3], rnorm[3];
+  {
+    const double* x0[3] = {nullptr, nullptr, nullptr};
+    if (st.warm)
+      for (int c = 0; c < 3; ++c) x0[c] = solution[c].data();
+    detail::residual_norms(p, x0, rnorm, bnorm);
+  }
   for (int c = 0; c < 3; ++c) {
     std::vector<double>& x = solution[c];
     if (!warm) x.assign(size_t(p.grid.count), 0.0);
-    const double bnorm = norm(p.rhs[c]);
-    if (p.unknowns == 0 || bnorm == 0) {
+    if (p.unknowns == 0 || bnorm[c] == 0) {
       // x = 0 solves it exactly; CG's relative test could never be met from another guess.
       std::fill(x.begin(), x.end(), 0.0);
       continue;
     }
-    if (st.warm) {
-      detail::residual(p, p.rhs[c].data(), x.data(), res.data());
-      st.start_residual[c] = norm(res) / bnorm;
-    } else {
-      st.start_residual[c] = 1.0;
-    }
+    st.start_residual[c] = st.warm ? rnorm[c] / bnorm[c] : 1.0;
     detail::CgResult r;
     try {
       if (options.preconditioner == Preconditioner::Multigrid)
@@ -175,11 +174,18 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
       return cancelled("field solve cancelled by the user");
     }
     st.iterations[c] = r.iterations;
-    detail::residual(p, p.rhs[c].data(), x.data(), res.data());
-    st.residual[c] = norm(res) / bnorm;
-    // OpenNL stops on its recursive residual; accept a true residual a little above it.
-    st.converged = st.converged && r.converged && st.residual[c] <= 10 * options.tolerance;
+    st.converged = st.converged && r.converged;
     stage.update((c + 1) / 3.0);
+  }
+  // The true residual of the result (not OpenNL's recursive one), all components in one pass.
+  {
+    const double* xs[3] = {solution[0].data(), solution[1].data(), solution[2].data()};
+    detail::residual_norms(p, xs, rnorm, bnorm);
+    for (int c = 0; c < 3; ++c) {
+      st.residual[c] = bnorm[c] > 0 ? rnorm[c] / bnorm[c] : 0.0;
+      // OpenNL stops on its recursive residual; accept a true residual a little above it.
+      st.converged = st.converged && st.residual[c] <= 10 * options.tolerance;
+    }
   }
   solution_dims = volume.grid.dims;
   st.solve_seconds = seconds_since(t1);
@@ -206,6 +212,11 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
         glm::dvec3 value(0.0);
         if (volume.constrained(idx)) {
           value = glm::dvec3(volume.direction[idx]);
+          // Kept for the next warm start: a cell this edit frees starts from its old
+          // Dirichlet value instead of 0 (the solve zeroes non-unknowns before it starts).
+          // Moving one stroke at 100^3 then starts at |r| = 0.039 |b| instead of 0.33 |b|.
+          const std::int64_t pi = p.grid.at(i, j, k);
+          for (int c = 0; c < 3; ++c) solution[c][size_t(pi)] = value[c];
         } else {
           const std::int64_t pi = p.grid.at(i, j, k);
           if (!p.diag[pi]) continue;

@@ -237,6 +237,124 @@ void Multigrid::smooth_fine_pair(const double* r, double* z, int first, bool fro
   }
 }
 
+// Prolongation of the coarse correction into the cells of `colour` of fine slab k (padded):
+// z += e(parent) at unknowns. Only these cells need it when a sweep of the other colour comes
+// next: that sweep reads them and overwrites its own cells without reading them.
+static inline void prolong_slab(const Padded& F, const Padded& C, const std::uint8_t* d,
+                                const float* cx, double* z, std::int64_t k, int colour) {
+  for (std::int64_t j = 1; j <= F.dims.y; ++j) {
+    const std::int64_t row = j * F.sy + k * F.sz;
+    const float* cr = cx + C.at(0, int(j - 1) / 2, int(k - 1) / 2);
+    for (std::int64_t i = first_of_colour(j, k, colour); i <= F.dims.x; i += 2)
+      z[row + i] += double(std::min<int>(d[row + i], 1)) * double(cr[(i - 1) / 2]);
+  }
+}
+
+// Adds fine slab k's residuals at cells of `colour` to the coarse right-hand side (the cells of
+// the other colour were just solved for: their residual is zero). Each coarse cell gets one sum
+// per fine slab; two slabs add onto a zeroed value, which is exact in either order, so the
+// result does not depend on which thread adds first.
+static inline void restrict_slab(const Padded& F, const Padded& C, const std::uint8_t* d,
+                                 const double* r, const double* z, float* cb, std::int64_t k,
+                                 int colour) {
+  const std::int64_t sy = F.sy, sz = F.sz;
+  const int kk = int(k - 1);
+  for (int J = 0; J < C.dims.y; ++J) {
+    float* out = cb + C.at(0, J, kk / 2);
+    const int j0 = 2 * J, j1 = 2 * J + 1;
+    const bool two = j1 < F.dims.y;
+    const std::int64_t row0 = F.at(0, j0, kk), row1 = two ? F.at(0, j1, kk) : row0;
+    const int c0 = (j0 + 1 + kk + 1 + 1 + colour) & 1, c1 = (j1 + 1 + kk + 1 + 1 + colour) & 1;
+    for (int I = 0; I < C.dims.x; ++I) {
+      auto res = [&](std::int64_t f) {
+        const double v = r[f] - (d[f] * z[f] - (z[f - 1] + z[f + 1] + z[f - sy] + z[f + sy] +
+                                                 z[f - sz] + z[f + sz]));
+        return d[f] ? v : 0.0;
+      };
+      double s = res(row0 + 2 * I + c0);
+      if (two) s += res(row1 + 2 * I + c1);
+      out[I] += float(s);
+    }
+  }
+}
+
+void Multigrid::pipeline_fine(const double* r, double* z, Stage first, Stage second,
+                              Stage third, int colour_a, Level* coarse) const {
+  // Three stages, each reading the previous one's results on slabs k - 1 .. k + 1 only, run in
+  // one pass over memory: on slab k the first, on k - 1 the second, on k - 2 the third (their
+  // slabs are still in cache). Threads take contiguous chunks aligned to coarse slabs (so a
+  // coarse slab's right-hand side is written by one thread per phase); the stages on a chunk's
+  // end slabs depend on the neighbouring chunks and run in phases around the pipelines:
+  //   1. first stage on both end slabs;  2. the pipeline (all the second stage, the first and
+  //   third on the interior);  3. the third stage on both end slabs.
+  // The results equal the stages run one after the other over the whole grid.
+  const Padded& P = fine_.grid;
+  const Padded* C = coarse != nullptr ? &coarse->grid : nullptr;
+  const std::uint8_t* d = fine_.diag.data();
+  const int colour_b = colour_a ^ 1;
+  const std::int64_t nz = P.dims.z, halves = (nz + 1) / 2;
+  const bool parallel = P.dims.x * std::int64_t(P.dims.y) * nz >= options_.parallel_cells;
+  const std::int64_t chunks = std::max<std::int64_t>(
+      1, std::min<std::int64_t>(parallel ? thread_count() : 1, halves / 2));
+  auto run = [&](Stage s, std::int64_t k) {
+    switch (s) {
+      case Stage::SweepFromZeroA: fine_slab(P, d, r, z, k, colour_a, true); break;
+      case Stage::SweepA: fine_slab(P, d, r, z, k, colour_a, false); break;
+      case Stage::SweepB: fine_slab(P, d, r, z, k, colour_b, false); break;
+      case Stage::ProlongB: prolong_slab(P, *C, d, coarse->x.data(), z, k, colour_b); break;
+      case Stage::RestrictA: restrict_slab(P, *C, d, r, z, coarse->b.data(), k, colour_a); break;
+    }
+  };
+  auto bounds = [&](std::int64_t c, std::int64_t& k0, std::int64_t& k1) {
+    k0 = 1 + 2 * (c * halves / chunks);
+    k1 = 1 + std::min(nz, 2 * ((c + 1) * halves / chunks));
+  };
+  auto phase1 = [&](std::int64_t c) {
+    std::int64_t k0, k1;
+    bounds(c, k0, k1);
+    if (third == Stage::RestrictA) {
+      // This chunk's coarse slabs start from zero (restrict_slab adds).
+      const std::int64_t K0 = (k0 - 1) / 2 + 1, K1 = (k1 - 2) / 2 + 2;
+      std::fill(coarse->b.begin() + K0 * C->sz, coarse->b.begin() + K1 * C->sz, 0.0f);
+    }
+    run(first, k0);
+    run(first, k1 - 1);
+  };
+  auto phase2 = [&](std::int64_t c) {
+    std::int64_t k0, k1;
+    bounds(c, k0, k1);
+    std::int64_t n2 = k0, n3 = k0 + 1;   // next slab of the second and third stage
+    for (std::int64_t k = k0 + 1; k <= k1 - 2; ++k) {
+      run(first, k);
+      for (; n2 <= k - 1; ++n2) run(second, n2);
+      for (; n3 <= n2 - 2 && n3 <= k1 - 2; ++n3) run(third, n3);
+    }
+    for (; n2 <= k1 - 1; ++n2) run(second, n2);
+    for (; n3 <= k1 - 2; ++n3) run(third, n3);
+  };
+  auto phase3 = [&](std::int64_t c) {
+    std::int64_t k0, k1;
+    bounds(c, k0, k1);
+    run(third, k0);
+    run(third, k1 - 1);
+  };
+  if (chunks == 1) {
+    phase1(0);
+    phase2(0);
+    phase3(0);
+    return;
+  }
+#pragma omp parallel
+  {
+    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    for (std::int64_t c = t; c < chunks; c += nt) phase1(c);
+#pragma omp barrier
+    for (std::int64_t c = t; c < chunks; c += nt) phase2(c);
+#pragma omp barrier
+    for (std::int64_t c = t; c < chunks; c += nt) phase3(c);
+  }
+}
+
 void Multigrid::smooth_coarse(const Level& l, int colour) const {
   const Padded& P = l.grid;
   const std::int64_t sy = P.sy, sz = P.sz;
@@ -408,6 +526,20 @@ void Multigrid::apply(const double* r, double* z) const {
   // No fill of z: the first red sweep from zero overwrites every red cell without reading its
   // neighbours, the black sweep then every black cell; ghosts are never written and stay 0.
   const int nu = std::max(1, options_.smoothing);
+  // The fused path needs chunks of at least three slabs (see pipeline_fine).
+  const bool fused = options_.fused && !coarse_.empty() && fine_.grid.dims.z >= 6;
+  if (fused) {
+    // Pre-smoothing with the restriction riding along the last pair's pass, post-smoothing
+    // with the prolongation riding along the first pair's (the one pass each saved is a third
+    // of the fine level's memory traffic per V-cycle).
+    for (int s = 0; s + 1 < nu; ++s) smooth_fine_pair(r, z, 0, s == 0);
+    pipeline_fine(r, z, nu == 1 ? Stage::SweepFromZeroA : Stage::SweepA, Stage::SweepB,
+                  Stage::RestrictA, 0, coarse_[0].get());
+    cycle(1);
+    pipeline_fine(r, z, Stage::ProlongB, Stage::SweepA, Stage::SweepB, 1, coarse_[0].get());
+    for (int s = 1; s < nu; ++s) smooth_fine_pair(r, z, 1, false);
+    return;
+  }
   for (int s = 0; s < nu; ++s) smooth_fine_pair(r, z, 0, s == 0);
   if (!coarse_.empty()) {
     restrict_fine(r, z, *coarse_[0]);

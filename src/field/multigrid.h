@@ -38,6 +38,9 @@ struct MultigridOptions {
   /// coarse level at 100^3: eight 3 MB sweeps per preconditioner application) loses more to
   /// fork/join than it gains: serial, the 100^3 cold solve took 0.40-0.48 s against 0.56 s.
   std::int64_t parallel_coarse_cells = 262144;
+  /// Restriction and prolongation fused into the fine smoothing passes (false: separate passes,
+  /// the reference the tests compare the fused kernels with; the results agree to rounding).
+  bool fused = true;
 };
 
 class Multigrid {
@@ -64,7 +67,12 @@ class Multigrid {
   std::vector<double> cholesky_;
   mutable std::vector<double> coarsest_work_;
 
+  // Per-slab stages of the fused fine-level passes; colour A is the pass's first sweep colour
+  // (0 red, 1 black), B the other.
+  enum class Stage : std::uint8_t { SweepFromZeroA, SweepA, SweepB, ProlongB, RestrictA };
   void smooth_fine_pair(const double* r, double* z, int first, bool from_zero) const;
+  void pipeline_fine(const double* r, double* z, Stage first, Stage second, Stage third,
+                     int colour_a, Level* coarse) const;
   void smooth_coarse(const Level& l, int colour) const;
   void restrict_fine(const double* r, const double* z, Level& c) const;
   void restrict_coarse(const Level& f, Level& c) const;

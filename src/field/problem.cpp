@@ -1,6 +1,8 @@
 #include "problem.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "coif/core/parallel.h"
 
@@ -103,6 +105,50 @@ void residual(const Problem& p, const double* b, const double* x, double* r) {
       }
     }
   });
+}
+
+void residual_norms(const Problem& p, const double* const x[3], double r_norm[3],
+                    double b_norm[3]) {
+  const Padded& P = p.grid;
+  const std::int64_t sy = P.sy, sz = P.sz;
+  // Per slab: squared residual and rhs norms of the three components.
+  std::vector<std::array<double, 6>> partial(size_t(P.dims.z + 2), std::array<double, 6>{});
+  parallel_for(1, P.dims.z + 1, [&](std::int64_t k) {
+    std::array<double, 6> acc{};
+    std::vector<double> rr(size_t(P.dims.x + 2));
+    for (int j = 1; j <= P.dims.y; ++j) {
+      const std::int64_t row = j * sy + k * sz;
+      const std::uint8_t* dr = p.diag.data() + row;
+      for (int c = 0; c < 3; ++c) {
+        const double* br = p.rhs[c].data() + row;
+        double sb = 0, sr = 0;
+        for (int i = 1; i <= P.dims.x; ++i) sb += br[i] * br[i];
+        if (x[c] != nullptr) {
+          const double* xr = x[c] + row;
+          // Branch-free like residual() so that it vectorizes; squares summed in a second loop.
+          for (int i = 1; i <= P.dims.x; ++i) {
+            const int d = dr[i];
+            const double s =
+                xr[i - 1] + xr[i + 1] + xr[i - sy] + xr[i + sy] + xr[i - sz] + xr[i + sz];
+            rr[size_t(i)] = double(std::min(d, 1)) * (br[i] - (double(d) * xr[i] - s));
+          }
+          for (int i = 1; i <= P.dims.x; ++i) sr += rr[size_t(i)] * rr[size_t(i)];
+        } else {
+          sr = sb;
+        }
+        acc[size_t(c)] += sr;
+        acc[size_t(3 + c)] += sb;
+      }
+    }
+    partial[size_t(k)] = acc;
+  });
+  std::array<double, 6> total{};
+  for (const auto& a : partial)
+    for (size_t q = 0; q < 6; ++q) total[q] += a[q];
+  for (int c = 0; c < 3; ++c) {
+    r_norm[c] = std::sqrt(total[size_t(c)]);
+    b_norm[c] = std::sqrt(total[size_t(3 + c)]);
+  }
 }
 
 }  // namespace coif::field::detail

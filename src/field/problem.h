@@ -47,4 +47,11 @@ Problem build_problem(const volume::Volume& volume);
 /// r = b - A x over the padded grid (0 at non-unknowns).
 void residual(const Problem& p, const double* b, const double* x, double* r);
 
+/// |b_c - A x_c| and |b_c| for the three components c in one pass over memory (nothing is
+/// written): the start and final residuals of the solve read the cell codes once, not six
+/// times. Summed per z slab, then the slabs in order: the same bits for any thread count.
+/// x[c] may be null (taken as 0).
+void residual_norms(const Problem& p, const double* const x[3], double r_norm[3],
+                    double b_norm[3]);
+
 }  // namespace coif::field::detail

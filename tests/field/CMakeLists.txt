@@ -1,4 +1,6 @@
 coif_add_test(field_tests
-  SOURCES field_solve_test.cpp orientation_field_test.cpp
+  SOURCES field_solve_test.cpp multigrid_test.cpp orientation_field_test.cpp
   LIBS coif::field)
-target_include_directories(field_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# multigrid_test.cpp checks internal kernels (src/field/multigrid.h, problem.h) directly.
+target_include_directories(field_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests
+                                               ${PROJECT_SOURCE_DIR}/src/field)

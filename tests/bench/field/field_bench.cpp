@@ -69,6 +69,10 @@ void report(benchmark::State& state, const FieldStats& st) {
   state.counters["solve_s"] = st.solve_seconds;
   state.counters["start_res"] = std::max({st.start_residual[0], st.start_residual[1],
                                           st.start_residual[2]});
+  for (int c = 0; c < 3; ++c) {
+    state.counters["iters_" + std::string(1, "xyz"[c])] = st.iterations[c];
+    state.counters["start_" + std::string(1, "xyz"[c])] = st.start_residual[c];
+  }
   state.counters["box_cells"] = double(st.local_cells);
   state.counters["box_iters"] = st.local_iterations;
   state.counters["unknowns"] = double(st.unknowns);
@@ -124,16 +128,12 @@ void FieldWarm(benchmark::State& state) {
 
 // Order matters for maxrss (a process-wide peak): small grids first, the baseline last.
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
-    ->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
-    ->ReportAggregatesOnly(true)->Iterations(1);
-BENCHMARK(FieldWarm)->Args({100, 1, -1})->Args({100, 2, -1})->Args({100, 1, 0})->Args({100, 1, 8})->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(7)
-    ->ReportAggregatesOnly(true)->Iterations(1);
+    ->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(FieldWarm)->Args({100, 1, -1})->Args({100, 2, -1})->Args({100, 1, 0})->Args({100, 1, 8})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
-    ->Arg(128)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)
-    ->ReportAggregatesOnly(true)->Iterations(1);
+    ->Arg(128)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(FieldCold, Jacobi, Preconditioner::Jacobi)
-    ->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)
-    ->ReportAggregatesOnly(true)->Iterations(1);
+    ->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // Collects the medians for the summary.
 class Summary : public benchmark::ConsoleReporter {
@@ -142,7 +142,7 @@ class Summary : public benchmark::ConsoleReporter {
   std::map<std::string, std::map<std::string, double>> counters;
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs)
-      if (r.aggregate_name == "median") {
+      if (r.aggregate_name == "median" || (r.repetitions <= 1 && r.aggregate_name.empty())) {
         median_ms[r.run_name.str()] = r.GetAdjustedRealTime();
         for (const auto& [k, c] : r.counters) counters[r.run_name.str()][k] = c.value;
       }
