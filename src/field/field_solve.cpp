@@ -71,6 +71,7 @@ struct FieldSolver::Impl {
   std::unique_ptr<detail::Multigrid> multigrid;
   std::vector<double> solution[3];               // last padded solution, for warm starts
   glm::ivec3 solution_dims{-1};
+  detail::CgWorkspace workspace;                 // OpenNL's work vectors between solves
 
   Result<OrientationField> solve(const volume::Volume& volume, Progress& progress);
 };
@@ -140,7 +141,12 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
     }
   }
   previous = detail::Problem{};
-  detail::CgWorkspace workspace;                 // OpenNL's work vectors, shared by the components
+  // OpenNL's work vectors, shared by the components and kept for the next solve on this grid.
+  for (const auto& v : workspace.spare)
+    if (v.size() != size_t(p.grid.count)) {
+      workspace.spare.clear();
+      break;
+    }
   // Start residuals (warm) and |b| of the three components in one pass. The stopping rule is
   // OpenNL's |r| <= tolerance |b| with the |b| of the system, warm or cold: a warm solve
   // stops at the same absolute residual as a cold one, not at tolerance times its own
@@ -164,7 +170,7 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
     detail::CgResult r;
     try {
       if (options.preconditioner == Preconditioner::Multigrid)
-        r = detail::solve_multigrid_cg(p, *multigrid, p.rhs[c], x, options.tolerance,
+        r = detail::solve_multigrid_cg(p, *multigrid, problem.rhs[c], x, options.tolerance,
                                        options.max_iterations, hook, &workspace);
       else
         r = detail::solve_jacobi_cg(p, p.rhs[c], x, options.tolerance, options.max_iterations,
@@ -193,7 +199,7 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
   // Accounted peak: the volume-sized system and solution, OpenNL's four work vectors, the
   // hierarchy (or Jacobi's sparse matrix).
   const std::uint64_t pc = std::uint64_t(p.grid.count);
-  st.solver_bytes = pc * (1 + 3 * 8 + 3 * 8 + 5 * 8) +
+  st.solver_bytes = pc * (1 + 3 * 8 + 3 * 8 + 4 * 8) +
                     (multigrid ? multigrid->memory_bytes() : 0) + jacobi_bytes;
 
   OrientationField field;
@@ -279,6 +285,7 @@ void FieldSolver::clear() {
   impl_->problem = detail::Problem{};
   for (auto& s : impl_->solution) s = {};
   impl_->solution_dims = glm::ivec3(-1);
+  impl_->workspace = {};
 }
 
 Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOptions& options,

@@ -35,9 +35,12 @@ thread_local CgWorkspace* t_workspace = nullptr;
 class GridVector {
  public:
   typedef double CoeffType;
+  // OpenNL makes its work vectors with this constructor and writes every interior cell before
+  // reading it (r = A x - b, d = M r, h and Ad copies); only the ghost cells must be 0. A spare
+  // vector is 0 there already (no operation of the solve writes a ghost: the stencils skip
+  // them and axpy/scal keep 0 at 0), so it is not cleared again (4 vector writes per solve).
   explicit GridVector(unsigned int n) {
     if (!take(n)) v_.assign(n, 0.0);
-    else std::fill(v_.begin(), v_.end(), 0.0);
   }
   GridVector(const GridVector& o) {
     o.settle();
@@ -326,7 +329,7 @@ class BLAS<coif::field::detail::GridVector> {
 
 namespace coif::field::detail {
 
-CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, const std::vector<double>& b,
+CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, std::vector<double>& b,
                             std::vector<double>& x, double tolerance, int max_iterations,
                             const IterationHook& hook, CgWorkspace* workspace) {
   const unsigned n = unsigned(p.grid.count);
@@ -336,8 +339,9 @@ CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, const std::ve
     CgWorkspace* outer;
     ~Restore() { t_workspace = outer; }
   } restore{outer};
-  GridVector bv(n), xv(0);
-  std::memcpy(bv.data(), b.data(), sizeof(double) * n);
+  // b and x are lent to OpenNL's vectors (no copy): b is only read, x is the solution.
+  GridVector bv(0), xv(0);
+  bv.storage().swap(b);
   xv.storage().swap(x);
   int calls = 0;
   IterationHook counting = [&]() {
@@ -355,9 +359,11 @@ CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, const std::ve
     r.converged = solver.solve(A, M, bv, xv);
   } catch (...) {
     xv.storage().swap(x);
+    bv.storage().swap(b);
     throw;
   }
   xv.storage().swap(x);
+  bv.storage().swap(b);
   r.iterations = std::max(0, calls - 1);  // one product before the loop, one per iteration
   return r;
 }

@@ -16,8 +16,8 @@ struct CgResult {
 };
 
 /// Spare work vectors, reused by the CG solves given the same workspace (OpenNL's CG makes four
-/// grid-sized vectors per solve). Keep one for the duration of a field solve, not longer: it
-/// holds its vectors until destroyed.
+/// grid-sized vectors per solve). It holds its vectors until destroyed or cleared: FieldSolver
+/// keeps one between solves, so a warm re-solve page-faults no new work vectors.
 struct CgWorkspace {
   std::vector<std::vector<double>> spare;
 };
@@ -27,8 +27,9 @@ using IterationHook = std::function<void()>;
 
 /// Solves A x = b (padded vectors) with OpenNL's Solver_preconditioned_CG, the matrix-free
 /// 7-point operator as the matrix and the multigrid V-cycle as the preconditioner. x is the
-/// starting guess on entry.
-CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, const std::vector<double>& b,
+/// starting guess on entry. b's storage is lent to OpenNL for the solve (no copy) and given back
+/// unchanged, also when the hook throws.
+CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, std::vector<double>& b,
                             std::vector<double>& x, double tolerance, int max_iterations,
                             const IterationHook& hook, CgWorkspace* workspace = nullptr);
 
