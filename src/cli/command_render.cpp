@@ -14,6 +14,7 @@
 #include "camera_option.h"
 #include "coif/core/progress.h"
 #include "coif/head/head_model.h"
+#include "coif/head/mesh_arrays.h"
 #include "coif/imaging/image.h"
 #include "coif/io/strands_io.h"
 #include "coif/pipeline/pipeline.h"
@@ -44,24 +45,6 @@ struct RenderOptions {
   bool no_shadows = false;
   bool validation = false;
 };
-
-// The head mesh as the plain arrays the renderer takes.
-struct HeadArrays {
-  std::vector<glm::vec3> positions, normals;
-  std::vector<std::uint32_t> indices;
-};
-
-HeadArrays head_arrays(const head::TriMesh& mesh) {
-  HeadArrays a;
-  a.positions.reserve(mesh.n_vertices());
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    a.positions.emplace_back(p[0], p[1], p[2]);
-  }
-  for (auto f : mesh.faces())
-    for (auto v : mesh.fv_range(f)) a.indices.push_back(static_cast<std::uint32_t>(v.idx()));
-  return a;
-}
 
 fs::path default_aov_path(const fs::path& png) {
   fs::path p = png;
@@ -122,7 +105,7 @@ int run_render(const RenderOptions& o) {
   }
   if (strands.strand_count() == 0) return report(bad_input(o.input + ": there is no hair to render"));
 
-  HeadArrays head;
+  head::MeshArrays head;
   if (!o.no_head) {
     if (head_model == nullptr) {
       auto model = head::HeadModel::canonical();
@@ -130,7 +113,7 @@ int run_render(const RenderOptions& o) {
       own_head.emplace(std::move(*model));
       head_model = &*own_head;
     }
-    head = head_arrays(head_model->mesh());
+    head = head::mesh_arrays(head_model->mesh());
   }
 
   // Frame the hair and the head together.

@@ -5,6 +5,7 @@ coif_add_stage(head
     canonical_head.cpp
     canonical_head_sdf.cpp
     head_model.cpp
+    mesh_arrays.cpp
     marching_tetrahedra.cpp
     mesh_check.cpp
     mesh_io.cpp
