@@ -1,0 +1,11 @@
+coif_add_test(tools_tests
+  SOURCES
+    align_tool_test.cpp
+    depth_drag_test.cpp
+    navigation_test.cpp
+    orbit_camera_test.cpp
+    stroke_tool_test.cpp
+    template_tool_test.cpp
+    view2d_test.cpp
+    volume_tool_test.cpp
+  LIBS coif::tools coif::sketch coif::project)
