@@ -279,7 +279,8 @@ static inline void restrict_slab(const Padded& F, const Padded& C, const std::ui
 }
 
 void Multigrid::pipeline_fine(const double* r, double* z, Stage first, Stage second,
-                              Stage third, int colour_a, Level* coarse) const {
+                              Stage third, int colour_a, Level* coarse,
+                              const PassExtras& extra) const {
   // Three stages, each reading the previous one's results on slabs k - 1 .. k + 1 only, run in
   // one pass over memory: on slab k the first, on k - 1 the second, on k - 2 the third (their
   // slabs are still in cache). Threads take contiguous chunks aligned to coarse slabs (so a
@@ -296,13 +297,42 @@ void Multigrid::pipeline_fine(const double* r, double* z, Stage first, Stage sec
   const bool parallel = P.dims.x * std::int64_t(P.dims.y) * nz >= options_.parallel_cells;
   const std::int64_t chunks = std::max<std::int64_t>(
       1, std::min<std::int64_t>(parallel ? thread_count() : 1, halves / 2));
+  const std::int64_t slab_cells = P.sz;
   auto run = [&](Stage s, std::int64_t k) {
+    if (s == first && extra.update_src != nullptr) {
+      // The caller's pending r += a u, applied to slab k before any stage reads it there (the
+      // first stage is the first to touch a slab; the later ones read r only on their own).
+      double* rk = extra.update_r + k * slab_cells;
+      const double* uk = extra.update_src + k * slab_cells;
+      const double a = extra.update_a;
+      for (std::int64_t i = 0; i < slab_cells; ++i) rk[i] += a * uk[i];
+    }
     switch (s) {
       case Stage::SweepFromZeroA: fine_slab(P, d, r, z, k, colour_a, true); break;
       case Stage::SweepA: fine_slab(P, d, r, z, k, colour_a, false); break;
       case Stage::SweepB: fine_slab(P, d, r, z, k, colour_b, false); break;
       case Stage::ProlongB: prolong_slab(P, *C, d, coarse->x.data(), z, k, colour_b); break;
       case Stage::RestrictA: restrict_slab(P, *C, d, r, z, coarse->b.data(), k, colour_a); break;
+    }
+    if (s == third && extra.dot_rz != nullptr) {
+      // dot(r, z) and dot(r, r) of slab k while it is in cache (z is final on slab k once the
+      // third stage ran there). Non-unknowns and ghosts are 0 in both.
+      const double* rk = r + k * slab_cells;
+      const double* zk = z + k * slab_cells;
+      double rz0 = 0, rz1 = 0, rr0 = 0, rr1 = 0;
+      std::int64_t i = 0;
+      for (; i + 2 <= slab_cells; i += 2) {
+        rz0 += rk[i] * zk[i];
+        rz1 += rk[i + 1] * zk[i + 1];
+        rr0 += rk[i] * rk[i];
+        rr1 += rk[i + 1] * rk[i + 1];
+      }
+      for (; i < slab_cells; ++i) {
+        rz0 += rk[i] * zk[i];
+        rr0 += rk[i] * rk[i];
+      }
+      extra.dot_rz[k] = rz0 + rz1;
+      extra.dot_rr[k] = rr0 + rr1;
     }
   };
   auto bounds = [&](std::int64_t c, std::int64_t& k0, std::int64_t& k1) {
@@ -523,23 +553,46 @@ void Multigrid::cycle(int level) const {
 }
 
 void Multigrid::apply(const double* r, double* z) const {
+  apply_fused(const_cast<double*>(r), nullptr, 0.0, z, nullptr, nullptr);
+}
+
+bool Multigrid::apply_fused(double* r, const double* update_src, double update_a, double* z,
+                            double* dot_rz, double* dot_rr) const {
   // No fill of z: the first red sweep from zero overwrites every red cell without reading its
   // neighbours, the black sweep then every black cell; ghosts are never written and stay 0.
   const int nu = std::max(1, options_.smoothing);
+  const Padded& P = fine_.grid;
   // The fused path needs chunks of at least three slabs (see pipeline_fine).
-  const bool fused = options_.fused && !coarse_.empty() && fine_.grid.dims.z >= 6;
+  const bool fused = options_.fused && !coarse_.empty() && P.dims.z >= 6;
   if (fused) {
-    // Pre-smoothing with the restriction riding along the last pair's pass, post-smoothing
-    // with the prolongation riding along the first pair's (the one pass each saved is a third
-    // of the fine level's memory traffic per V-cycle).
+    // Pre-smoothing with the restriction (and the caller's update of r) riding along the last
+    // pair's pass, post-smoothing with the prolongation (and the caller's dot products) riding
+    // along the first pair's: each saves passes over the fine grid per V-cycle.
+    PassExtras pre, post;
+    pre.update_r = r;
+    pre.update_src = update_src;
+    pre.update_a = update_a;
+    if (update_src != nullptr && nu > 1) {
+      apply_update(r, update_src, update_a);
+      pre.update_src = nullptr;
+    }
     for (int s = 0; s + 1 < nu; ++s) smooth_fine_pair(r, z, 0, s == 0);
     pipeline_fine(r, z, nu == 1 ? Stage::SweepFromZeroA : Stage::SweepA, Stage::SweepB,
-                  Stage::RestrictA, 0, coarse_[0].get());
+                  Stage::RestrictA, 0, coarse_[0].get(), pre);
     cycle(1);
-    pipeline_fine(r, z, Stage::ProlongB, Stage::SweepA, Stage::SweepB, 1, coarse_[0].get());
+    const bool dots = dot_rz != nullptr && nu == 1;
+    if (dots) {
+      post.dot_rz = dot_rz;
+      post.dot_rr = dot_rr;
+      std::fill(dot_rz, dot_rz + P.pdims.z, 0.0);
+      std::fill(dot_rr, dot_rr + P.pdims.z, 0.0);
+    }
+    pipeline_fine(r, z, Stage::ProlongB, Stage::SweepA, Stage::SweepB, 1, coarse_[0].get(),
+                  post);
     for (int s = 1; s < nu; ++s) smooth_fine_pair(r, z, 1, false);
-    return;
+    return dots;
   }
+  if (update_src != nullptr) apply_update(r, update_src, update_a);
   for (int s = 0; s < nu; ++s) smooth_fine_pair(r, z, 0, s == 0);
   if (!coarse_.empty()) {
     restrict_fine(r, z, *coarse_[0]);
@@ -547,6 +600,15 @@ void Multigrid::apply(const double* r, double* z) const {
     prolong_fine(*coarse_[0], z);
   }
   for (int s = 0; s < nu; ++s) smooth_fine_pair(r, z, 1, false);
+  return false;
+}
+
+void Multigrid::apply_update(double* r, const double* src, double a) const {
+  const std::int64_t n = fine_.grid.count, block = 65536;
+  parallel_for(0, (n + block - 1) / block, [&](std::int64_t b) {
+    const std::int64_t end = std::min(n, (b + 1) * block);
+    for (std::int64_t i = b * block; i < end; ++i) r[i] += a * src[i];
+  });
 }
 
 }  // namespace coif::field::detail

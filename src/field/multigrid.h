@@ -53,6 +53,13 @@ class Multigrid {
   /// z = M^-1 r: one symmetric V-cycle from a zero guess. r and z are padded fine vectors; z's
   /// interior is overwritten (zero at non-unknowns), its ghost cells must be 0 and stay 0.
   void apply(const double* r, double* z) const;
+  /// The same for CG (src/field/opennl_solve.cpp), with two of its passes riding along:
+  /// first r += update_a * update_src (unless update_src is null), then z = M^-1 r; and, when
+  /// dot_rz is not null, dot(r, z) and dot(r, r) per padded z slab (arrays of dims.z + 2; sum
+  /// them in order) computed in the last pass. Returns whether it computed the dot products
+  /// (not on the unfused path or with more than one smoothing sweep: the caller computes them).
+  bool apply_fused(double* r, const double* update_src, double update_a, double* z,
+                   double* dot_rz, double* dot_rr) const;
 
   int levels() const { return int(coarse_.size()) + 1; }
   std::uint64_t memory_bytes() const;
@@ -71,8 +78,16 @@ class Multigrid {
   // (0 red, 1 black), B the other.
   enum class Stage : std::uint8_t { SweepFromZeroA, SweepA, SweepB, ProlongB, RestrictA };
   void smooth_fine_pair(const double* r, double* z, int first, bool from_zero) const;
+  struct PassExtras {
+    double* update_r = nullptr;           // r += update_a * update_src, slab by slab
+    const double* update_src = nullptr;
+    double update_a = 0;
+    double* dot_rz = nullptr;             // per-slab dot products after the third stage
+    double* dot_rr = nullptr;
+  };
   void pipeline_fine(const double* r, double* z, Stage first, Stage second, Stage third,
-                     int colour_a, Level* coarse) const;
+                     int colour_a, Level* coarse, const PassExtras& extra) const;
+  void apply_update(double* r, const double* src, double a) const;
   void smooth_coarse(const Level& l, int colour) const;
   void restrict_fine(const double* r, const double* z, Level& c) const;
   void restrict_coarse(const Level& f, Level& c) const;

@@ -177,6 +177,7 @@ struct GridOperator {
 
 struct MultigridPC {
   const Multigrid* mg;
+  const Problem* problem;
 };
 
 void mult(const GridOperator& A, const GridVector& x, GridVector& y) {
@@ -218,7 +219,38 @@ void mult(const GridOperator& A, const GridVector& x, GridVector& y) {
   y.remember(x, dot);
 }
 
-void mult(const MultigridPC& M, const GridVector& x, GridVector& y) { M.mg->apply(x.data(), y.data()); }
+// h = M^-1 r. In OpenNL's loop r's update r -= alpha Ad is still pending here (lazy axpy) and
+// dot(r, h), dot(r, r) come right after: the V-cycle applies the update in its first pass and
+// computes both dot products in its last (two passes over r fewer per iteration; the values
+// are those of the separate passes, the dot products summed per slab, in slab order).
+void mult(const MultigridPC& M, const GridVector& x, GridVector& y) {
+  const Padded& P = M.problem->grid;
+  x.release();                                    // nothing reads r's old values after this
+  const GridVector* src = x.pend_src;
+  double a = 0;
+  if (src != nullptr && x.scale == 1.0 && src->scale == 1.0 && src->pend_src == nullptr) {
+    // src's stored values are its values (nothing pending on it): read them in the first pass.
+    a = x.pend_a;
+    x.pend_src = nullptr;
+    src->dependent = nullptr;
+  } else {
+    src = nullptr;
+    x.settle();
+  }
+  ++x.version_;
+  double* rv = const_cast<double*>(x.raw());
+  double* yv = y.data();
+  std::vector<double> rz(size_t(P.pdims.z)), rr(size_t(P.pdims.z));
+  if (M.mg->apply_fused(rv, src != nullptr ? src->raw() : nullptr, a, yv, rz.data(), rr.data())) {
+    double s_rz = 0, s_rr = 0;
+    for (size_t k = 0; k < rz.size(); ++k) {
+      s_rz += rz[k];
+      s_rr += rr[k];
+    }
+    y.remember(x, s_rz);
+    x.remember(x, s_rr);
+  }
+}
 
 namespace {
 
@@ -349,7 +381,7 @@ CgResult solve_multigrid_cg(const Problem& p, const Multigrid& mg, std::vector<d
     if (hook) hook();
   };
   GridOperator A{&p, &counting};
-  MultigridPC M{&mg};
+  MultigridPC M{&mg, &p};
   OpenNL::Solver_preconditioned_CG<GridOperator, MultigridPC, GridVector> solver;
   solver.set_epsilon(tolerance);
   solver.set_max_iter(unsigned(max_iterations));
