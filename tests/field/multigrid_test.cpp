@@ -73,6 +73,42 @@ TEST(Multigrid, FusedPassesEqualTheSeparatePasses) {
   }
 }
 
+// CG's residual update and dot products riding along the V-cycle's passes (apply_fused) give
+// the values of the separate operations.
+TEST(Multigrid, UpdateAndDotProductsRidingAlongEqualSeparatePasses) {
+  const volume::Volume v = test::bench_volume(30);
+  const Problem p = build_problem(v);
+  MultigridOptions o;
+  o.parallel_cells = 1;
+  const Multigrid mg(p, o);
+  const std::vector<double> r0 = random_vector(p, 7), u = random_vector(p, 8);
+  const double a = -0.37;
+  // Separate: r = r0 + a u, z = M^-1 r, then the dot products.
+  std::vector<double> r = r0, z(size_t(p.grid.count), 0.0);
+  for (size_t i = 0; i < r.size(); ++i) r[i] += a * u[i];
+  mg.apply(r.data(), z.data());
+  double rz = 0, rr = 0;
+  for (size_t i = 0; i < r.size(); ++i) {
+    rz += r[i] * z[i];
+    rr += r[i] * r[i];
+  }
+  // Fused.
+  std::vector<double> rf = r0, zf(size_t(p.grid.count), 0.0);
+  std::vector<double> prz(size_t(p.grid.pdims.z)), prr(size_t(p.grid.pdims.z));
+  ASSERT_TRUE(mg.apply_fused(rf.data(), u.data(), a, zf.data(), prz.data(), prr.data()));
+  double frz = 0, frr = 0;
+  for (size_t k = 0; k < prz.size(); ++k) {
+    frz += prz[k];
+    frr += prr[k];
+  }
+  EXPECT_EQ(rf, r) << "the update is the same arithmetic";
+  double worst = 0;
+  for (size_t i = 0; i < z.size(); ++i) worst = std::max(worst, std::abs(z[i] - zf[i]));
+  EXPECT_LE(worst, 1e-6 * max_abs(z));
+  EXPECT_NEAR(frz, rz, 1e-9 * std::abs(rz));
+  EXPECT_NEAR(frr, rr, 1e-12 * rr);
+}
+
 TEST(Problem, ResidualNormsEqualTheResidualPerComponent) {
   const volume::Volume v = test::bench_volume(23);
   const Problem p = build_problem(v);
