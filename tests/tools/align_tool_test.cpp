@@ -35,11 +35,11 @@ TEST(AlignTool, LandmarksReproduceAKnownSimilarity) {
     // The photo point is clicked where the photo shows it now (the alignment changes after
     // every fitted pair), the head point where the head view shows its true position.
     const glm::dvec2 s = photo_to_screen(kFront.view2d, kViewport, d.views[0].alignment, q);
-    run(t, d, press(MB::Left, s));
-    run(t, d, release(MB::Left, s));
+    run(t, d, mouse_press(MB::Left, s));
+    run(t, d, mouse_release(MB::Left, s));
     const glm::dvec2 h = head_to_screen(kFront.view2d, kViewport, project::photo_to_head(truth, q));
-    run(t, d, press(MB::Left, h));
-    run(t, d, release(MB::Left, h));
+    run(t, d, mouse_press(MB::Left, h));
+    run(t, d, mouse_release(MB::Left, h));
   }
   EXPECT_TRUE(t.message().empty()) << t.message();
   const project::Alignment& a = d.views[0].alignment;
@@ -51,7 +51,7 @@ TEST(AlignTool, LandmarksReproduceAKnownSimilarity) {
     EXPECT_NEAR(glm::length(a.landmarks[i].photo - photo[i]), 0.0, 1e-7);
   // A fourth pair ends the mode.
   EXPECT_TRUE(t.landmark_mode());
-  for (int i = 0; i < 4; ++i) run(t, d, press(MB::Left, {10.0 + 50 * i, 10.0 + 37 * i}));
+  for (int i = 0; i < 4; ++i) run(t, d, mouse_press(MB::Left, {10.0 + 50 * i, 10.0 + 37 * i}));
   EXPECT_FALSE(t.landmark_mode());
   EXPECT_EQ(d.views[0].alignment.landmarks.size(), 4u);
 }
@@ -61,11 +61,11 @@ TEST(AlignTool, OnePairDoesNotFitAndEscapeEnds) {
   const project::Alignment before = d.views[0].alignment;
   AlignTool t;
   t.begin_landmarks(0);
-  run(t, d, press(MB::Left, {10, 10}));
-  run(t, d, press(MB::Left, {30, 10}));
-  run(t, d, press(MB::Left, {50, 50}));
+  run(t, d, mouse_press(MB::Left, {10, 10}));
+  run(t, d, mouse_press(MB::Left, {30, 10}));
+  run(t, d, mouse_press(MB::Left, {50, 50}));
   EXPECT_TRUE(t.awaiting_head());
-  run(t, d, key(Key::Escape));
+  run(t, d, key_press(Key::Escape));
   EXPECT_FALSE(t.landmark_mode());
   EXPECT_EQ(d.views[0].alignment, before);
 }
@@ -77,10 +77,10 @@ TEST(AlignTool, DragTranslatesThePhotoWithTheCursor) {
   AlignTool t;
   const glm::dvec2 s(150, 220);
   const glm::dvec2 q = photo_under(d, s);
-  run(t, d, press(MB::Left, s));
-  run(t, d, move(s + glm::dvec2(10, 5)));
-  run(t, d, move(s + glm::dvec2(30, -20)));
-  run(t, d, release(MB::Left, s + glm::dvec2(30, -20)));
+  run(t, d, mouse_press(MB::Left, s));
+  run(t, d, mouse_move(s + glm::dvec2(10, 5)));
+  run(t, d, mouse_move(s + glm::dvec2(30, -20)));
+  run(t, d, mouse_release(MB::Left, s + glm::dvec2(30, -20)));
   EXPECT_NEAR(glm::length(photo_under(d, s + glm::dvec2(30, -20)) - q), 0.0, 1e-9);
   EXPECT_TRUE(d.views[0].alignment.landmarks.empty());  // numbers win after a drag
   EXPECT_NEAR(d.views[0].alignment.scale, 0.1, 1e-12);
@@ -91,8 +91,8 @@ TEST(AlignTool, ShiftDragScalesAboutThePressPoint) {
   AlignTool t;
   const glm::dvec2 s(120, 300);
   const glm::dvec2 q = photo_under(d, s);
-  run(t, d, press(MB::Left, s, kShift));
-  run(t, d, move(s + glm::dvec2(0, -50), kShift));
+  run(t, d, mouse_press(MB::Left, s, kShift));
+  run(t, d, mouse_move(s + glm::dvec2(0, -50), kShift));
   EXPECT_NEAR(d.views[0].alignment.scale, 0.1 * std::pow(1.01, 50), 1e-12);
   EXPECT_NEAR(glm::length(photo_under(d, s) - q), 0.0, 1e-9);
 }
@@ -103,8 +103,8 @@ TEST(AlignTool, CtrlDragRotatesAboutThePhotoCentre) {
   const glm::dvec2 centre = photo_to_screen(kFront.view2d, kViewport, d.views[0].alignment,
                                             0.5 * kPhotoSize);
   const glm::dvec2 s = centre + glm::dvec2(100, 0);
-  run(t, d, press(MB::Left, s, kCtrl));
-  run(t, d, move(centre + glm::dvec2(0, -100), kCtrl));  // a quarter turn counter-clockwise
+  run(t, d, mouse_press(MB::Left, s, kCtrl));
+  run(t, d, mouse_move(centre + glm::dvec2(0, -100), kCtrl));  // a quarter turn counter-clockwise
   EXPECT_NEAR(d.views[0].alignment.rotation, 90.0, 1e-9);
   EXPECT_NEAR(glm::length(photo_under(d, centre) - 0.5 * kPhotoSize), 0.0, 1e-9);
 }
@@ -114,8 +114,8 @@ TEST(AlignTool, CtrlWheelScalesAboutTheCursorAndPlainWheelPassesThrough) {
   AlignTool t;
   const glm::dvec2 s(300, 80);
   const glm::dvec2 q = photo_under(d, s);
-  EXPECT_FALSE(t.handle(wheel(1.0, s), d, kFront, kPhotoSize).consumed);
-  run(t, d, wheel(2.0, s, kCtrl));
+  EXPECT_FALSE(t.handle(mouse_wheel(1.0, s), d, kFront, kPhotoSize).consumed);
+  run(t, d, mouse_wheel(2.0, s, kCtrl));
   EXPECT_NEAR(d.views[0].alignment.scale, 0.1 * 1.05 * 1.05, 1e-12);
   EXPECT_NEAR(glm::length(photo_under(d, s) - q), 0.0, 1e-9);
 }

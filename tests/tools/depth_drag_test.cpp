@@ -36,12 +36,12 @@ TEST(DepthDrag, DragInTheSideViewSetsTheFrontDepth) {
   const ScreenProjection left = screen_projection(test::kView2D, test::kViewport, sc.doc.views[1]);
   DepthDrag drag;
   const glm::dvec2 at(*to_pixel(left, sc.points[1].world));
-  EXPECT_TRUE(drag.handle(press(MB::Left, at + glm::dvec2(2, 1)), sc.doc, 1, left, sc.points)
+  EXPECT_TRUE(drag.handle(mouse_press(MB::Left, at + glm::dvec2(2, 1)), sc.doc, 1, left, sc.points)
                   .consumed);
   ASSERT_TRUE(drag.dragging());
   // In the left view +z (the front view's depth axis) points to the screen's left, 10 px/cm;
   // the vertical part of the drag does not count.
-  ToolResult r = drag.handle(move(at + glm::dvec2(2 - 20, 1 + 7)), sc.doc, 1, left, sc.points);
+  ToolResult r = drag.handle(mouse_move(at + glm::dvec2(2 - 20, 1 + 7)), sc.doc, 1, left, sc.points);
   ASSERT_EQ(r.commands.size(), 1u);
   test::apply_all(sc.doc, r.commands);
   const auto& depths = sc.doc.views[0].strokes[0].depths;
@@ -50,11 +50,11 @@ TEST(DepthDrag, DragInTheSideViewSetsTheFrontDepth) {
   EXPECT_EQ(depths[0].view, 1);
   EXPECT_NEAR(depths[0].depth, 5.0, 1e-9);
   EXPECT_EQ(project::merge_key(r.commands[0]),
-            project::merge_key(drag.handle(move(at), sc.doc, 1, left, sc.points).commands[0]));
-  drag.handle(release(MB::Left, at), sc.doc, 1, left, sc.points);
+            project::merge_key(drag.handle(mouse_move(at), sc.doc, 1, left, sc.points).commands[0]));
+  drag.handle(mouse_release(MB::Left, at), sc.doc, 1, left, sc.points);
   EXPECT_FALSE(drag.dragging());
   // Delete clears the override of the picked point.
-  r = drag.handle(key(Key::Delete), sc.doc, 1, left, sc.points);
+  r = drag.handle(key_press(Key::Delete), sc.doc, 1, left, sc.points);
   test::apply_all(sc.doc, r.commands);
   EXPECT_TRUE(sc.doc.views[0].strokes[0].depths.empty());
 }
@@ -64,13 +64,13 @@ TEST(DepthDrag, OwnAndParallelViewsCannotDrag) {
   DepthDrag drag;
   const ScreenProjection front = screen_projection(test::kView2D, test::kViewport, sc.doc.views[0]);
   const glm::dvec2 a(*to_pixel(front, sc.points[0].world));
-  EXPECT_FALSE(drag.handle(press(MB::Left, a), sc.doc, 0, front, sc.points).consumed);
+  EXPECT_FALSE(drag.handle(mouse_press(MB::Left, a), sc.doc, 0, front, sc.points).consumed);
   const ScreenProjection back = screen_projection(test::kView2D, test::kViewport, sc.doc.views[2]);
   const glm::dvec2 b(*to_pixel(back, sc.points[0].world));
-  EXPECT_TRUE(drag.handle(press(MB::Left, b), sc.doc, 2, back, sc.points).consumed);
+  EXPECT_TRUE(drag.handle(mouse_press(MB::Left, b), sc.doc, 2, back, sc.points).consumed);
   EXPECT_FALSE(drag.dragging());
   EXPECT_FALSE(drag.message().empty());
-  EXPECT_TRUE(drag.handle(move(b + glm::dvec2(30, 0)), sc.doc, 2, back, sc.points).commands.empty());
+  EXPECT_TRUE(drag.handle(mouse_move(b + glm::dvec2(30, 0)), sc.doc, 2, back, sc.points).commands.empty());
 }
 
 TEST(DepthDrag, ThreeDViewRecordsAnotherView) {
@@ -81,9 +81,9 @@ TEST(DepthDrag, ThreeDViewRecordsAnotherView) {
   const ScreenProjection p = screen_projection(cam, {800, 600});
   DepthDrag drag;
   const glm::dvec2 a(*to_pixel(p, sc.points[0].world));
-  drag.handle(press(MB::Left, a), sc.doc, -1, p, sc.points);
+  drag.handle(mouse_press(MB::Left, a), sc.doc, -1, p, sc.points);
   ASSERT_TRUE(drag.dragging());
-  ToolResult r = drag.handle(move(a + glm::dvec2(-40, 0)), sc.doc, -1, p, sc.points);
+  ToolResult r = drag.handle(mouse_move(a + glm::dvec2(-40, 0)), sc.doc, -1, p, sc.points);
   ASSERT_EQ(r.commands.size(), 1u);
   const auto& c = std::get<project::SetPointDepth>(r.commands[0]);
   EXPECT_NE(c.set_in_view, 0);

@@ -28,15 +28,15 @@ TEST(Navigation, BlenderMiddleDragOrbitsAndLeftClicksPassThrough) {
   NavigationController nav;
   OrbitCamera cam;
   const OrbitCamera start = cam;
-  EXPECT_FALSE(nav.handle(press(MB::Left, {100, 100}), cam, kViewport, 0.0));
-  EXPECT_FALSE(nav.handle(move({150, 100}), cam, kViewport, 0.0));
-  EXPECT_FALSE(nav.handle(release(MB::Left, {150, 100}), cam, kViewport, 0.0));
+  EXPECT_FALSE(nav.handle(mouse_press(MB::Left, {100, 100}), cam, kViewport, 0.0));
+  EXPECT_FALSE(nav.handle(mouse_move({150, 100}), cam, kViewport, 0.0));
+  EXPECT_FALSE(nav.handle(mouse_release(MB::Left, {150, 100}), cam, kViewport, 0.0));
   EXPECT_EQ(cam, start);
-  EXPECT_TRUE(nav.handle(press(MB::Middle, {100, 100}), cam, kViewport, 1.0));
+  EXPECT_TRUE(nav.handle(mouse_press(MB::Middle, {100, 100}), cam, kViewport, 1.0));
   EXPECT_TRUE(nav.dragging());
-  EXPECT_TRUE(nav.handle(move({110, 100}), cam, kViewport, 1.0));
+  EXPECT_TRUE(nav.handle(mouse_move({110, 100}), cam, kViewport, 1.0));
   EXPECT_NEAR(cam.yaw, -10.0 * nav.options().orbit_degrees_per_px, 1e-12);
-  EXPECT_TRUE(nav.handle(release(MB::Middle, {110, 100}), cam, kViewport, 1.0));
+  EXPECT_TRUE(nav.handle(mouse_release(MB::Middle, {110, 100}), cam, kViewport, 1.0));
   EXPECT_FALSE(nav.dragging());
   EXPECT_EQ(cam.target, start.target);
 }
@@ -44,14 +44,14 @@ TEST(Navigation, BlenderMiddleDragOrbitsAndLeftClicksPassThrough) {
 TEST(Navigation, ShiftMiddlePansAndCtrlMiddleZooms) {
   NavigationController nav;
   OrbitCamera cam;
-  nav.handle(press(MB::Middle, {100, 100}, kShift), cam, kViewport, 0.0);
-  nav.handle(move({120, 100}, kShift), cam, kViewport, 0.0);
-  nav.handle(release(MB::Middle, {120, 100}, kShift), cam, kViewport, 0.0);
+  nav.handle(mouse_press(MB::Middle, {100, 100}, kShift), cam, kViewport, 0.0);
+  nav.handle(mouse_move({120, 100}, kShift), cam, kViewport, 0.0);
+  nav.handle(mouse_release(MB::Middle, {120, 100}, kShift), cam, kViewport, 0.0);
   EXPECT_LT(cam.target.x, 0.0);  // scene follows the cursor to the right
   EXPECT_EQ(cam.yaw, 0.0);
   const double d0 = cam.distance;
-  nav.handle(press(MB::Middle, {100, 100}, kCtrl), cam, kViewport, 0.0);
-  nav.handle(move({100, 50}, kCtrl), cam, kViewport, 0.0);  // up = in
+  nav.handle(mouse_press(MB::Middle, {100, 100}, kCtrl), cam, kViewport, 0.0);
+  nav.handle(mouse_move({100, 50}, kCtrl), cam, kViewport, 0.0);  // up = in
   EXPECT_LT(cam.distance, d0);
 }
 
@@ -60,20 +60,20 @@ TEST(Navigation, MayaAltButtonsAndPlainClicksPassThrough) {
   o.preset = NavigationPreset::Maya;
   NavigationController nav(o);
   OrbitCamera cam;
-  EXPECT_FALSE(nav.handle(press(MB::Middle, {10, 10}), cam, kViewport, 0.0));
-  EXPECT_FALSE(nav.handle(press(MB::Left, {10, 10}), cam, kViewport, 0.0));
-  EXPECT_TRUE(nav.handle(press(MB::Left, {10, 10}, kAlt), cam, kViewport, 0.0));
-  nav.handle(move({10, 30}, kAlt), cam, kViewport, 0.0);
-  nav.handle(release(MB::Left, {10, 30}, kAlt), cam, kViewport, 0.0);
+  EXPECT_FALSE(nav.handle(mouse_press(MB::Middle, {10, 10}), cam, kViewport, 0.0));
+  EXPECT_FALSE(nav.handle(mouse_press(MB::Left, {10, 10}), cam, kViewport, 0.0));
+  EXPECT_TRUE(nav.handle(mouse_press(MB::Left, {10, 10}, kAlt), cam, kViewport, 0.0));
+  nav.handle(mouse_move({10, 30}, kAlt), cam, kViewport, 0.0);
+  nav.handle(mouse_release(MB::Left, {10, 30}, kAlt), cam, kViewport, 0.0);
   EXPECT_GT(cam.pitch, 0.0);
   const double d0 = cam.distance;
-  EXPECT_TRUE(nav.handle(press(MB::Right, {10, 10}, kAlt), cam, kViewport, 0.0));
-  nav.handle(move({60, 10}, kAlt), cam, kViewport, 0.0);  // right = in
-  nav.handle(release(MB::Right, {60, 10}, kAlt), cam, kViewport, 0.0);
+  EXPECT_TRUE(nav.handle(mouse_press(MB::Right, {10, 10}, kAlt), cam, kViewport, 0.0));
+  nav.handle(mouse_move({60, 10}, kAlt), cam, kViewport, 0.0);  // right = in
+  nav.handle(mouse_release(MB::Right, {60, 10}, kAlt), cam, kViewport, 0.0);
   EXPECT_LT(cam.distance, d0);
   const glm::dvec3 t0 = cam.target;
-  EXPECT_TRUE(nav.handle(press(MB::Middle, {10, 10}, kAlt), cam, kViewport, 0.0));
-  nav.handle(move({10, 40}, kAlt), cam, kViewport, 0.0);
+  EXPECT_TRUE(nav.handle(mouse_press(MB::Middle, {10, 10}, kAlt), cam, kViewport, 0.0));
+  nav.handle(mouse_move({10, 40}, kAlt), cam, kViewport, 0.0);
   EXPECT_NE(cam.target, t0);
 }
 
@@ -81,9 +81,9 @@ TEST(Navigation, WheelZoomsUnmodifiedOnly) {
   NavigationController nav;
   OrbitCamera cam;
   const double d0 = cam.distance;
-  EXPECT_TRUE(nav.handle(wheel(1.0, {0, 0}), cam, kViewport, 0.0));
+  EXPECT_TRUE(nav.handle(mouse_wheel(1.0, {0, 0}), cam, kViewport, 0.0));
   EXPECT_NEAR(cam.distance, d0 / nav.options().wheel_factor, 1e-9);
-  EXPECT_FALSE(nav.handle(wheel(1.0, {0, 0}, kCtrl), cam, kViewport, 0.0));
+  EXPECT_FALSE(nav.handle(mouse_wheel(1.0, {0, 0}, kCtrl), cam, kViewport, 0.0));
 }
 
 TEST(Navigation, KeysFrameAndSwitchViews) {
@@ -92,48 +92,48 @@ TEST(Navigation, KeysFrameAndSwitchViews) {
   FrameTargets t;
   t.scene_lo = glm::dvec3(-10.0);
   t.scene_hi = glm::dvec3(10.0, 30.0, 10.0);
-  EXPECT_TRUE(nav.handle(key(Key::Home), cam, kViewport, 0.0, t));
+  EXPECT_TRUE(nav.handle(key_press(Key::Home), cam, kViewport, 0.0, t));
   EXPECT_NEAR(cam.target.y, 10.0, 1e-9);
   t.selection_lo = glm::dvec3(1.0);
   t.selection_hi = glm::dvec3(3.0);
-  EXPECT_TRUE(nav.handle(key(Key::F), cam, kViewport, 0.0, t));
+  EXPECT_TRUE(nav.handle(key_press(Key::F), cam, kViewport, 0.0, t));
   EXPECT_NEAR(cam.target.x, 2.0, 1e-9);
   const double small = cam.distance;
-  nav.handle(key(Key::Home), cam, kViewport, 0.0, t);
+  nav.handle(key_press(Key::Home), cam, kViewport, 0.0, t);
   EXPECT_GT(cam.distance, small);
 
-  EXPECT_TRUE(nav.handle(key(Key::Numpad3), cam, kViewport, 0.0));
+  EXPECT_TRUE(nav.handle(key_press(Key::Numpad3), cam, kViewport, 0.0));
   EXPECT_NEAR(cam.yaw, 90.0, 1e-12);  // left view: eye on +x
   EXPECT_EQ(cam.projection, render::Projection::Orthographic);  // auto perspective
-  nav.handle(key(Key::Numpad3, kCtrl), cam, kViewport, 0.0);
+  nav.handle(key_press(Key::Numpad3, kCtrl), cam, kViewport, 0.0);
   EXPECT_NEAR(cam.yaw, -90.0, 1e-12);
-  nav.handle(key(Key::Numpad1, kCtrl), cam, kViewport, 0.0);
+  nav.handle(key_press(Key::Numpad1, kCtrl), cam, kViewport, 0.0);
   EXPECT_NEAR(std::abs(cam.yaw), 180.0, 1e-12);
-  nav.handle(key(Key::Numpad7), cam, kViewport, 0.0);
+  nav.handle(key_press(Key::Numpad7), cam, kViewport, 0.0);
   EXPECT_NEAR(cam.pitch, 90.0, 1e-12);
-  nav.handle(key(Key::Numpad1), cam, kViewport, 0.0);
+  nav.handle(key_press(Key::Numpad1), cam, kViewport, 0.0);
   EXPECT_EQ(cam.yaw, 0.0);
   EXPECT_EQ(cam.pitch, 0.0);
   // Orbiting out of an automatic orthographic view returns to perspective.
-  nav.handle(press(MB::Middle, {0, 0}), cam, kViewport, 0.0);
-  nav.handle(move({5, 0}), cam, kViewport, 0.0);
-  nav.handle(release(MB::Middle, {5, 0}), cam, kViewport, 0.0);
+  nav.handle(mouse_press(MB::Middle, {0, 0}), cam, kViewport, 0.0);
+  nav.handle(mouse_move({5, 0}), cam, kViewport, 0.0);
+  nav.handle(mouse_release(MB::Middle, {5, 0}), cam, kViewport, 0.0);
   EXPECT_EQ(cam.projection, render::Projection::Perspective);
-  nav.handle(key(Key::Numpad5), cam, kViewport, 0.0);
+  nav.handle(key_press(Key::Numpad5), cam, kViewport, 0.0);
   EXPECT_EQ(cam.projection, render::Projection::Orthographic);
-  EXPECT_FALSE(nav.handle(key(Key::K), cam, kViewport, 0.0));
+  EXPECT_FALSE(nav.handle(key_press(Key::K), cam, kViewport, 0.0));
 }
 
 TEST(Navigation, MovingForAWindowAfterEachChange) {
   NavigationController nav;
   OrbitCamera cam;
   EXPECT_FALSE(nav.moving(0.0));
-  nav.handle(wheel(1.0, {0, 0}), cam, kViewport, 10.0);
+  nav.handle(mouse_wheel(1.0, {0, 0}), cam, kViewport, 10.0);
   EXPECT_TRUE(nav.moving(10.1));
   EXPECT_FALSE(nav.moving(10.2));
-  nav.handle(press(MB::Middle, {0, 0}), cam, kViewport, 11.0);
+  nav.handle(mouse_press(MB::Middle, {0, 0}), cam, kViewport, 11.0);
   EXPECT_FALSE(nav.moving(11.0));  // a press alone changes nothing
-  nav.handle(move({3, 3}), cam, kViewport, 11.05);
+  nav.handle(mouse_move({3, 3}), cam, kViewport, 11.05);
   EXPECT_TRUE(nav.moving(11.1));
 }
 

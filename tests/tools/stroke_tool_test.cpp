@@ -18,7 +18,7 @@ const PhotoViewContext kFront{0, test::kView2D, test::kViewport};
 std::vector<Command> click(StrokeTool& t, project::Document& d, glm::dvec2 p, Modifiers m = {},
                            const PhotoViewContext& c = kFront) {
   std::vector<Command> out;
-  for (const InputEvent& e : {press(MB::Left, p, m), release(MB::Left, p, m)}) {
+  for (const InputEvent& e : {mouse_press(MB::Left, p, m), mouse_release(MB::Left, p, m)}) {
     ToolResult r = t.handle(e, d, c);
     apply_all(d, r.commands);
     out.insert(out.end(), r.commands.begin(), r.commands.end());
@@ -66,7 +66,7 @@ TEST(StrokeTool, TwoClicksMakeAStrokeAndMoreClicksExtendIt) {
   test::expect_points({d.views[0].strokes[0].points.back()}, {glm::dvec2(200, 160)});
 
   // Enter finishes: the next click starts another stroke.
-  EXPECT_TRUE(t.handle(key(Key::Enter), d, kFront).consumed);
+  EXPECT_TRUE(t.handle(key_press(Key::Enter), d, kFront).consumed);
   EXPECT_FALSE(t.active_stroke());
   EXPECT_TRUE(click(t, d, {300, 300}).empty());
   click(t, d, {320, 340});
@@ -79,10 +79,10 @@ TEST(StrokeTool, PressAndDragPlacesThePointWhereReleased) {
   project::Document d = test::two_view_document();
   StrokeTool t;
   click(t, d, {50, 50});
-  send(t, d, press(MB::Left, {80, 60}));
-  send(t, d, move({90, 70}));
-  send(t, d, move({95, 90}));
-  send(t, d, release(MB::Left, {95, 90}));
+  send(t, d, mouse_press(MB::Left, {80, 60}));
+  send(t, d, mouse_move({90, 70}));
+  send(t, d, mouse_move({95, 90}));
+  send(t, d, mouse_release(MB::Left, {95, 90}));
   test::expect_points({d.views[0].strokes[0].points.back()}, {glm::dvec2(95, 90)});
 }
 
@@ -93,14 +93,14 @@ TEST(StrokeTool, DragMovesAPointAsOneUndoStep) {
   auto run = [&](const InputEvent& e) {
     for (Command& c : t.handle(e, d, kFront).commands) ASSERT_TRUE(h.apply(d, c));
   };
-  run(press(MB::Left, {203, 98}));  // within the pick radius of point 1
+  run(mouse_press(MB::Left, {203, 98}));  // within the pick radius of point 1
   ASSERT_TRUE(t.selected_point());
   EXPECT_EQ(t.selected_point()->point, 1);
-  run(move({204, 99}));  // below the drag threshold: nothing moves
+  run(mouse_move({204, 99}));  // below the drag threshold: nothing moves
   test::expect_points({d.views[0].strokes[0].points[1]}, {glm::dvec2(200, 100)});
-  run(move({213, 118}));
-  run(move({223, 138}));
-  run(release(MB::Left, {223, 138}));
+  run(mouse_move({213, 118}));
+  run(mouse_move({223, 138}));
+  run(mouse_release(MB::Left, {223, 138}));
   h.seal();
   // The grab offset is kept: the point moved by the cursor's motion.
   test::expect_points({d.views[0].strokes[0].points[1]}, {glm::dvec2(220, 140)});
@@ -131,27 +131,27 @@ TEST(StrokeTool, DeleteRemovesPointsThenTheStroke) {
   project::Document d = with_stroke({{100, 100}, {200, 100}, {300, 150}});
   StrokeTool t;
   click(t, d, {200, 100});
-  auto cs = send(t, d, key(Key::Delete));
+  auto cs = send(t, d, key_press(Key::Delete));
   ASSERT_EQ(cs.size(), 1u);
   EXPECT_EQ(std::get<project::SetStrokePoints>(cs[0]).edit, project::PointEdit::Delete);
   test::expect_points(d.views[0].strokes[0].points, {{100, 100}, {300, 150}});
   click(t, d, {300, 150});
-  cs = send(t, d, key(Key::Delete));
+  cs = send(t, d, key_press(Key::Delete));
   ASSERT_EQ(cs.size(), 1u);
   EXPECT_TRUE(std::holds_alternative<project::RemoveStroke>(cs[0]));
   EXPECT_TRUE(d.views[0].strokes.empty());
   EXPECT_FALSE(t.selected_point());
-  EXPECT_TRUE(send(t, d, key(Key::Delete)).empty());
+  EXPECT_TRUE(send(t, d, key_press(Key::Delete)).empty());
 }
 
 TEST(StrokeTool, KindToggle) {
   project::Document d = with_stroke({{100, 100}, {200, 100}});
   StrokeTool t;
-  EXPECT_FALSE(t.handle(key(Key::K), d, kFront).consumed);  // nothing selected
+  EXPECT_FALSE(t.handle(key_press(Key::K), d, kFront).consumed);  // nothing selected
   click(t, d, {100, 100});
-  send(t, d, key(Key::K));
+  send(t, d, key_press(Key::K));
   EXPECT_EQ(d.views[0].strokes[0].kind, project::SplineKind::CatmullRom);
-  send(t, d, key(Key::K));
+  send(t, d, key_press(Key::K));
   EXPECT_EQ(d.views[0].strokes[0].kind, project::SplineKind::Hermite);
 }
 
@@ -174,7 +174,7 @@ TEST(StrokeTool, ClickingCurvesSelectsStrokesAndShiftAdds) {
   EXPECT_TRUE(d.views[0].strokes.size() == 2 && !t.pending_point());
   // Delete with strokes selected and no point removes them.
   click(t, d, {101, 180}, kShift);
-  send(t, d, key(Key::Delete));
+  send(t, d, key_press(Key::Delete));
   EXPECT_TRUE(d.views[0].strokes.empty());
 }
 
@@ -216,7 +216,7 @@ TEST(StrokeTool, SurvivesUndoOfTheStrokeBeingDrawn) {
   project::History h;
   StrokeTool t;
   for (glm::dvec2 p : {glm::dvec2(10, 10), glm::dvec2(60, 60)})
-    for (const InputEvent& e : {press(MB::Left, p), release(MB::Left, p)})
+    for (const InputEvent& e : {mouse_press(MB::Left, p), mouse_release(MB::Left, p)})
       for (Command& c : t.handle(e, d, kFront).commands) ASSERT_TRUE(h.apply(d, c));
   ASSERT_EQ(d.views[0].strokes.size(), 1u);
   h.undo(d);
@@ -229,8 +229,8 @@ TEST(StrokeTool, SurvivesUndoOfTheStrokeBeingDrawn) {
 TEST(StrokeTool, IgnoresAltAndOtherButtons) {
   project::Document d = test::two_view_document();
   StrokeTool t;
-  EXPECT_FALSE(t.handle(press(MB::Left, {10, 10}, kAlt), d, kFront).consumed);
-  EXPECT_FALSE(t.handle(press(MB::Middle, {10, 10}), d, kFront).consumed);
+  EXPECT_FALSE(t.handle(mouse_press(MB::Left, {10, 10}, kAlt), d, kFront).consumed);
+  EXPECT_FALSE(t.handle(mouse_press(MB::Middle, {10, 10}), d, kFront).consumed);
   EXPECT_FALSE(t.pending_point());
 }
 
@@ -240,7 +240,7 @@ TEST(StrokeTool, PicksThroughZoomAndAlignment) {
   PhotoViewContext c{0, View2D{{-3.0, 8.0}, 27.0}, {640, 480}};
   StrokeTool t;
   const glm::dvec2 s = photo_to_screen(c.view2d, c.viewport, d.views[0].alignment, {200, 100});
-  t.handle(press(MB::Left, s + glm::dvec2(3, -2)), d, c);
+  t.handle(mouse_press(MB::Left, s + glm::dvec2(3, -2)), d, c);
   ASSERT_TRUE(t.selected_point());
   EXPECT_EQ(t.selected_point()->point, 1);
 }

@@ -24,10 +24,10 @@ struct Scene {
     front = screen_projection(test::kView2D, test::kViewport, doc.views[0]);
   }
   void drag(TemplateTool& tool, glm::dvec2 a, glm::dvec2 b) {
-    test::apply_all(doc, tool.handle(press(MB::Left, a), doc, front).commands);
+    test::apply_all(doc, tool.handle(mouse_press(MB::Left, a), doc, front).commands);
     for (int i = 1; i <= 4; ++i)
-      test::apply_all(doc, tool.handle(move(glm::mix(a, b, i / 4.0)), doc, front).commands);
-    test::apply_all(doc, tool.handle(release(MB::Left, b), doc, front).commands);
+      test::apply_all(doc, tool.handle(mouse_move(glm::mix(a, b, i / 4.0)), doc, front).commands);
+    test::apply_all(doc, tool.handle(mouse_release(MB::Left, b), doc, front).commands);
   }
 };
 
@@ -49,8 +49,8 @@ TEST(TemplateTool, ClickSelectsThenAxisDragTranslates) {
   Scene sc;
   TemplateTool tool;
   EXPECT_TRUE(tool.handles(sc.doc, sc.front).empty());
-  EXPECT_TRUE(tool.handle(press(MB::Left, {203, 198}), sc.doc, sc.front).consumed);
-  tool.handle(release(MB::Left, {203, 198}), sc.doc, sc.front);
+  EXPECT_TRUE(tool.handle(mouse_press(MB::Left, {203, 198}), sc.doc, sc.front).consumed);
+  tool.handle(mouse_release(MB::Left, {203, 198}), sc.doc, sc.front);
   EXPECT_EQ(tool.selected(), 0);
   const auto hs = tool.handles(sc.doc, sc.front);
   ASSERT_EQ(hs.size(), 4u);
@@ -75,10 +75,10 @@ TEST(TemplateTool, RingRotatesAboutTheViewAxis) {
   ASSERT_TRUE(hs[2].ring);
   // A quarter turn counter-clockwise on screen, from the ring's right to its top.
   const std::vector<glm::dvec2> path = {{240, 200}, {228.3, 171.7}, {200, 160}};
-  test::apply_all(sc.doc, tool.handle(press(MB::Left, path[0]), sc.doc, sc.front).commands);
+  test::apply_all(sc.doc, tool.handle(mouse_press(MB::Left, path[0]), sc.doc, sc.front).commands);
   for (glm::dvec2 p : path)
-    test::apply_all(sc.doc, tool.handle(move(p), sc.doc, sc.front).commands);
-  tool.handle(release(MB::Left, path.back()), sc.doc, sc.front);
+    test::apply_all(sc.doc, tool.handle(mouse_move(p), sc.doc, sc.front).commands);
+  tool.handle(mouse_release(MB::Left, path.back()), sc.doc, sc.front);
   EXPECT_NEAR(sc.doc.templates[0].transform.rotate.z, 90.0, 1e-6);
   EXPECT_NEAR(sc.doc.templates[0].transform.rotate.x, 0.0, 1e-6);
 }
@@ -87,7 +87,7 @@ TEST(TemplateTool, AxisScaleDoublesPerHandleLength) {
   Scene sc;
   TemplateTool tool;
   tool.select(0);
-  EXPECT_TRUE(tool.handle(key(Key::S), sc.doc, sc.front).consumed);
+  EXPECT_TRUE(tool.handle(key_press(Key::S), sc.doc, sc.front).consumed);
   EXPECT_EQ(tool.mode(), TransformMode::Scale);
   sc.drag(tool, {200, 160}, {200, 80});  // the y handle, one handle length outwards
   EXPECT_NEAR(sc.doc.templates[0].transform.scale.y, 2.0, 1e-9);

@@ -103,29 +103,29 @@ TEST(View2D, ScreenProjectionMatchesTheViewFrame) {
 TEST(View2D, ControllerPresets) {
   View2D v;
   View2DController blender;
-  EXPECT_FALSE(blender.handle(press(MouseButton::Left, {10, 10}), v, kViewport));
-  EXPECT_TRUE(blender.handle(press(MouseButton::Middle, {10, 10}), v, kViewport));
-  EXPECT_TRUE(blender.handle(move({30, 10}), v, kViewport));
-  EXPECT_TRUE(blender.handle(release(MouseButton::Middle, {30, 10}), v, kViewport));
+  EXPECT_FALSE(blender.handle(mouse_press(MouseButton::Left, {10, 10}), v, kViewport));
+  EXPECT_TRUE(blender.handle(mouse_press(MouseButton::Middle, {10, 10}), v, kViewport));
+  EXPECT_TRUE(blender.handle(mouse_move({30, 10}), v, kViewport));
+  EXPECT_TRUE(blender.handle(mouse_release(MouseButton::Middle, {30, 10}), v, kViewport));
   EXPECT_NEAR(v.center.x, -20.0 / v.pixels_per_cm, 1e-12);
-  EXPECT_FALSE(blender.handle(move({50, 10}), v, kViewport));
+  EXPECT_FALSE(blender.handle(mouse_move({50, 10}), v, kViewport));
 
   View2DController maya(NavigationPreset::Maya);
   View2D w;
-  EXPECT_FALSE(maya.handle(press(MouseButton::Middle, {10, 10}), w, kViewport));
-  EXPECT_TRUE(maya.handle(press(MouseButton::Middle, {10, 10}, kAlt), w, kViewport));
-  maya.handle(move({10, 40}, kAlt), w, kViewport);
+  EXPECT_FALSE(maya.handle(mouse_press(MouseButton::Middle, {10, 10}), w, kViewport));
+  EXPECT_TRUE(maya.handle(mouse_press(MouseButton::Middle, {10, 10}, kAlt), w, kViewport));
+  maya.handle(mouse_move({10, 40}, kAlt), w, kViewport);
   EXPECT_NEAR(w.center.y, 5.0 + 30.0 / w.pixels_per_cm, 1e-12);
 
   const double z = w.pixels_per_cm;
-  EXPECT_TRUE(maya.handle(wheel(2.0, {100, 100}), w, kViewport));
+  EXPECT_TRUE(maya.handle(mouse_wheel(2.0, {100, 100}), w, kViewport));
   EXPECT_NEAR(w.pixels_per_cm, z * 1.44, 1e-9);
-  EXPECT_FALSE(maya.handle(wheel(2.0, {100, 100}, kCtrl), w, kViewport));
+  EXPECT_FALSE(maya.handle(mouse_wheel(2.0, {100, 100}, kCtrl), w, kViewport));
 
   View2DTargets t;
   t.head_lo = glm::dvec2(-10, -5);
   t.head_hi = glm::dvec2(10, 25);
-  EXPECT_TRUE(blender.handle(key(Key::Home), w, kViewport, t));
+  EXPECT_TRUE(blender.handle(key_press(Key::Home), w, kViewport, t));
   EXPECT_NEAR(w.center.y, 10.0, 1e-12);
 }
 

@@ -15,9 +15,9 @@ const VolumeBounds kBounds{{-20.0, -30.0, -20.0}, {20.0, 30.0, 25.0}};
 
 ToolResult drag(VolumeTool& t, const ScreenProjection& s, glm::dvec2 a, glm::dvec2 b,
                 Modifiers m = {}) {
-  t.handle(press(MB::Left, a, m), s, kBounds);
-  t.handle(move(0.5 * (a + b), m), s, kBounds);
-  return t.handle(release(MB::Left, b, m), s, kBounds);
+  t.handle(mouse_press(MB::Left, a, m), s, kBounds);
+  t.handle(mouse_move(0.5 * (a + b), m), s, kBounds);
+  return t.handle(mouse_release(MB::Left, b, m), s, kBounds);
 }
 
 void expect_near(glm::dvec3 a, glm::dvec3 b) { EXPECT_NEAR(glm::length(a - b), 0.0, 1e-6) << a.x << " " << a.y << " " << a.z; }
@@ -107,11 +107,11 @@ TEST(VolumeTool, KeysAndButtons) {
     return d.volume.edits.back().op;
   };
   using project::VolumeOp;
-  EXPECT_EQ(op(key(Key::H)), VolumeOp::Hide);
-  EXPECT_EQ(op(key(Key::H, kAlt)), VolumeOp::UnhideAll);
-  EXPECT_EQ(op(key(Key::Delete)), VolumeOp::DeleteSelected);
-  EXPECT_EQ(op(key(Key::X, kShift)), VolumeOp::DeleteUnselected);
-  EXPECT_FALSE(t.handle(key(Key::K), s, kBounds).consumed);
+  EXPECT_EQ(op(key_press(Key::H)), VolumeOp::Hide);
+  EXPECT_EQ(op(key_press(Key::H, kAlt)), VolumeOp::UnhideAll);
+  EXPECT_EQ(op(key_press(Key::Delete)), VolumeOp::DeleteSelected);
+  EXPECT_EQ(op(key_press(Key::X, kShift)), VolumeOp::DeleteUnselected);
+  EXPECT_FALSE(t.handle(key_press(Key::K), s, kBounds).consumed);
   test::apply_all(d, {volume_command(VolumeOp::Reset)});
   EXPECT_EQ(d.volume.edits.back().op, VolumeOp::Reset);
 }

@@ -41,6 +41,11 @@ enum class EventType {
   Key,      ///< key `key` pressed (repeats arrive as more presses)
 };
 
+/// One event of one view. The app sends each event of a view to its handlers in this order and
+/// stops at the first that reports `consumed`: the navigation (NavigationController in the 3D
+/// view, View2DController in a photo view), then DepthDrag (lifted points of other views), then
+/// the active tool (StrokeTool, AlignTool, VolumeTool or TemplateTool). The constructors below
+/// (mouse_press, mouse_move, ...) are for tests and scripted input.
 struct InputEvent {
   EventType type = EventType::Move;
   MouseButton button = MouseButton::None;  ///< Press / Release
@@ -50,19 +55,19 @@ struct InputEvent {
   Modifiers mods;                          ///< modifiers held during the event
 };
 
-inline InputEvent press(MouseButton b, glm::dvec2 p, Modifiers m = {}) {
+inline InputEvent mouse_press(MouseButton b, glm::dvec2 p, Modifiers m = {}) {
   return {EventType::Press, b, p, 0.0, Key::None, m};
 }
-inline InputEvent release(MouseButton b, glm::dvec2 p, Modifiers m = {}) {
+inline InputEvent mouse_release(MouseButton b, glm::dvec2 p, Modifiers m = {}) {
   return {EventType::Release, b, p, 0.0, Key::None, m};
 }
-inline InputEvent move(glm::dvec2 p, Modifiers m = {}) {
+inline InputEvent mouse_move(glm::dvec2 p, Modifiers m = {}) {
   return {EventType::Move, MouseButton::None, p, 0.0, Key::None, m};
 }
-inline InputEvent wheel(double steps, glm::dvec2 p, Modifiers m = {}) {
+inline InputEvent mouse_wheel(double steps, glm::dvec2 p, Modifiers m = {}) {
   return {EventType::Wheel, MouseButton::None, p, steps, Key::None, m};
 }
-inline InputEvent key(Key k, Modifiers m = {}) {
+inline InputEvent key_press(Key k, Modifiers m = {}) {
   return {EventType::Key, MouseButton::None, glm::dvec2(0.0), 0.0, k, m};
 }
 
