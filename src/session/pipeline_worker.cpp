@@ -51,6 +51,20 @@ CellState cell_state(volume::CellKind kind, std::uint8_t marks) {
   return CellState::Free;
 }
 
+bool supersede_cancels(StageMask new_dirty, int running_stage) {
+  int first = -1;
+  for (int i = 0; i < project::kStageCount; ++i)
+    if (new_dirty & (StageMask{1} << i)) {
+      first = i;
+      break;
+    }
+  if (first < 0 || first == int(Stage::Render)) return false;  // nothing the pipeline computes
+  // The head load cannot stop midway: a cancel during it takes effect right after, when the
+  // head is loaded and kept, so it loses nothing.
+  if (running_stage <= int(PipelineStage::Head)) return true;
+  return first + 1 <= running_stage;  // +1: the pipeline reports the head first
+}
+
 bool PipelineSnapshot::complete() const {
   if (outcome != UpdateOutcome::Done) return false;
   for (bool c : current)
@@ -64,12 +78,6 @@ namespace {
 
 // Pipeline stage of a document stage (the pipeline reports the head first).
 int pipeline_index(Stage s) { return int(s) + 1; }
-
-int first_stage(StageMask m) {
-  for (int i = 0; i < project::kStageCount; ++i)
-    if (m & (StageMask{1} << i)) return i;
-  return -1;
-}
 
 glm::vec3 to_float(const glm::dvec3& v) { return glm::vec3(v); }
 
@@ -247,10 +255,7 @@ void PipelineWorker::submit(project::Document doc, StageMask dirty, std::uint64_
     if (running_) {
       // Cancel when the edit invalidates the stage being computed (or an earlier one): that
       // work would be redone anyway. A later-stage edit lets the running update finish.
-      const int first = first_stage(dirty);
-      const int running = reporter_->index();
-      if (first >= 0 && (running < 0 || pipeline_index(Stage(first)) <= running))
-        reporter_->request_cancel();
+      if (supersede_cancels(dirty, reporter_->index())) reporter_->request_cancel();
     }
   }
   changed_.notify_all();

@@ -14,8 +14,12 @@
 // runs, the running update is cancelled (Progress::request_cancel) when the new edit dirties the
 // stage being computed or an earlier one, because that stage's result would be recomputed
 // anyway; otherwise (the edit only touches later stages, e.g. a styling slider during the field
-// solve) the running update finishes, is published, and the new one follows. Stages finished
-// before a cancel keep their outputs (Pipeline::update's contract), so nothing done is lost.
+// solve) the running update finishes, is published, and the new one follows. While the head
+// loads (it cannot stop midway; the cancel takes effect right after it) every edit cancels.
+// Stages finished before a cancel keep their outputs (Pipeline::update's contract) and the
+// cancelled stage stays dirty, so only the cancelled stage's partial work is lost. A superseded
+// update is still published (outcome Superseded) so the stages it finished, e.g. the splines
+// of a stroke being dragged, show at once.
 //
 // The worker owns the Pipeline and its caches (a stroke edit recomputes sketch..styling only).
 // Snapshots share the parts that did not change with the previous snapshot (shared_ptr), so a
@@ -141,6 +145,11 @@ struct WorkerProgress {
   int stage_index = -1;           ///< PipelineStage of the running stage, -1 when idle
   std::uint64_t revision = 0;     ///< of the running update
 };
+
+/// The superseding rule above: true when a submission dirtying `new_dirty` should cancel an
+/// update that is computing pipeline stage `running_stage` (a PipelineStage index; -1 when it
+/// is between stages or has not begun one).
+bool supersede_cancels(project::StageMask new_dirty, int running_stage);
 
 class PipelineWorker {
  public:
