@@ -72,6 +72,7 @@ struct FieldSolver::Impl {
   std::vector<double> solution[3];               // last padded solution, for warm starts
   glm::ivec3 solution_dims{-1};
   detail::CgWorkspace workspace;                 // OpenNL's work vectors between solves
+  detail::Problem spare;                         // the system before the last, for its vectors
 
   Result<OrientationField> solve(const volume::Volume& volume, Progress& progress);
 };
@@ -90,7 +91,8 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
                      "interpolate; draw a guide surface or give the volume a head (scalp "
                      "constraints)");
 
-  detail::Problem next = detail::build_problem(volume);
+  detail::Problem next = detail::build_problem(volume, std::move(spare));
+  spare = detail::Problem{};
   const bool same_cells = multigrid && next.grid.dims == problem.grid.dims &&
                           next.diag == problem.diag;
   if (!same_cells) multigrid.reset();
@@ -140,6 +142,8 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
       }
     }
   }
+  // Kept for the next solve's system (same grid: its vectors are reused, not page-faulted in).
+  spare = std::move(previous);
   previous = detail::Problem{};
   // OpenNL's work vectors, shared by the components and kept for the next solve on this grid.
   for (const auto& v : workspace.spare)
@@ -286,6 +290,7 @@ void FieldSolver::clear() {
   for (auto& s : impl_->solution) s = {};
   impl_->solution_dims = glm::ivec3(-1);
   impl_->workspace = {};
+  impl_->spare = detail::Problem{};
 }
 
 Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOptions& options,

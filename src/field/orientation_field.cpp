@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "coif/core/parallel.h"
 #include "fill.h"
 
 namespace coif::field {
@@ -65,15 +66,24 @@ std::int64_t fill_from_nearest(OrientationField& f) {
     if (c.z > 0) visit(i - sz);
     if (c.z + 1 < g.dims.z) visit(i + sz);
   };
-  std::int64_t i = 0;
-  for (int k = 0; k < g.dims.z; ++k)
+  // Sources next to a hole, found per slab in parallel and queued in index order (the order
+  // of the serial scan, which decides ties).
+  std::vector<std::vector<std::int64_t>> slab_sources(size_t(g.dims.z));
+  parallel_for(0, g.dims.z, [&](std::int64_t kk) {
+    const int k = int(kk);
+    std::int64_t i = kk * sz;
     for (int j = 0; j < g.dims.y; ++j)
       for (int x = 0; x < g.dims.x; ++x, ++i) {
         if (!f.own[i]) continue;
         bool borders_hole = false;
         for_neighbours(i, {x, j, k}, [&](std::int64_t n) { borders_hole |= !f.own[n]; });
-        if (borders_hole) queue.push_back(i);
+        if (borders_hole) slab_sources[size_t(kk)].push_back(i);
       }
+  });
+  for (auto& s : slab_sources) {
+    queue.insert(queue.end(), s.begin(), s.end());
+    s = {};
+  }
   std::int64_t filled = 0;
   for (size_t head = 0; head < queue.size(); ++head) {
     const std::int64_t c = queue[head];

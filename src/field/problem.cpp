@@ -8,9 +8,9 @@
 
 namespace coif::field::detail {
 
-Problem build_problem(const volume::Volume& v) {
+Problem build_problem(const volume::Volume& v, Problem reuse) {
   const volume::Grid& g = v.grid;
-  Problem p;
+  Problem p = std::move(reuse);
   p.grid = Padded(g.dims);
   const Padded& P = p.grid;
   const std::int64_t sy = P.sy, sz = P.sz;
@@ -31,20 +31,35 @@ Problem build_problem(const volume::Volume& v) {
   // Free cells reachable from a constraint through free cells. The rest (pockets sealed off by
   // removed cells) have no data to interpolate: they are left out, and the fill step gives them
   // the nearest direction.
-  std::vector<std::int64_t> queue;
-  std::int64_t free_cells = 0;
-  for (std::int64_t k = 1; k <= g.dims.z; ++k)
+  // Seeds (free cells next to a constraint) found per slab in parallel, then queued in scan
+  // order; only kFixed is tested while seeding, and no cell becomes kFixed, so marking the
+  // seeds afterwards gives the serial scan's result.
+  std::vector<std::vector<std::int64_t>> slab_seeds(size_t(g.dims.z));
+  std::vector<std::int64_t> slab_free(size_t(g.dims.z), 0);
+  parallel_for(1, g.dims.z + 1, [&](std::int64_t k) {
+    std::vector<std::int64_t>& seeds = slab_seeds[size_t(k - 1)];
+    std::int64_t nfree = 0;
     for (std::int64_t j = 1; j <= g.dims.y; ++j)
       for (std::int64_t c = k * sz + j * sy + 1, end = c + g.dims.x; c < end; ++c) {
         if (code[c] != kFree) continue;
-        ++free_cells;
+        ++nfree;
         for (std::int64_t o : offsets)
           if (code[c + o] == kFixed) {
-            code[c] = kReached;
-            queue.push_back(c);
+            seeds.push_back(c);
             break;
           }
       }
+    slab_free[size_t(k - 1)] = nfree;
+  });
+  std::vector<std::int64_t> queue;
+  std::int64_t free_cells = 0;
+  for (std::int64_t f : slab_free) free_cells += f;
+  queue.reserve(size_t(free_cells));
+  for (auto& seeds : slab_seeds) {
+    for (std::int64_t c : seeds) code[c] = kReached;
+    queue.insert(queue.end(), seeds.begin(), seeds.end());
+    seeds = {};
+  }
   for (size_t head = 0; head < queue.size(); ++head) {
     const std::int64_t c = queue[head];
     for (std::int64_t o : offsets)

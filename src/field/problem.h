@@ -41,8 +41,10 @@ struct Problem {
   std::int64_t unreached = 0;   ///< free cells cut off from every constraint (left out)
 };
 
-/// Builds the system of `volume`. Serial BFS for reachability; the rest in parallel.
-Problem build_problem(const volume::Volume& volume);
+/// Builds the system of `volume`. Serial BFS for reachability; the rest in parallel. The vectors
+/// of `reuse` (an old system of the same grid) are overwritten instead of allocated: no page
+/// faults for 25 bytes a cell on a re-solve.
+Problem build_problem(const volume::Volume& volume, Problem reuse = {});
 
 /// r = b - A x over the padded grid (0 at non-unknowns).
 void residual(const Problem& p, const double* b, const double* x, double* r);
