@@ -265,6 +265,44 @@ TEST(FieldSolve, LocalCorrectionAfterAStrokeEditKeepsTheToleranceAndHelps) {
   }
 }
 
+// A warm re-solve after a real edit (one stroke moved: cells change kind in a band, Dirichlet
+// data changes) must stop at the cold solve's absolute target, |b - A x| <= tolerance |b| with
+// the system's |b| (not tolerance times its own smaller starting residual), checked with the
+// residual computed from the volume alone; cells the edit freed start from their old Dirichlet
+// values, so the CG starts well below |b|.
+TEST(FieldSolve, WarmSolveAfterMovingAStrokeReachesTheColdResidual) {
+  const Volume before = test::bench_volume(40);
+  const Volume moved = test::bench_volume(40, {0.0, 0.0, 0.5, 10.0});
+  std::int64_t changed_kind = 0;
+  for (std::int64_t i = 0; i < moved.grid.count(); ++i)
+    changed_kind += before.constrained(i) != moved.constrained(i);
+  ASSERT_GT(changed_kind, 20) << "the edit should move constraints, not only their data";
+  FieldOptions o;
+  o.local_margin = 0;   // the global CG alone does the work
+  FieldSolver warm(o);
+  ASSERT_TRUE(warm.solve(before).has_value());
+  ASSERT_TRUE(warm.solve(moved).has_value());
+  const FieldStats& w = warm.stats();
+  ASSERT_TRUE(w.warm);
+  EXPECT_TRUE(w.converged);
+  FieldSolver cold(o);
+  ASSERT_TRUE(cold.solve(moved).has_value());
+  const FieldStats& c = cold.stats();
+  const glm::dvec3 rw = relative_residual(moved, warm.unnormalised());
+  const glm::dvec3 rc = relative_residual(moved, cold.unnormalised());
+  const std::vector<glm::dvec3> xw = warm.unnormalised(), xc = cold.unnormalised();
+  double worst = 0;
+  for (size_t i = 0; i < xw.size(); ++i) worst = std::max(worst, glm::length(xw[i] - xc[i]));
+  EXPECT_LT(worst, 1e-4);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LE(rw[k], 2e-6) << "component " << k;
+    EXPECT_LE(rc[k], 2e-6) << "component " << k;
+    EXPECT_NEAR(rw[k], w.residual[k], 1e-9) << "reported residual differs from the true one";
+    EXPECT_LT(w.start_residual[k], 0.1) << "component " << k;
+    EXPECT_LT(w.iterations[k], c.iterations[k]) << "component " << k;
+  }
+}
+
 TEST(FieldSolve, RefusesAVolumeWithoutConstraintsAndBadOptions) {
   const Volume v = empty_volume({4, 4, 4});
   auto f = solve_field(v);

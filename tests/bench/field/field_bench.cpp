@@ -129,7 +129,7 @@ void FieldWarm(benchmark::State& state) {
 // Order matters for maxrss (a process-wide peak): small grids first, the baseline last.
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
     ->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(FieldWarm)->Args({100, 1, -1})->Args({100, 2, -1})->Args({100, 1, 0})->Args({100, 1, 8})->Args({100, 1, 24})->Args({100, 1, 32})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(FieldWarm)->Args({100, 1, -1})->Args({100, 2, -1})->Args({100, 1, 0})->Args({100, 1, 8})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(FieldCold, Multigrid, Preconditioner::Multigrid)
     ->Arg(128)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(FieldCold, Jacobi, Preconditioner::Jacobi)
