@@ -527,6 +527,94 @@ void Multigrid::solve_coarsest(Level& l) const {
   for (size_t i = 0; i < n; ++i) l.x[coarsest_cells_[i]] = float(y[i]);
 }
 
+// Per-slab kernels of a serial coarse level's fused passes (cycle below): slab k of level l.
+namespace {
+
+template <class L>
+inline void coarse_sweep_slab(const L& l, std::int64_t k, int colour) {
+  const Padded& P = l.grid;
+  const std::int64_t sy = P.sy, sz = P.sz;
+  float* x = const_cast<float*>(l.x.data());
+  const float* b = l.b.data();
+  const float *wx = l.wx.data(), *wy = l.wy.data(), *wz = l.wz.data(), *inv = l.inv.data();
+  for (std::int64_t j = 1; j <= P.dims.y; ++j) {
+    const std::int64_t row = j * sy + k * sz;
+    for (std::int64_t i = first_of_colour(j, k, colour); i <= P.dims.x; i += 2) {
+      const std::int64_t c = row + i;
+      x[c] = inv[c] * (b[c] + wx[c] * x[c + 1] + wx[c - 1] * x[c - 1] + wy[c] * x[c + sy] +
+                       wy[c - sy] * x[c - sy] + wz[c] * x[c + sz] + wz[c - sz] * x[c - sz]);
+    }
+  }
+}
+
+// Adds slab k's residuals to the next level's right-hand side (zeroed before): at every cell
+// (colour < 0) or at the cells of `colour` only (the other colour was just solved for).
+template <class L>
+inline void coarse_restrict_slab(const L& f, L& c, std::int64_t k, int colour) {
+  const Padded& F = f.grid;
+  const Padded& C = c.grid;
+  const std::int64_t sy = F.sy, sz = F.sz;
+  const float *x = f.x.data(), *b = f.b.data(), *wx = f.wx.data(), *wy = f.wy.data(),
+              *wz = f.wz.data(), *diag = f.diag.data();
+  auto res = [&](std::int64_t q) {
+    return b[q] - diag[q] * x[q] + wx[q] * x[q + 1] + wx[q - 1] * x[q - 1] + wy[q] * x[q + sy] +
+           wy[q - sy] * x[q - sy] + wz[q] * x[q + sz] + wz[q - sz] * x[q - sz];
+  };
+  const int kk = int(k - 1);
+  for (int J = 0; J < C.dims.y; ++J) {
+    float* out = c.b.data() + C.at(0, J, kk / 2);
+    for (int dy = 0; dy < 2; ++dy) {
+      const int j = 2 * J + dy;
+      if (j >= F.dims.y) break;
+      const std::int64_t row = F.at(0, j, kk);
+      if (colour < 0) {
+        for (int I = 0; I < C.dims.x; ++I) out[I] += res(row + 2 * I) + res(row + 2 * I + 1);
+      } else {
+        const int off = (j + 1 + kk + 1 + 1 + colour) & 1;
+        for (int I = 0; I < C.dims.x; ++I) out[I] += res(row + 2 * I + off);
+      }
+    }
+  }
+}
+
+// x += the next level's correction on slab k, at active cells (of `colour` only, if >= 0).
+template <class L>
+inline void coarse_prolong_slab(const L& c, L& f, std::int64_t k, int colour) {
+  const Padded& F = f.grid;
+  const Padded& C = c.grid;
+  const float* cx = c.x.data();
+  float* x = f.x.data();
+  const float* inv = f.inv.data();
+  for (std::int64_t j = 1; j <= F.dims.y; ++j) {
+    const std::int64_t row = j * F.sy + k * F.sz;
+    const float* cr = cx + C.at(0, int(j - 1) / 2, int(k - 1) / 2);
+    const std::int64_t i0 = colour < 0 ? 1 : first_of_colour(j, k, colour);
+    const std::int64_t step = colour < 0 ? 1 : 2;
+    for (std::int64_t i = i0; i <= F.dims.x; i += step)
+      if (inv[row + i] > 0) x[row + i] += cr[(i - 1) / 2];
+  }
+}
+
+// Serial pipelines over slabs 1..nz: stage b on slab k - 1 after stage a on slab k (and c on
+// k - 2), so each stage sees the previous one done on the slabs next to its own.
+template <class A, class B>
+void pipe2(std::int64_t nz, A&& a, B&& b) {
+  for (std::int64_t k = 1; k <= nz + 1; ++k) {
+    if (k <= nz) a(k);
+    if (k - 1 >= 1) b(k - 1);
+  }
+}
+template <class A, class B, class C3>
+void pipe3(std::int64_t nz, A&& a, B&& b, C3&& c) {
+  for (std::int64_t k = 1; k <= nz + 2; ++k) {
+    if (k <= nz) a(k);
+    if (k - 1 >= 1 && k - 1 <= nz) b(k - 1);
+    if (k - 2 >= 1) c(k - 2);
+  }
+}
+
+}  // namespace
+
 void Multigrid::cycle(int level) const {
   Level& l = *coarse_[size_t(level - 1)];
   if (size_t(level) == coarse_.size()) {
@@ -534,6 +622,30 @@ void Multigrid::cycle(int level) const {
     return;
   }
   std::fill(l.x.begin(), l.x.end(), 0.0f);
+  if (options_.fused && !l.parallel && options_.smoothing == 1) {
+    // The same cycle in fewer passes over the level (serial levels, one sweep pair): pre-
+    // smoothing with the restriction, each further correction's prolongation with the next
+    // restriction, the last prolongation with the post-smoothing. After the pre-smoothing's
+    // black sweep the black residuals are zero (to rounding), so only red ones are restricted.
+    Level& c = *coarse_[size_t(level)];
+    const std::int64_t nz = l.grid.dims.z;
+    std::fill(c.b.begin(), c.b.end(), 0.0f);
+    pipe3(nz, [&](std::int64_t k) { coarse_sweep_slab(l, k, 0); },
+          [&](std::int64_t k) { coarse_sweep_slab(l, k, 1); },
+          [&](std::int64_t k) { coarse_restrict_slab(l, c, k, 0); });
+    for (int g = 1; g < options_.gamma; ++g) {
+      cycle(level + 1);
+      std::fill(c.b.begin(), c.b.end(), 0.0f);
+      pipe2(nz, [&](std::int64_t k) { coarse_prolong_slab(c, l, k, -1); },
+            [&](std::int64_t k) { coarse_restrict_slab(l, c, k, -1); });
+    }
+    cycle(level + 1);
+    // Red cells only: the black sweep reads them and overwrites black ones unread.
+    pipe3(nz, [&](std::int64_t k) { coarse_prolong_slab(c, l, k, 0); },
+          [&](std::int64_t k) { coarse_sweep_slab(l, k, 1); },
+          [&](std::int64_t k) { coarse_sweep_slab(l, k, 0); });
+    return;
+  }
   for (int s = 0; s < options_.smoothing; ++s) {
     smooth_coarse(l, 0);
     smooth_coarse(l, 1);
