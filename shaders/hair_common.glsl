@@ -27,7 +27,8 @@ layout(std140, set = 0, binding = 0) uniform Frame {
   vec4 shadow_params;  // x head depth bias (cm), y shadow map size (texels), z PCF radius (texels)
   vec4 model;         // x strand density (fibres per drawn strand), y shading model (0 Kajiya-Kay,
                        // 1 Marschner), z Marschner roughness, w Marschner cuticle shift (radians)
-  uvec4 counts;        // x node capacity, y per-point colour present, z point count
+  uvec4 counts;        // x node capacity, y per-point colour present, z point count,
+                       // w flags (bit 0: hair shaded per point in the vertex shader)
 } frame;
 
 // xyz: position (cm), w: radius (cm).

@@ -24,7 +24,8 @@ void main() {
   if (alpha < 1.0 / 1024.0) return;
   // Level of detail: this fragment stands for `density` fibres, whose transmittance multiplies.
   if (frame.model.x != 1.0) alpha = 1.0 - pow(max(1.0 - alpha, 0.0), frame.model.x);
-  vec3 color = shade_hair(v_world, normalize(v_tangent), v_color, v_light);
+  vec3 color = (frame.counts.w & 1u) != 0u ? v_color  // shaded per point
+                                           : shade_hair(v_world, normalize(v_tangent), v_color, v_light);
 
   uint index = atomicAdd(node_count, 1u);
   if (index >= frame.counts.x) return;  // counted: the host grows the pool and renders again

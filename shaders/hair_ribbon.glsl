@@ -10,6 +10,7 @@
 #include "hair_common.glsl"
 #ifndef COIF_HAIR_SHADOW_PASS
 #include "shadow_lookup.glsl"
+#include "hair_shading.glsl"
 #endif
 
 layout(push_constant) uniform Push { uint camera; } pc;
@@ -65,5 +66,8 @@ void main() {
   v_light = 1.0;
 #else
   v_light = key_light_visibility(P.xyz, 0.0);
+  // Per-point shading (level of detail): the shading of a fibre depends only on its position
+  // and tangent, which vary slowly along it, so the fragments interpolate it.
+  if ((frame.counts.w & 1u) != 0u) v_color = shade_hair(P.xyz, T, v_color, v_light);
 #endif
 }

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "coif/core/log.h"
+#include "coif/core/parallel.h"
 #include "coif/render/vulkan_buffer.h"
 #include "coif/render/vulkan_commands.h"
 #include "coif/render/vulkan_compute.h"
@@ -86,6 +87,34 @@ std::uint8_t to_u8(float v) {
   return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
 }
 
+// 8-bit sRGB of a linear value in [0, 1] without a pow per channel: the linear values where
+// to_u8(srgb_encode(v)) steps from k-1 to k, searched (a full frame has millions of channels).
+struct SrgbEncoder {
+  float step[256];  // step[k]: smallest linear value encoded as k (step[0] = -inf)
+  SrgbEncoder() {
+    step[0] = -std::numeric_limits<float>::infinity();
+    for (int k = 1; k < 256; ++k) {
+      // Bisection on the encoder itself, so the table agrees with it wherever it is monotone.
+      float lo = 0.0f, hi = 1.0f;
+      for (int i = 0; i < 40; ++i) {
+        const float mid = 0.5f * (lo + hi);
+        (to_u8(srgb_encode(mid)) >= k ? hi : lo) = mid;
+      }
+      step[k] = hi;
+    }
+  }
+  std::uint8_t operator()(float v) const {
+    int k = 0;
+    for (int half = 128; half > 0; half >>= 1)
+      if (v >= step[k + half]) k += half;
+    return static_cast<std::uint8_t>(k);
+  }
+};
+const SrgbEncoder& srgb_encoder() {
+  static const SrgbEncoder e;
+  return e;
+}
+
 }  // namespace
 
 Status validate(const RenderSettings& s) {
@@ -114,6 +143,8 @@ Status validate(const RenderSettings& s) {
       return bad_input(fmt::format("render settings: shadow.pcf_radius = {} must be in 0..4",
                                    s.shadow.pcf_radius));
   }
+  if (s.point_stride < 1 || s.point_stride > 64)
+    return bad_input(fmt::format("render settings: point_stride = {} must be in 1..64", s.point_stride));
   if (!(s.strand_density >= 1.0f) || !std::isfinite(s.strand_density))
     return bad_input(fmt::format(
         "render settings: strand_density = {} must be a number >= 1 (fibres per drawn strand)",
@@ -644,7 +675,15 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     // strand index in point_info stays the original one.
     const bool all = scene.strand_subset.empty();
     const std::size_t drawn = all ? s.strand_count() : scene.strand_subset.size();
-    std::size_t drawn_points = all ? s.point_count() : 0;
+    const std::uint32_t stride = settings.point_stride;
+    // Points of strand i drawn with the stride: 0, stride, 2 stride, ... and the tip.
+    auto kept_points = [&](std::size_t i) -> std::size_t {
+      const std::size_t n = s.points_in(i);
+      return (n - 2) / stride + 2;
+    };
+    std::size_t drawn_points = all && stride == 1 ? s.point_count() : 0;
+    if (all && stride > 1)
+      for (std::size_t i = 0; i < drawn; ++i) drawn_points += kept_points(i);
     if (!all) {
       std::vector<bool> seen(s.strand_count(), false);
       for (std::size_t k = 0; k < drawn; ++k) {
@@ -657,7 +696,7 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
         if (seen[i])
           return bad_input(fmt::format("scene strand_subset: strand {} appears twice (entry {})", i, k));
         seen[i] = true;
-        drawn_points += s.points_in(i);
+        drawn_points += kept_points(i);
       }
     }
     pts.resize(drawn_points);
@@ -668,16 +707,18 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     for (std::size_t k = 0; k < drawn; ++k) {
       const std::size_t i = all ? k : scene.strand_subset[k];
       const std::uint32_t b = s.offsets[i], e = s.offsets[i + 1];
-      for (std::uint32_t p = b; p < e; ++p, ++q) {
+      for (std::uint32_t p = b; p < e; ++q) {
         pts[q] = glm::vec4(s.positions[p], s.radius[p]);
         info[q] = static_cast<std::uint32_t>(i) << 2 | (p == b ? 1u : 0u) | (p + 1 == e ? 2u : 0u);
         if (!cols.empty()) cols[q] = glm::vec4(s.color[p], 1.0f);
+        const std::uint32_t next = p + 1 == e ? e : std::min(p + stride, e - 1);
         if (p + 1 < e) {
           // Provoking (first) vertex of both triangles is a vertex of point q, so the flat
           // segment id is q.
           const std::uint32_t v = 2 * q;
           hair_idx.insert(hair_idx.end(), {v, v + 1, v + 2, v + 1, v + 3, v + 2});
         }
+        p = next;
       }
     }
     // Bounds (and so the light's frustum and the depth range) from all strands, so a subset
@@ -918,7 +959,8 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     COIF_TRY(ensure_buffer(nodes, VkDeviceSize(nodes_wanted) * kNodeBytes,
                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal));
     node_capacity = nodes_wanted;
-    fc.counts = {nodes_wanted, cols.empty() ? 0u : 1u, static_cast<std::uint32_t>(pts.size()), 0u};
+    fc.counts = {nodes_wanted, cols.empty() ? 0u : 1u, static_cast<std::uint32_t>(pts.size()),
+                 settings.per_point_shading ? 1u : 0u};
     // The previous submission has finished (every submit waits), so the host may write.
     std::memcpy(ubo.mapped, &fc, sizeof fc);
     write_descriptors();
@@ -1027,14 +1069,16 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   out.linear.resize(pixels * 4);
   COIF_TRY(download(ctx, out_color, std::as_writable_bytes(std::span(out.linear))));
   out.rgba.resize(pixels * 4);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    for (int c = 0; c < 3; ++c)
-    {
-      const float v = out.linear[i * 4 + c] * settings.exposure;
-      out.rgba[i * 4 + c] = to_u8(srgb_encode(settings.tonemap ? aces(v) : v));
+  const SrgbEncoder& encode = srgb_encoder();
+  parallel_for(0, static_cast<std::int64_t>(H), [&](std::int64_t y) {
+    for (std::size_t i = std::size_t(y) * W; i < std::size_t(y + 1) * W; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        const float v = out.linear[i * 4 + c] * settings.exposure;
+        out.rgba[i * 4 + c] = encode(settings.tonemap ? aces(v) : std::clamp(v, 0.0f, 1.0f));
+      }
+      out.rgba[i * 4 + 3] = to_u8(out.linear[i * 4 + 3]);
     }
-    out.rgba[i * 4 + 3] = to_u8(out.linear[i * 4 + 3]);
-  }
+  });
   if (settings.orientation_aov) {
     out.orientation.resize(pixels * 2);
     COIF_TRY(download(ctx, out_aov, std::as_writable_bytes(std::span(out.orientation))));

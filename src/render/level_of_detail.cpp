@@ -89,14 +89,20 @@ RenderSettings interactive_settings(const RenderSettings& full, const LodState& 
   s.width = std::min(s.width, std::max<std::uint32_t>(full.width, 1));
   s.height = std::min(s.height, std::max<std::uint32_t>(full.height, 1));
   s.strand_density = full.strand_density / fraction;
+  // Segments keep their length in pixels: half the resolution, every other point. On lavapipe
+  // the triangle count, not the fragment count, is most of a frame's cost.
+  s.point_stride = std::clamp<std::uint32_t>(
+      static_cast<std::uint32_t>(std::lround(full.point_stride / scale)), 1, 4 * full.point_stride);
   // While moving, the eye does not resolve the order of more than a few layers; the tail
   // average takes the rest.
   s.k_nearest = std::min<std::uint32_t>(full.k_nearest, 4);
   if (s.shadow.enabled) {
-    s.shadow.map_size = std::min<std::uint32_t>(full.shadow.map_size, 512);
+    // Small: the thinned fibres are drawn up to 8 texels wide there (strand_density).
+    s.shadow.map_size = std::min<std::uint32_t>(full.shadow.map_size, 256);
     s.shadow.pcf_radius = 0;
   }
   s.shading_model = ShadingModel::KajiyaKay;
+  s.per_point_shading = true;
   s.orientation_aov = false;
   return s;
 }

@@ -290,6 +290,43 @@ TEST_F(HairRendererTest, MarschnerShadingDiffersFromKajiyaKayAndStaysFinite) {
   EXPECT_TRUE(m.orientation == kk.orientation);
 }
 
+TEST_F(HairRendererTest, PerPointShadingIsCloseToPerFragmentShading) {
+  const auto head = make_sphere({0, 0, 0}, 8.0f, 16, 24);
+  const Strands hair = make_hair(HairStyle::Wavy, 800, 8.0f, 11);
+  RenderSettings s = small_settings();
+  const Camera cam = frame_bounds(ViewPreset::ThreeQuarter, {-10, -14, -10}, {10, 10, 10}, 1.0f);
+  const Image exact = render(make_scene(&hair, &head), cam, s);
+  s.per_point_shading = true;
+  const Image fast = render(make_scene(&hair, &head), cam, s);
+  double diff = 0.0, sum = 0.0;
+  for (std::size_t i = 0; i < exact.linear.size(); ++i) {
+    diff += std::abs(fast.linear[i] - exact.linear[i]);
+    sum += exact.linear[i];
+  }
+  EXPECT_GT(diff, 0.0) << "the flag changed nothing";
+  EXPECT_LT(diff, 0.03 * sum) << "per-point shading is far from per-fragment shading";
+  EXPECT_NEAR(mean_hair_luminance(fast), mean_hair_luminance(exact), 0.03 * mean_hair_luminance(exact));
+}
+
+TEST_F(HairRendererTest, APointStrideKeepsAStraightStrandsCoverage) {
+  // 21 collinear points: every 3rd (and the tip) draw the same line with 7 segments, not 20.
+  const Strands strand = line_strand(glm::normalize(glm::vec3(1, 0.3f, 0)), 0.1f);
+  RenderSettings s = small_settings();
+  s.shadow.enabled = false;
+  const Image all = render(make_scene(&strand, nullptr), ortho_front(), s);
+  s.point_stride = 3;
+  const Image strided = render(make_scene(&strand, nullptr), ortho_front(), s);
+  double c_all = 0.0, c_strided = 0.0, diff = 0.0;
+  for (std::size_t i = 0; i < 128u * 128u; ++i) {
+    c_all += all.orientation[i * 2 + 1];
+    c_strided += strided.orientation[i * 2 + 1];
+    diff += std::abs(all.orientation[i * 2 + 1] - strided.orientation[i * 2 + 1]);
+  }
+  EXPECT_GT(c_all, 80.0);  // 16 cm at 6.4 px/cm, 1.3 px wide
+  EXPECT_NEAR(c_strided, c_all, 0.02 * c_all);
+  EXPECT_LT(diff, 0.05 * c_all);
+}
+
 TEST_F(HairRendererTest, AStrandSubsetDrawsOnlyThoseStrands) {
   Strands two = line_strand({1, 0, 0}, 0.2f, {0, 3, 0});
   const Strands lower = line_strand({1, 0, 0}, 0.2f, {0, -3, 0});

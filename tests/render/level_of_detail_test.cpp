@@ -165,8 +165,12 @@ TEST(InteractiveSettings, ScalesTheFrameAndCompensatesTheMissingStrands) {
   EXPECT_EQ(s.width, 640u);
   EXPECT_EQ(s.height, 360u);
   EXPECT_FLOAT_EQ(s.strand_density, 4.0f);
+  EXPECT_EQ(s.point_stride, 2u);
+  EXPECT_TRUE(s.per_point_shading);
+  EXPECT_EQ(interactive_settings(full, {1.0f, 0.25f}).point_stride, 4u);
+  EXPECT_EQ(interactive_settings(full, {1.0f, 0.1f}).point_stride, 4u);
   EXPECT_LE(s.k_nearest, 4u);
-  EXPECT_LE(s.shadow.map_size, 512u);
+  EXPECT_LE(s.shadow.map_size, 256u);
   EXPECT_EQ(s.shading_model, ShadingModel::KajiyaKay);
   EXPECT_FALSE(s.orientation_aov);
   EXPECT_TRUE(validate(s));

@@ -124,6 +124,14 @@ struct RenderSettings {
   /// fragment's alpha a becomes 1 - (1 - a)^strand_density, the transmittance of that many
   /// fibres, so a thinned groom covers the pixels about as much as the whole one.
   float strand_density = 1.0f;
+  /// Shade the hair once per strand point (vertex shader) and interpolate, instead of once per
+  /// fragment: several times cheaper fill, slightly softer highlights on long segments. The
+  /// level of detail turns it on.
+  bool per_point_shading = false;
+  /// Draw every point_stride-th point of each strand (and always its root and tip), >= 1:
+  /// fewer, longer segments. Level of detail: on lavapipe a frame's cost is mostly triangle
+  /// setup, about 2 per segment in each of the shadow and fill passes.
+  std::uint32_t point_stride = 1;
   bool orientation_aov = false;  ///< fill Image::orientation
   float exposure = 1.0f;         ///< multiplies linear colour before the 8-bit sRGB encoding
   /// Compresses highlights with the ACES filmic curve (Narkowicz's fit) before the sRGB

@@ -60,10 +60,11 @@ LodOrder lod_order(const Strands& strands);
 std::vector<std::uint32_t> lod_subset(const LodOrder& order, float fraction);
 
 /// Settings for an interactive frame: width and height times render_scale (at least 16
+/// pixels), point_stride = round(1 / render_scale) up to 4 (segments keep their length in
 /// pixels), strand_density = 1 / strand_fraction (every drawn strand stands for that many
 /// fibres, see RenderSettings::strand_density), k_nearest at most 4, the shadow map at most
-/// 512 texels with no PCF (shadows stay on: without them the hair looks flat), the Kajiya-Kay
-/// model and no AOV. Everything else (lights, colours, camera framing) as in `full`.
+/// 256 texels with no PCF (shadows stay on: without them the hair looks flat), the Kajiya-Kay
+/// model shaded per strand point (RenderSettings::per_point_shading) and no AOV. Everything else (lights, colours, camera framing) as in `full`.
 RenderSettings interactive_settings(const RenderSettings& full, const LodState& state);
 
 struct LodControllerOptions {

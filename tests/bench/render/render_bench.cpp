@@ -1,13 +1,25 @@
-// Hair renderer frame time at 1280x720 for 2k, 10k and 30k strands over the sphere head:
-// wall time per frame (upload, all passes, read-back) plus the GPU time of each pass from
-// timestamps, as counters (ms). Pools and pipelines are warm: the first frame of each size is
-// rendered before timing.
+// Hair renderer frame time over the sphere head (issue 5, "Speed"):
+//   BM_RenderFrame/STRANDS/HEIGHT: full quality, 2k..100k wavy strands at 640x360, 1280x720 and
+//     1920x1080: wall time per frame (strand upload, all passes, read-back, 8-bit encoding) and
+//     the GPU time of each pass from timestamps, as counters (ms);
+//   BM_LodFrame/STRANDS: the interactive 3D view at 1280x720 while the camera orbits: the
+//     LodController picks the strand fraction and render scale from the previous frame's time
+//     (budget 100 ms); each frame is lod_subset + render + upscale to 1280x720. Counters: the
+//     median and worst frame after 8 frames of settling, and the state it settled on.
+// Pools and pipelines are warm: the first frame of each size is rendered before timing. Run by
+// hand: VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json ./coif_bench_render
+// (COIF_VK_DEVICE picks another device); --benchmark_filter=Lod for the LOD row alone.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 
 #include <benchmark/benchmark.h>
 
 #include "coif/render/hair_renderer.h"
+#include "coif/render/level_of_detail.h"
 #include "hair_test_scenes.h"
 
 namespace coif::render {
@@ -25,21 +37,40 @@ HairRenderer* renderer() {
   return r.get();
 }
 
+const testing::SphereMesh& head() {
+  static const testing::SphereMesh h = testing::make_sphere({0, 0, 0}, 8.0f, 48, 64);
+  return h;
+}
+
+const Strands& hair(int count) {
+  static std::map<int, Strands> cache;
+  auto it = cache.find(count);
+  if (it == cache.end())
+    it = cache.emplace(count, testing::make_hair(testing::HairStyle::Wavy, count, 8.0f, 42, 0.02f)).first;
+  return it->second;
+}
+
+Camera orbit_camera(float aspect, float degrees) {
+  Camera cam = frame_bounds(ViewPreset::ThreeQuarter, {-10, -15, -10}, {10, 9.5f, 10}, aspect);
+  const float a = degrees * 3.14159265f / 180.0f;
+  const glm::vec3 d = cam.eye - cam.target;
+  cam.eye = cam.target + glm::vec3(d.x * std::cos(a) + d.z * std::sin(a), d.y,
+                                   -d.x * std::sin(a) + d.z * std::cos(a));
+  return cam;
+}
+
 void BM_RenderFrame(benchmark::State& state) {
   HairRenderer* r = renderer();
   if (!r) {
     state.SkipWithError("no Vulkan device");
     return;
   }
-  const auto head = testing::make_sphere({0, 0, 0}, 8.0f, 48, 64);
-  const Strands hair = testing::make_hair(testing::HairStyle::Wavy,
-                                          static_cast<int>(state.range(0)), 8.0f, 42, 0.02f);
+  const Strands& h = hair(static_cast<int>(state.range(0)));
   RenderSettings s;
-  s.width = 1280;
-  s.height = 720;
-  const Camera cam = frame_bounds(ViewPreset::ThreeQuarter, {-10, -15, -10}, {10, 9.5f, 10},
-                                  1280.0f / 720.0f);
-  const Scene scene = testing::make_scene(&hair, &head);
+  s.height = static_cast<std::uint32_t>(state.range(1));
+  s.width = s.height * 16 / 9;
+  const Camera cam = orbit_camera(float(s.width) / float(s.height), 0.0f);
+  const Scene scene = testing::make_scene(&h, &head());
   auto warm = r->render(scene, cam, s);
   if (!warm) {
     state.SkipWithError(warm.error().message.c_str());
@@ -55,8 +86,10 @@ void BM_RenderFrame(benchmark::State& state) {
     last = img->stats;
     benchmark::DoNotOptimize(img->rgba.data());
   }
-  state.counters["points"] = double(hair.point_count());
+  state.counters["points"] = double(h.point_count());
   state.counters["fragments"] = double(last.fragments);
+  state.counters["bands"] = double(last.bands);
+  state.counters["dropped"] = double(last.dropped_fragments);
   state.counters["gpu_shadow_ms"] = last.shadow_ms;
   state.counters["gpu_head_ms"] = last.head_ms;
   state.counters["gpu_fill_ms"] = last.hair_fill_ms;
@@ -64,7 +97,80 @@ void BM_RenderFrame(benchmark::State& state) {
   state.counters["gpu_total_ms"] = last.total_ms;
   state.SetLabel(std::string(r->context().device_name()));
 }
-BENCHMARK(BM_RenderFrame)->Arg(2000)->Arg(10000)->Arg(30000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RenderFrame)
+    ->ArgsProduct({{2000, 10000, 30000, 100000}, {360, 720, 1080}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+
+void BM_LodFrame(benchmark::State& state) {
+  HairRenderer* r = renderer();
+  if (!r) {
+    state.SkipWithError("no Vulkan device");
+    return;
+  }
+  const Strands& h = hair(static_cast<int>(state.range(0)));
+  RenderSettings full;
+  full.width = 1280;
+  full.height = 720;
+  const float aspect = 1280.0f / 720.0f;
+  const Scene scene = testing::make_scene(&h, &head());
+  const LodOrder order = lod_order(h);
+  LodController lod;
+
+  using clock = std::chrono::steady_clock;
+  float angle = 0.0f;
+  // One LOD frame as the app draws it while the camera moves; returns its wall time, ms.
+  RenderStats last;
+  auto frame = [&](double previous_ms) -> double {
+    const auto t0 = clock::now();
+    const LodState st = lod.next(previous_ms);
+    const std::vector<std::uint32_t> subset = lod_subset(order, st.strand_fraction);
+    Scene thin = scene;
+    thin.strand_subset = subset;
+    auto img = r->render(thin, orbit_camera(aspect, angle), interactive_settings(full, st));
+    angle += 2.0f;
+    if (!img) return -1.0;
+    last = img->stats;
+    const Image shown = upscale(*img, full.width, full.height);
+    benchmark::DoNotOptimize(shown.rgba.data());
+    return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+  };
+
+  // The still frame before the camera moves: full quality, its time starts the controller.
+  const auto t0 = clock::now();
+  auto still = r->render(scene, orbit_camera(aspect, angle), full);
+  if (!still) {
+    state.SkipWithError(still.error().message.c_str());
+    return;
+  }
+  double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+  const double full_ms = ms;
+  for (int i = 0; i < 8; ++i) ms = frame(ms);  // settling
+  std::vector<double> times;
+  for (auto _ : state) {
+    ms = frame(ms);
+    if (ms < 0.0) {
+      state.SkipWithError("render failed");
+      return;
+    }
+    times.push_back(ms);
+  }
+  std::sort(times.begin(), times.end());
+  state.counters["median_ms"] = times[times.size() / 2];
+  state.counters["max_ms"] = times.back();
+  state.counters["full_ms"] = full_ms;
+  state.counters["fraction"] = lod.state().strand_fraction;
+  state.counters["scale"] = lod.state().render_scale;
+  state.counters["gpu_shadow_ms"] = last.shadow_ms;
+  state.counters["gpu_head_ms"] = last.head_ms;
+  state.counters["gpu_fill_ms"] = last.hair_fill_ms;
+  state.counters["gpu_resolve_ms"] = last.resolve_ms;
+  state.counters["gpu_total_ms"] = last.total_ms;
+  state.SetLabel(std::string(r->context().device_name()));
+}
+BENCHMARK(BM_LodFrame)->Arg(30000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(24);
 
 }  // namespace
 }  // namespace coif::render
