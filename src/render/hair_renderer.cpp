@@ -187,6 +187,9 @@ struct HairRenderer::Impl {
   Buffer ubo, points, point_info, point_color, hair_indices, head_vertices, head_indices;
   Buffer nodes, counter, out_color, out_aov;
   std::uint32_t node_capacity = 0;
+  // Hair fragments of the last frame and its size: a frame of the same size that needed bands
+  // starts with bands, without first drawing the whole frame only to count its fragments.
+  std::uint32_t last_fragments = 0, last_width = 0, last_height = 0;
 
   Status init();
   Result<UniqueRenderPass> make_render_pass(bool color, VkImageLayout depth_initial,
@@ -981,7 +984,9 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   std::uint32_t needed = 0;
   std::uint32_t attempts = 0;
   std::vector<double> t;
-  for (;;) {
+  const bool start_banded = last_fragments > max_nodes && last_width == W && last_height == H;
+  if (start_banded) needed = last_fragments;
+  for (; !start_banded;) {
     COIF_TRY(use_pool(capacity));
     COIF_TRY(submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
       begin_frame(cmd);
@@ -1009,7 +1014,7 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     out.stats.resolve_ms = (t[4] - t[3]) * 1e-6;
   }
 
-  if (needed > capacity) {
+  if (needed > capacity || start_banded) {
     // Even the largest pool cannot hold the frame: draw and resolve it in horizontal bands,
     // each with the whole pool. The head and shadow images of the first submission stay. Bands
     // start even in height, sized from the whole frame's count with headroom for the uneven
@@ -1024,21 +1029,33 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     COIF_TRY(use_pool(capacity));
     out.stats.hair_fill_ms = out.stats.resolve_ms = 0.0;
     out.stats.bands = 0;
+    out.stats.fragments = 0;
     std::uint32_t dropped = 0;
+    bool scene_passes_done = !start_banded;
     while (!todo.empty()) {
       const auto [y0, y1] = todo.back();
       todo.pop_back();
+      const bool with_scene_passes = !scene_passes_done;
       COIF_TRY(submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
         begin_frame(cmd);
-        stamp(cmd, 1, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
-        stamp(cmd, 2, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+        if (with_scene_passes) {
+          record_shadow_and_head(cmd);
+        } else {
+          stamp(cmd, 1, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+          stamp(cmd, 2, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT);
+        }
         record_band(cmd, y0, y1);
       }));
+      scene_passes_done = true;
       ++attempts;
       auto count = read_count();
       if (!count) return count.error();
       const std::vector<double> bt = pass_times();
       if (bt.size() == kTimestampCount) {
+        if (with_scene_passes) {
+          out.stats.shadow_ms = (bt[1] - bt[0]) * 1e-6;
+          out.stats.head_ms = (bt[2] - bt[1]) * 1e-6;
+        }
         out.stats.hair_fill_ms += (bt[3] - bt[2]) * 1e-6;
         out.stats.resolve_ms += (bt[4] - bt[3]) * 1e-6;
       }
@@ -1049,9 +1066,10 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
         continue;
       }
       if (*count > capacity) dropped += *count - capacity;  // one row alone overflows
+      out.stats.fragments += *count;
       ++out.stats.bands;
     }
-    log::debug("hair renderer: {} fragments drawn in {} bands of at most {} nodes", needed,
+    log::debug("hair renderer: {} fragments drawn in {} bands of at most {} nodes", out.stats.fragments,
                out.stats.bands, capacity);
     out.stats.dropped_fragments = dropped;
     if (dropped > 0)
@@ -1063,6 +1081,9 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   }
   out.stats.node_capacity = capacity;
   out.stats.attempts = attempts;
+  last_fragments = out.stats.fragments;
+  last_width = W;
+  last_height = H;
   out.stats.total_ms = out.stats.shadow_ms + out.stats.head_ms + out.stats.hair_fill_ms +
                        out.stats.resolve_ms;
   const std::size_t pixels = std::size_t(W) * H;

@@ -246,6 +246,14 @@ TEST_F(HairRendererTest, APoolCappedBelowTheFrameDrawsBandsAndGivesTheSameImage)
   EXPECT_EQ(banded->rgba, whole.rgba);
   EXPECT_TRUE(banded->linear == whole.linear);
   EXPECT_TRUE(banded->orientation == whole.orientation);
+
+  // The next frame of that size starts in bands (no whole-frame attempt to count fragments).
+  auto again = fresh->render(make_scene(&hair, &head), cam, s);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_LT(again->stats.attempts, banded->stats.attempts);
+  EXPECT_EQ(again->stats.fragments, whole.stats.fragments);
+  EXPECT_EQ(again->rgba, whole.rgba);
+  EXPECT_GT(again->stats.shadow_ms + again->stats.head_ms, 0.0);
 }
 
 TEST_F(HairRendererTest, APoolSmallerThanOneRowReportsDroppedFragments) {
