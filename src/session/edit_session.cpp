@@ -54,7 +54,9 @@ Status EditSession::open(const fs::path& path) {
 }
 
 void EditSession::new_document() {
-  reset(project::Document{}, std::nullopt, false);
+  // A named document: GCC 12 warns of an uninitialised std::map for a moved temporary.
+  project::Document empty;
+  reset(std::move(empty), std::nullopt, false);
 }
 
 void EditSession::reset(project::Document doc, std::optional<fs::path> path, bool modified) {

@@ -194,10 +194,13 @@ Result<std::vector<DirEntry>> list_directory(const fs::path& dir, const ListOpti
   for (const auto& e : options.extensions) exts.push_back(lower(e));
 
   std::vector<DirEntry> out;
+  auto list_error = [&] {
+    return io_error(fmt::format("{}: cannot list the folder: {}", dir.string(), ec.message()));
+  };
   fs::directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec);
-  if (ec) return io_error(fmt::format("{}: cannot list the folder: {}", dir.string(), ec.message()));
+  if (ec) return list_error();
   for (; it != fs::directory_iterator(); it.increment(ec)) {
-    if (ec) return io_error(fmt::format("{}: cannot list the folder: {}", dir.string(), ec.message()));
+    if (ec) return list_error();
     DirEntry e;
     e.name = it->path().filename().string();
     if (!options.show_hidden && !e.name.empty() && e.name[0] == '.') continue;

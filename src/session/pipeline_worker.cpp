@@ -351,7 +351,8 @@ void PipelineWorker::run_job(Job job) {
     status = internal_error(std::string("the pipeline stopped: ") + e.what());
     p.mark_dirty(project::kAllStages);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   UpdateOutcome outcome = UpdateOutcome::Done;
   if (!status) {

@@ -107,7 +107,8 @@ TEST_F(ExampleWorker, PublishesACompleteSnapshotShapedForDrawing) {
   ASSERT_TRUE(snap->strands);
   EXPECT_GT(snap->strands->strand_count(), 400u);
   EXPECT_LE(snap->strands->strand_count(), 500u);
-  EXPECT_EQ(snap->grown_strand_count, std::size_t(size_of(snap->reports[int(PipelineStage::Growth)], "strands")));
+  EXPECT_EQ(snap->grown_strand_count,
+            std::size_t(size_of(snap->reports[int(PipelineStage::Growth)], "strands")));
   EXPECT_TRUE(validate(*snap->strands));
 
   // Head mesh: indices in range.
@@ -209,7 +210,8 @@ TEST_F(ExampleWorker, StylingEditSharesEverythingBeforeStyling) {
   auto before = worker_->latest();
   project::StylingStep step = session_->document().styling.back();
   step.params["stiffness"] = 20.0;
-  ASSERT_TRUE(session_->apply(project::SetStylingStep{int(session_->document().styling.size()) - 1, step}));
+  const int last = int(session_->document().styling.size()) - 1;
+  ASSERT_TRUE(session_->apply(project::SetStylingStep{last, step}));
   const auto rev = submit(*worker_, *session_);
   ASSERT_TRUE(worker_->wait_for(rev, kWait));
   auto after = worker_->latest();

@@ -76,10 +76,10 @@ class EditSession {
   /// "<file>.bak") and marks it unmodified. Untitled: a BadInput error asking for Save As.
   /// On failure the document, the modified flag and the old file are unchanged.
   Status save();
-  /// Writes to `path` and makes it (made absolute) the session's file. Saving into another folder rewrites the
-  /// document's relative paths (photos, head mesh, maps) so they still name the same files;
-  /// when that changes any path the undo history is cleared, because its steps hold the old
-  /// relative paths. On failure nothing changes (document, path, history, modified flag).
+  /// Writes to `path` and makes it (made absolute) the session's file. Saving into another
+  /// folder rewrites the document's relative paths (photos, head mesh, maps) so they still
+  /// name the same files; when that changes any path the undo history is cleared, because its
+  /// steps hold the old relative paths. On failure nothing changes (document, path, history, modified flag).
   Status save_as(const std::filesystem::path& path);
 
   /// "long_straight.coif*" (the file name, "*" when modified), "Untitled*" while untitled.

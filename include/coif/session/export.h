@@ -18,7 +18,7 @@
 namespace coif::session {
 
 struct ExportRequest {
-  bool include_head = true;  ///< glTF only: the head mesh beside the hair (when the snapshot has it)
+  bool include_head = true;  ///< glTF only: the head mesh beside the hair (when there is one)
   /// Refuse to export strands that are not current (the last update failed or was cancelled
   /// after growth, so the snapshot's strands belong to an older revision of the document).
   bool require_current = true;
