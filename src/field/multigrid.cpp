@@ -237,6 +237,70 @@ void Multigrid::smooth_fine_pair(const double* r, double* z, int first, bool fro
   }
 }
 
+// Runs three per-slab stages over slabs 1..nz, each reading the previous one's results on slabs
+// k - 1 .. k + 1 only, in one pass over memory: on slab k the first, on k - 1 the second, on
+// k - 2 the third (their slabs are still in cache). With several chunks, threads take contiguous
+// chunks of slabs aligned to pairs (so a coarse slab's right-hand side is written by one thread
+// per phase); the stages on a chunk's end slabs depend on the neighbouring chunks and run in
+// phases around the pipelines:
+//   1. `pre(k0, k1)`, then the first stage on both end slabs;  2. the pipeline (all the second
+//   stage, the first and third on the interior);  3. the third stage on both end slabs.
+// The results equal the stages run one after the other over the whole grid. `chunks` is capped
+// so that every chunk has at least three slabs.
+template <class Pre, class S1, class S2, class S3>
+void pipelined_slabs(std::int64_t nz, std::int64_t chunks, Pre&& pre, S1&& s1, S2&& s2,
+                     S3&& s3) {
+  const std::int64_t halves = (nz + 1) / 2;
+  chunks = std::max<std::int64_t>(1, std::min<std::int64_t>(chunks, halves / 2));
+  if (chunks == 1) {
+    pre(std::int64_t(1), nz + 1);
+    for (std::int64_t k = 1; k <= nz + 2; ++k) {
+      if (k <= nz) s1(k);
+      if (k - 1 >= 1 && k - 1 <= nz) s2(k - 1);
+      if (k - 2 >= 1) s3(k - 2);
+    }
+    return;
+  }
+  auto bounds = [&](std::int64_t c, std::int64_t& k0, std::int64_t& k1) {
+    k0 = 1 + 2 * (c * halves / chunks);
+    k1 = 1 + std::min(nz, 2 * ((c + 1) * halves / chunks));
+  };
+  auto phase1 = [&](std::int64_t c) {
+    std::int64_t k0, k1;
+    bounds(c, k0, k1);
+    pre(k0, k1);
+    s1(k0);
+    s1(k1 - 1);
+  };
+  auto phase2 = [&](std::int64_t c) {
+    std::int64_t k0, k1;
+    bounds(c, k0, k1);
+    std::int64_t n2 = k0, n3 = k0 + 1;   // next slab of the second and third stage
+    for (std::int64_t k = k0 + 1; k <= k1 - 2; ++k) {
+      s1(k);
+      for (; n2 <= k - 1; ++n2) s2(n2);
+      for (; n3 <= n2 - 2 && n3 <= k1 - 2; ++n3) s3(n3);
+    }
+    for (; n2 <= k1 - 1; ++n2) s2(n2);
+    for (; n3 <= k1 - 2; ++n3) s3(n3);
+  };
+  auto phase3 = [&](std::int64_t c) {
+    std::int64_t k0, k1;
+    bounds(c, k0, k1);
+    s3(k0);
+    s3(k1 - 1);
+  };
+#pragma omp parallel
+  {
+    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    for (std::int64_t c = t; c < chunks; c += nt) phase1(c);
+#pragma omp barrier
+    for (std::int64_t c = t; c < chunks; c += nt) phase2(c);
+#pragma omp barrier
+    for (std::int64_t c = t; c < chunks; c += nt) phase3(c);
+  }
+}
+
 // Prolongation of the coarse correction into the cells of `colour` of fine slab k (padded):
 // z += e(parent) at unknowns. Only these cells need it when a sweep of the other colour comes
 // next: that sweep reads them and overwrites its own cells without reading them.
@@ -281,22 +345,14 @@ static inline void restrict_slab(const Padded& F, const Padded& C, const std::ui
 void Multigrid::pipeline_fine(const double* r, double* z, Stage first, Stage second,
                               Stage third, int colour_a, Level* coarse,
                               const PassExtras& extra) const {
-  // Three stages, each reading the previous one's results on slabs k - 1 .. k + 1 only, run in
-  // one pass over memory: on slab k the first, on k - 1 the second, on k - 2 the third (their
-  // slabs are still in cache). Threads take contiguous chunks aligned to coarse slabs (so a
-  // coarse slab's right-hand side is written by one thread per phase); the stages on a chunk's
-  // end slabs depend on the neighbouring chunks and run in phases around the pipelines:
-  //   1. first stage on both end slabs;  2. the pipeline (all the second stage, the first and
-  //   third on the interior);  3. the third stage on both end slabs.
-  // The results equal the stages run one after the other over the whole grid.
+  // The fine level's stages, scheduled by pipelined_slabs.
   const Padded& P = fine_.grid;
   const Padded* C = coarse != nullptr ? &coarse->grid : nullptr;
   const std::uint8_t* d = fine_.diag.data();
   const int colour_b = colour_a ^ 1;
-  const std::int64_t nz = P.dims.z, halves = (nz + 1) / 2;
+  const std::int64_t nz = P.dims.z;
   const bool parallel = P.dims.x * std::int64_t(P.dims.y) * nz >= options_.parallel_cells;
-  const std::int64_t chunks = std::max<std::int64_t>(
-      1, std::min<std::int64_t>(parallel ? thread_count() : 1, halves / 2));
+  const std::int64_t chunks = parallel ? thread_count() : 1;
   const std::int64_t slab_cells = P.sz;
   auto run = [&](Stage s, std::int64_t k) {
     if (s == first && extra.update_src != nullptr) {
@@ -335,54 +391,14 @@ void Multigrid::pipeline_fine(const double* r, double* z, Stage first, Stage sec
       extra.dot_rr[k] = rr0 + rr1;
     }
   };
-  auto bounds = [&](std::int64_t c, std::int64_t& k0, std::int64_t& k1) {
-    k0 = 1 + 2 * (c * halves / chunks);
-    k1 = 1 + std::min(nz, 2 * ((c + 1) * halves / chunks));
+  auto pre = [&](std::int64_t k0, std::int64_t k1) {
+    if (third != Stage::RestrictA) return;
+    // This chunk's coarse slabs start from zero (restrict_slab adds).
+    const std::int64_t K0 = (k0 - 1) / 2 + 1, K1 = (k1 - 2) / 2 + 2;
+    std::fill(coarse->b.begin() + K0 * C->sz, coarse->b.begin() + K1 * C->sz, 0.0f);
   };
-  auto phase1 = [&](std::int64_t c) {
-    std::int64_t k0, k1;
-    bounds(c, k0, k1);
-    if (third == Stage::RestrictA) {
-      // This chunk's coarse slabs start from zero (restrict_slab adds).
-      const std::int64_t K0 = (k0 - 1) / 2 + 1, K1 = (k1 - 2) / 2 + 2;
-      std::fill(coarse->b.begin() + K0 * C->sz, coarse->b.begin() + K1 * C->sz, 0.0f);
-    }
-    run(first, k0);
-    run(first, k1 - 1);
-  };
-  auto phase2 = [&](std::int64_t c) {
-    std::int64_t k0, k1;
-    bounds(c, k0, k1);
-    std::int64_t n2 = k0, n3 = k0 + 1;   // next slab of the second and third stage
-    for (std::int64_t k = k0 + 1; k <= k1 - 2; ++k) {
-      run(first, k);
-      for (; n2 <= k - 1; ++n2) run(second, n2);
-      for (; n3 <= n2 - 2 && n3 <= k1 - 2; ++n3) run(third, n3);
-    }
-    for (; n2 <= k1 - 1; ++n2) run(second, n2);
-    for (; n3 <= k1 - 2; ++n3) run(third, n3);
-  };
-  auto phase3 = [&](std::int64_t c) {
-    std::int64_t k0, k1;
-    bounds(c, k0, k1);
-    run(third, k0);
-    run(third, k1 - 1);
-  };
-  if (chunks == 1) {
-    phase1(0);
-    phase2(0);
-    phase3(0);
-    return;
-  }
-#pragma omp parallel
-  {
-    const std::int64_t t = omp_get_thread_num(), nt = omp_get_num_threads();
-    for (std::int64_t c = t; c < chunks; c += nt) phase1(c);
-#pragma omp barrier
-    for (std::int64_t c = t; c < chunks; c += nt) phase2(c);
-#pragma omp barrier
-    for (std::int64_t c = t; c < chunks; c += nt) phase3(c);
-  }
+  pipelined_slabs(nz, chunks, pre, [&](std::int64_t k) { run(first, k); },
+                  [&](std::int64_t k) { run(second, k); }, [&](std::int64_t k) { run(third, k); });
 }
 
 void Multigrid::smooth_coarse(const Level& l, int colour) const {
@@ -560,18 +576,26 @@ inline void coarse_restrict_slab(const L& f, L& c, std::int64_t k, int colour) {
     return b[q] - diag[q] * x[q] + wx[q] * x[q + 1] + wx[q - 1] * x[q - 1] + wy[q] * x[q + sy] +
            wy[q - sy] * x[q - sy] + wz[q] * x[q + sz] + wz[q - sz] * x[q - sz];
   };
+  // One sum per coarse cell and fine slab, added onto the zeroed value: two slabs' sums add in
+  // either order to the same bits, so the result does not depend on the thread chunks.
   const int kk = int(k - 1);
   for (int J = 0; J < C.dims.y; ++J) {
     float* out = c.b.data() + C.at(0, J, kk / 2);
-    for (int dy = 0; dy < 2; ++dy) {
-      const int j = 2 * J + dy;
-      if (j >= F.dims.y) break;
-      const std::int64_t row = F.at(0, j, kk);
-      if (colour < 0) {
-        for (int I = 0; I < C.dims.x; ++I) out[I] += res(row + 2 * I) + res(row + 2 * I + 1);
-      } else {
-        const int off = (j + 1 + kk + 1 + 1 + colour) & 1;
-        for (int I = 0; I < C.dims.x; ++I) out[I] += res(row + 2 * I + off);
+    const int j0 = 2 * J, j1 = 2 * J + 1;
+    const bool two = j1 < F.dims.y;
+    const std::int64_t row0 = F.at(0, j0, kk), row1 = two ? F.at(0, j1, kk) : row0;
+    if (colour < 0) {
+      for (int I = 0; I < C.dims.x; ++I) {
+        float v = res(row0 + 2 * I) + res(row0 + 2 * I + 1);
+        if (two) v += res(row1 + 2 * I) + res(row1 + 2 * I + 1);
+        out[I] += v;
+      }
+    } else {
+      const int off0 = (j0 + 1 + kk + 1 + 1 + colour) & 1, off1 = off0 ^ 1;
+      for (int I = 0; I < C.dims.x; ++I) {
+        float v = res(row0 + 2 * I + off0);
+        if (two) v += res(row1 + 2 * I + off1);
+        out[I] += v;
       }
     }
   }
@@ -595,24 +619,6 @@ inline void coarse_prolong_slab(const L& c, L& f, std::int64_t k, int colour) {
   }
 }
 
-// Serial pipelines over slabs 1..nz: stage b on slab k - 1 after stage a on slab k (and c on
-// k - 2), so each stage sees the previous one done on the slabs next to its own.
-template <class A, class B>
-void pipe2(std::int64_t nz, A&& a, B&& b) {
-  for (std::int64_t k = 1; k <= nz + 1; ++k) {
-    if (k <= nz) a(k);
-    if (k - 1 >= 1) b(k - 1);
-  }
-}
-template <class A, class B, class C3>
-void pipe3(std::int64_t nz, A&& a, B&& b, C3&& c) {
-  for (std::int64_t k = 1; k <= nz + 2; ++k) {
-    if (k <= nz) a(k);
-    if (k - 1 >= 1 && k - 1 <= nz) b(k - 1);
-    if (k - 2 >= 1) c(k - 2);
-  }
-}
-
 }  // namespace
 
 void Multigrid::cycle(int level) const {
@@ -622,28 +628,33 @@ void Multigrid::cycle(int level) const {
     return;
   }
   std::fill(l.x.begin(), l.x.end(), 0.0f);
-  if (options_.fused && !l.parallel && options_.smoothing == 1) {
-    // The same cycle in fewer passes over the level (serial levels, one sweep pair): pre-
-    // smoothing with the restriction, each further correction's prolongation with the next
-    // restriction, the last prolongation with the post-smoothing. After the pre-smoothing's
-    // black sweep the black residuals are zero (to rounding), so only red ones are restricted.
+  if (options_.fused && options_.smoothing == 1) {
+    // The same cycle in fewer passes over the level (one sweep pair): pre-smoothing with the
+    // restriction, each further correction's prolongation with the next restriction, the last
+    // prolongation with the post-smoothing. After the pre-smoothing's black sweep the black
+    // residuals are zero (to rounding), so only red ones are restricted.
     Level& c = *coarse_[size_t(level)];
     const std::int64_t nz = l.grid.dims.z;
+    const std::int64_t chunks =
+        std::int64_t(l.grid.dims.x) * l.grid.dims.y * nz >= options_.parallel_fused_cells
+            ? thread_count() : 1;
+    auto none = [](std::int64_t) {};
+    auto no_pre = [](std::int64_t, std::int64_t) {};
     std::fill(c.b.begin(), c.b.end(), 0.0f);
-    pipe3(nz, [&](std::int64_t k) { coarse_sweep_slab(l, k, 0); },
-          [&](std::int64_t k) { coarse_sweep_slab(l, k, 1); },
-          [&](std::int64_t k) { coarse_restrict_slab(l, c, k, 0); });
+    pipelined_slabs(nz, chunks, no_pre, [&](std::int64_t k) { coarse_sweep_slab(l, k, 0); },
+                    [&](std::int64_t k) { coarse_sweep_slab(l, k, 1); },
+                    [&](std::int64_t k) { coarse_restrict_slab(l, c, k, 0); });
     for (int g = 1; g < options_.gamma; ++g) {
       cycle(level + 1);
       std::fill(c.b.begin(), c.b.end(), 0.0f);
-      pipe2(nz, [&](std::int64_t k) { coarse_prolong_slab(c, l, k, -1); },
-            [&](std::int64_t k) { coarse_restrict_slab(l, c, k, -1); });
+      pipelined_slabs(nz, chunks, no_pre, [&](std::int64_t k) { coarse_prolong_slab(c, l, k, -1); },
+                      [&](std::int64_t k) { coarse_restrict_slab(l, c, k, -1); }, none);
     }
     cycle(level + 1);
     // Red cells only: the black sweep reads them and overwrites black ones unread.
-    pipe3(nz, [&](std::int64_t k) { coarse_prolong_slab(c, l, k, 0); },
-          [&](std::int64_t k) { coarse_sweep_slab(l, k, 1); },
-          [&](std::int64_t k) { coarse_sweep_slab(l, k, 0); });
+    pipelined_slabs(nz, chunks, no_pre, [&](std::int64_t k) { coarse_prolong_slab(c, l, k, 0); },
+                    [&](std::int64_t k) { coarse_sweep_slab(l, k, 1); },
+                    [&](std::int64_t k) { coarse_sweep_slab(l, k, 0); });
     return;
   }
   for (int s = 0; s < options_.smoothing; ++s) {

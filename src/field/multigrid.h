@@ -41,6 +41,8 @@ struct MultigridOptions {
   /// Restriction and prolongation fused into the fine smoothing passes (false: separate passes,
   /// the reference the tests compare the fused kernels with; the results agree to rounding).
   bool fused = true;
+  /// Coarse levels with at least this many cells run their fused passes over both threads.
+  std::int64_t parallel_fused_cells = 65536;
 };
 
 class Multigrid {
