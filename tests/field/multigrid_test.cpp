@@ -47,6 +47,7 @@ TEST(Multigrid, FusedPassesEqualTheSeparatePasses) {
       separate.fused = false;
       fused.fused = true;
       separate.parallel_cells = fused.parallel_cells = 1;  // the parallel path at test sizes
+      fused.parallel_fused_cells = 1;                       // coarse levels on threads too
       const Multigrid a(p, separate), b(p, fused);
       ASSERT_GT(a.levels(), 2);
       const std::vector<double> r = random_vector(p, unsigned(n * 10 + smoothing));
@@ -54,10 +55,14 @@ TEST(Multigrid, FusedPassesEqualTheSeparatePasses) {
       a.apply(r.data(), za.data());
       const double scale = max_abs(za);
       ASSERT_GT(scale, 0);
+      std::vector<double> first_bits;
       for (int t : {1, 2}) {
         omp_set_num_threads(t);
         std::vector<double> zb(size_t(p.grid.count), 0.0);
         b.apply(r.data(), zb.data());
+        // Thread chunks change the order of the passes' work, never the arithmetic.
+        if (first_bits.empty()) first_bits = zb;
+        else EXPECT_EQ(zb, first_bits) << "fused passes differ between 1 and 2 threads";
         double worst = 0;
         for (size_t i = 0; i < za.size(); ++i) {
           worst = std::max(worst, std::abs(za[i] - zb[i]));
