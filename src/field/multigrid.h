@@ -17,7 +17,10 @@
 // Symmetry (PCG needs a symmetric positive definite preconditioner): the pre-smoother is
 // red-black Gauss-Seidel (red then black), the post-smoother the same sweeps in reverse order
 // (black then red), the coarsest level is solved exactly by dense Cholesky, so the V-cycle is
-// M = M^T. Fine levels run over OpenMP (coif::parallel_for over z slabs), coarse levels serially.
+// M = M^T. Every level's stages run slab by slab in pipelined passes (pipelined_slabs in
+// multigrid.cpp: smoothing with restriction, prolongation with smoothing), over thread chunks of
+// z slabs on the fine level and on coarse levels of 64k+ cells; the results are the same bits
+// for any thread count.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -34,9 +37,9 @@ struct MultigridOptions {
   int gamma = 2;
   std::int64_t coarsest_cells = 64;    ///< coarsen until a level has at most this many cells
   std::int64_t parallel_cells = 32768;  ///< a finest level with fewer cells runs serially
-  /// Coarse levels with fewer cells run serially. On 2 hyperthreads a 50^3 level (the first
-  /// coarse level at 100^3: eight 3 MB sweeps per preconditioner application) loses more to
-  /// fork/join than it gains: serial, the 100^3 cold solve took 0.40-0.48 s against 0.56 s.
+  /// Unfused path (fused = false, or more than one sweep pair) only: coarse levels with fewer
+  /// cells run serially. There a 50^3 level (the first coarse level at 100^3) makes eight
+  /// parallel regions per visit and loses more to fork/join than it gains.
   std::int64_t parallel_coarse_cells = 262144;
   /// Restriction and prolongation fused into the fine smoothing passes (false: separate passes,
   /// the reference the tests compare the fused kernels with; the results agree to rounding).

@@ -11,13 +11,20 @@
 // with a matrix-free operator; Jacobi is OpenNL's own Jacobi preconditioner on OpenNL's
 // SparseMatrix, the baseline (about 60x slower at 100^3).
 //
-// Cost: the multigrid solve is bound by memory bandwidth (a 100^3 grid vector is 8.5 MB, and
-// each CG iteration streams about twenty of them). OpenNL's CG loop is kept, and its vector type
-// (src/field/opennl_solve.cpp) saves passes: dot products computed by the pass that writes their
-// operand, lazy scal and axpy merged into the next pass over the same vector, work vectors reused
-// across the three components instead of page-faulted in for each (together ~15% less CPU time
-// than plain BLAS passes). The three components are solved one after the other: in lock-step they
-// would share only the 1-byte cell codes per cell, against 8-byte values per vector and component.
+// Cost: the multigrid solve is bound by memory bandwidth (a 100^3 grid vector is 8.5 MB), so the
+// work is arranged to stream the grid as few times as possible per CG iteration (about 14 vector
+// passes, from ~20):
+//  - OpenNL's CG loop is kept; its vector type (src/field/opennl_solve.cpp) makes scal and axpy
+//    lazy, merging them into the next pass over the same vector, and the operator computes
+//    dot(d, Ad) while it writes Ad;
+//  - the V-cycle (src/field/multigrid.cpp) runs its fine-level stages slab by slab in pipelines:
+//    the pre-smoothing sweeps with the restriction and with CG's pending update r -= alpha Ad, the
+//    post-smoothing sweeps with the prolongation and with dot(r, h), dot(r, r); each coarse level
+//    visit is three such passes instead of eight;
+//  - start and final residual norms of all three components come from one pass; the work
+//    vectors and the system's vectors are reused between FieldSolver solves (no page faults).
+// The three components are solved one after the other: in lock-step they would share only the
+// 1-byte cell codes per cell, against 8-byte values per vector and component.
 //
 // Free cells that no constraint can reach through free cells (pockets sealed by removed cells)
 // are not solved; they are filled like removed cells.
@@ -80,15 +87,23 @@ Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOp
 
 /// For repeated solves (the GUI after each stroke edit): keeps the multigrid hierarchy, reused
 /// while the cells' kinds stay the same, and the last solution, used as the starting guess of
-/// the next solve on the same grid. After an edit the old solution's residual sits on the
-/// changed cells (moving one stroke leaves |r| ~ 0.3 |b|, mostly at cells that changed kind);
-/// a box solve around them (FieldOptions::local_margin, src/field/local_correction.h) takes it
-/// to ~5e-4 |b|, and the global CG still has to remove that to |r| <= tolerance |b|: the
-/// correction an edit makes is global (it reaches every cell the stroke's constraints
-/// influence), so the box cannot remove it all. Measured at 100^3 (2 threads): 16 global
-/// iterations plus 16 in a 200k-cell box, against 25 without the box and 33 cold; wall time
-/// ~55% of a cold solve (the 30% goal is not met: that would need the global CG to start near
-/// 1e-5 |b|).
+/// the next solve on the same grid.
+///
+/// Stopping rule, warm or cold: OpenNL's |r| <= tolerance |b| with the |b| of the new system, so
+/// a warm solve stops at the same absolute residual as a cold one (never at tolerance times its
+/// own smaller starting residual); stats().residual is the true residual recomputed afterwards.
+///
+/// What a warm start saves after an edit, measured at 100^3 moving one stroke (cells change kind
+/// in a band and the stroke's flow turns 10 degrees): cells the edit frees start from their old
+/// Dirichlet value (|r| = 0.039 |b|; from 0 it would be 0.33 |b|); a box solve around the changed
+/// cells (FieldOptions::local_margin, src/field/local_correction.h) takes that to 5e-4 |b| (x),
+/// 6e-5 |b| (y, z). The global CG still needs 7 + 5 + 4 iterations against 11 + 11 + 11 cold: the
+/// correction an edit makes is global (it decays only like a power of the distance from the edit,
+/// so a box 2x wider leaves 0.6x the residual), and from its starting residual multigrid-PCG
+/// gains about 0.35-0.4 per iteration, as from a cold start. The re-solve also rebuilds the
+/// system and, when kinds changed, the hierarchy, then normalises and fills the field. Together
+/// that is about 60% of a cold solve's time, not the 30%: that would need the global CG
+/// to start near 1e-5 |b|, which no box of useful size reaches.
 class FieldSolver {
  public:
   explicit FieldSolver(FieldOptions options = {});
