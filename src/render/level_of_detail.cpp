@@ -110,6 +110,7 @@ RenderSettings interactive_settings(const RenderSettings& full, const LodState& 
 LodController::LodController(LodControllerOptions options) : options_(options) {
   options_.budget_ms = std::max(options_.budget_ms, 1e-3);
   options_.headroom = std::clamp(options_.headroom, 0.1, 1.0);
+  options_.dead_band = std::clamp(options_.dead_band, 0.0, options_.headroom);
   options_.min_fraction = std::clamp(options_.min_fraction, 1e-4f, 1.0f);
   options_.scale_step = std::clamp(options_.scale_step, 1.0f / 64.0f, 1.0f);
   options_.min_scale = std::clamp(options_.min_scale, options_.scale_step, 1.0f);
@@ -123,6 +124,11 @@ void LodController::reset() {
 LodState LodController::next(double last_frame_ms) {
   if (!(last_frame_ms > 0.0) || !std::isfinite(last_frame_ms)) return state_;
   const double target = options_.headroom * options_.budget_ms;
+  // Inside [dead_band * budget, budget] the state stays: the same subset and image size as the
+  // last frame, so the renderer reuses its buffers and nothing flickers.
+  if (!state_.full_quality() && last_frame_ms <= options_.budget_ms &&
+      last_frame_ms >= options_.dead_band * options_.budget_ms)
+    return state_;
   const double ratio = target / last_frame_ms;
   // Over budget: the whole step at once (the fixed cost makes it undershoot, so a few frames
   // converge from above). Under: half the step in log space, which cannot overshoot into

@@ -70,6 +70,7 @@ RenderSettings interactive_settings(const RenderSettings& full, const LodState& 
 struct LodControllerOptions {
   double budget_ms = 100.0;    ///< frame-time budget, ms (100: 10 frames per second)
   double headroom = 0.85;      ///< aims at headroom * budget so noise stays under the budget
+  double dead_band = 0.6;      ///< a frame within [dead_band, 1] * budget keeps the state
   float min_fraction = 0.02f;  ///< fewest strands drawn, share
   float min_scale = 0.25f;     ///< smallest render scale
   float scale_step = 0.125f;   ///< render scales are multiples of this (fewer target resizes)
@@ -78,7 +79,8 @@ struct LodControllerOptions {
 /// Feedback from frame time to LodState. The work of a frame is modelled as
 /// strand_fraction * render_scale^2 of the full frame plus a fixed cost; each call moves the
 /// work multiplicatively toward headroom * budget (in one step when over budget, by half the
-/// log-ratio when under, so it backs off fast and grows without oscillating).
+/// log-ratio when under, so it backs off fast and grows without oscillating); a frame between
+/// dead_band * budget and the budget keeps the state as it is.
 class LodController {
  public:
   explicit LodController(LodControllerOptions options = {});

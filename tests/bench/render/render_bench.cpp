@@ -2,7 +2,7 @@
 //   BM_RenderFrame/STRANDS/HEIGHT: full quality, 2k..100k wavy strands at 640x360, 1280x720 and
 //     1920x1080: wall time per frame (strand upload, all passes, read-back, 8-bit encoding) and
 //     the GPU time of each pass from timestamps, as counters (ms);
-//   BM_LodFrame/STRANDS: the interactive 3D view at 1280x720 while the camera orbits: the
+//   BM_LodFrame/30000: the interactive 3D view at 1280x720 while the camera orbits: the
 //     LodController picks the strand fraction and render scale from the previous frame's time
 //     (budget 100 ms); each frame is lod_subset + render + upscale to 1280x720. Counters: the
 //     median and worst frame after 8 frames of settling, and the state it settled on.
@@ -97,12 +97,17 @@ void BM_RenderFrame(benchmark::State& state) {
   state.counters["gpu_total_ms"] = last.total_ms;
   state.SetLabel(std::string(r->context().device_name()));
 }
+// Medians of 3 frames; 100k strands (tens of seconds a frame on lavapipe) one frame.
 BENCHMARK(BM_RenderFrame)
-    ->ArgsProduct({{2000, 10000, 30000, 100000}, {360, 720, 1080}})
+    ->ArgsProduct({{2000, 10000, 30000}, {360, 720, 1080}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
+BENCHMARK(BM_RenderFrame)
+    ->ArgsProduct({{100000}, {360, 720, 1080}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 void BM_LodFrame(benchmark::State& state) {
   HairRenderer* r = renderer();
@@ -133,6 +138,7 @@ void BM_LodFrame(benchmark::State& state) {
     angle += 2.0f;
     if (!img) return -1.0;
     last = img->stats;
+    img->linear.clear();  // the view shows the 8-bit colour; only that is brought to 1280x720
     const Image shown = upscale(*img, full.width, full.height);
     benchmark::DoNotOptimize(shown.rgba.data());
     return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
@@ -170,7 +176,7 @@ void BM_LodFrame(benchmark::State& state) {
   state.counters["gpu_total_ms"] = last.total_ms;
   state.SetLabel(std::string(r->context().device_name()));
 }
-BENCHMARK(BM_LodFrame)->Arg(30000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(24);
+BENCHMARK(BM_LodFrame)->Arg(30000)->Unit(benchmark::kMillisecond)->Iterations(24);
 
 }  // namespace
 }  // namespace coif::render
