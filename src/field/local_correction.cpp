@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <limits>
 
 #include "coif/core/parallel.h"
 
@@ -24,6 +25,9 @@ LocalCorrection correct_locally(const Problem& p, const Problem& previous, std::
                      std::abs(p.rhs[1][c] - previous.rhs[1][c]),
                      std::abs(p.rhs[2][c] - previous.rhs[2][c])});
   };
+  // One pass over both systems records each cell's change (a change of kind as infinity) and
+  // the largest per slab; the bounding box then reads only these 4 bytes a cell.
+  std::vector<float> change(size_t(P.count), 0.0f);
   std::vector<double> largest(size_t(nz), 0.0);
   std::vector<char> kind_changed(size_t(nz), 0);
   parallel_for(0, nz, [&](std::int64_t kk) {
@@ -31,8 +35,11 @@ LocalCorrection correct_locally(const Problem& p, const Problem& previous, std::
       const std::int64_t row = P.at(0, j, int(kk));
       double m = 0;
       for (int i = 0; i < P.dims.x; ++i) {
-        m = std::max(m, data_change(row + i));
-        kind_changed[size_t(kk)] |= char(p.diag[row + i] != previous.diag[row + i]);
+        const double dc = data_change(row + i);
+        const bool kind = p.diag[row + i] != previous.diag[row + i];
+        change[size_t(row + i)] = kind ? std::numeric_limits<float>::infinity() : float(dc);
+        m = std::max(m, dc);
+        kind_changed[size_t(kk)] |= char(kind);
       }
       largest[size_t(kk)] = std::max(largest[size_t(kk)], m);
     }
@@ -43,19 +50,20 @@ LocalCorrection correct_locally(const Problem& p, const Problem& previous, std::
   // An edit's influence fades smoothly (a stroke moved with a falloff touches every cell of its
   // surface by a rounding error): changes below this fraction of the largest one are left to
   // the global CG, so the box covers the edit rather than the whole surface.
-  const double floor = kChangeFloor * top;
+  const float floor = float(kChangeFloor * top);
   std::vector<glm::ivec3> lo(size_t(nz), glm::ivec3(INT_MAX)), hi(size_t(nz), glm::ivec3(-1));
   parallel_for(0, nz, [&](std::int64_t kk) {
     const int k = int(kk);
     for (int j = 0; j < P.dims.y; ++j) {
-      const std::int64_t row = P.at(0, j, k);
+      const float* row = change.data() + P.at(0, j, k);
       for (int i = 0; i < P.dims.x; ++i) {
-        if (p.diag[row + i] == previous.diag[row + i] && !(data_change(row + i) > floor)) continue;
+        if (!(row[i] > floor)) continue;
         lo[kk] = glm::min(lo[kk], glm::ivec3(i, j, k));
         hi[kk] = glm::max(hi[kk], glm::ivec3(i, j, k));
       }
     }
   });
+  change = {};
   glm::ivec3 b0(INT_MAX), b1(-1);
   for (int k = 0; k < nz; ++k) {
     b0 = glm::min(b0, lo[size_t(k)]);
