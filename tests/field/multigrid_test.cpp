@@ -78,6 +78,48 @@ TEST(Multigrid, FusedPassesEqualTheSeparatePasses) {
   }
 }
 
+// Thin and odd grids (one-cell axes, odd slab counts, chunks of three slabs): the fused passes
+// still equal the separate ones.
+TEST(Multigrid, FusedPassesOnThinAndOddGrids) {
+  const int threads = omp_get_max_threads();
+  for (const glm::ivec3 dims : {glm::ivec3(1, 7, 13), glm::ivec3(5, 1, 9), glm::ivec3(9, 6, 7),
+                                glm::ivec3(3, 3, 6)}) {
+    auto made = volume::make_volume({{0, 0, 0}, glm::dvec3(dims), 1.0}, nullptr);
+    ASSERT_TRUE(made.has_value());
+    volume::Volume v = std::move(*made);
+    std::mt19937 rng(unsigned(dims.x * 100 + dims.y * 10 + dims.z));
+    for (std::int64_t i = 0; i < v.grid.count(); ++i) {
+      const unsigned pick = rng() % 10;
+      if (pick == 0) {
+        v.kind[size_t(i)] = volume::CellKind::Surface;
+        v.direction[size_t(i)] = glm::vec3(0, 1, 0);
+      } else if (pick == 1) {
+        v.kind[size_t(i)] = volume::CellKind::Body;
+      }
+    }
+    const Problem p = build_problem(v);
+    if (p.unknowns == 0) continue;
+    MultigridOptions separate, fused;
+    separate.fused = false;
+    separate.parallel_cells = fused.parallel_cells = 1;
+    fused.parallel_fused_cells = 1;
+    const Multigrid a(p, separate), b(p, fused);
+    const std::vector<double> r = random_vector(p, 3);
+    std::vector<double> za(size_t(p.grid.count), 0.0);
+    a.apply(r.data(), za.data());
+    for (int t : {1, 2}) {
+      omp_set_num_threads(t);
+      std::vector<double> zb(size_t(p.grid.count), 0.0);
+      b.apply(r.data(), zb.data());
+      double worst = 0;
+      for (size_t i = 0; i < za.size(); ++i) worst = std::max(worst, std::abs(za[i] - zb[i]));
+      EXPECT_LE(worst, 1e-6 * std::max(1.0, max_abs(za)))
+          << dims.x << "x" << dims.y << "x" << dims.z << ", " << t << " threads";
+    }
+    omp_set_num_threads(threads);
+  }
+}
+
 // CG's residual update and dot products riding along the V-cycle's passes (apply_fused) give
 // the values of the separate operations.
 TEST(Multigrid, UpdateAndDotProductsRidingAlongEqualSeparatePasses) {
