@@ -20,13 +20,14 @@ namespace {
 int run(int argc, char** argv) {
   CLI::App app{"Coif " COIF_VERSION_STRING
                ": model realistic 3D hairstyles from photos.\n"
-               "Run `coif SUBCOMMAND --help` for the options of each subcommand.",
+               "Run `coif SUBCOMMAND --help` for the options of each subcommand; with no\n"
+               "subcommand, the four-view app opens.",
                "coif"};
   app.set_version_flag("--version", std::string("coif ") + COIF_VERSION_STRING);
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "debug, info, warning, error or off")
       ->capture_default_str();
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
 
   Action action;
   add_build_command(app, action);
@@ -38,6 +39,7 @@ int run(int argc, char** argv) {
   add_surfaces_command(app, action);
   add_splines_command(app, action);
   add_score_command(app, action);
+  add_open_command(app, action);
 
   try {
     app.parse(argc, argv);
@@ -53,7 +55,7 @@ int run(int argc, char** argv) {
     return kExitBadInput;
   }
   log::set_level(level);
-  return action ? action() : kExitInternal;
+  return action ? action() : run_default_app();
 }
 
 }  // namespace

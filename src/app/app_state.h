@@ -1,0 +1,203 @@
+#pragma once
+// The app's state, shared by its source files: app.cpp (main loop, input routing, document
+// actions), panel.cpp (the tool panel and menus), photo_views.cpp (photo views: the composed
+// photo and their overlays), view3d.cpp (the 3D view: renderer requests, level of detail,
+// its overlays). Everything here lives on the UI thread; the pipeline worker and the render
+// service have their own threads and hand over immutable results.
+#include <array>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <imgui.h>
+
+#include "app.h"
+#include "coif/head/mesh_arrays.h"
+#include "coif/render/level_of_detail.h"
+#include "coif/session/autosave.h"
+#include "coif/session/edit_session.h"
+#include "coif/session/pipeline_worker.h"
+#include "coif/tools/align_tool.h"
+#include "coif/tools/depth_drag.h"
+#include "coif/tools/navigation.h"
+#include "coif/tools/orbit_camera.h"
+#include "coif/tools/stroke_tool.h"
+#include "coif/tools/template_tool.h"
+#include "coif/tools/view2d.h"
+#include "coif/tools/volume_tool.h"
+#include "render_service.h"
+#include "ui_backend.h"
+#include "window_context.h"
+
+namespace coif::app {
+
+/// The four view slots of the layout (the paper's Fig. 2): three photo views and the 3D view.
+enum class Slot { Front = 0, Side = 1, Back = 2, Perspective = 3 };
+inline constexpr int kSlotCount = 4;
+const char* slot_name(Slot s);
+
+/// What the left mouse button does in the views.
+enum class ToolMode { Sketch, Align, Volume, Template };
+
+/// A rectangle in ImGui (window) coordinates.
+struct Rect {
+  ImVec2 min{0, 0}, max{0, 0};
+  float width() const { return max.x - min.x; }
+  float height() const { return max.y - min.y; }
+  bool contains(ImVec2 p) const { return p.x >= min.x && p.y >= min.y && p.x < max.x && p.y < max.y; }
+};
+
+/// A photo view's composed pixels (photo through its alignment and the view's pan/zoom, with
+/// the orientation overlay) and what they were composed from, to recompose only on change.
+struct PhotoLayer {
+  std::string photo;                 ///< resolved photo path the pixels came from
+  std::vector<std::uint8_t> rgba;    ///< photo, RGBA8 sRGB, photo_size
+  glm::ivec2 photo_size{0};
+  std::vector<std::uint8_t> field_rgba;  ///< orientation overlay in photo space, or empty
+  const void* field_source = nullptr;    ///< the ViewField it was made from
+  std::string error;                 ///< why the photo could not be shown
+};
+
+struct ComposedView {
+  std::vector<std::uint8_t> rgba;  ///< framebuffer pixels of the view rectangle
+  int width = 0, height = 0;
+  std::string key;                 ///< inputs it was composed from
+};
+
+/// A stroke edit waiting to be seen in the 3D view (the edit-to-view latency benchmark).
+struct PendingLatency {
+  std::uint64_t revision = 0;
+  std::chrono::steady_clock::time_point released;
+};
+
+/// The in-app file browser (used when neither zenity nor kdialog is installed).
+struct Browser {
+  bool open = false;
+  bool save = false;
+  std::string title;
+  std::filesystem::path dir;
+  std::string name;  ///< typed file name
+  std::vector<std::string> extensions;
+  std::function<void(const std::filesystem::path&)> on_choose;
+};
+
+class App {
+ public:
+  explicit App(const AppOptions& options);
+  int run();
+
+  // ---- app.cpp: document actions (every edit goes through the session's history)
+  void apply(project::Command command, bool seal = false);
+  void apply_all(std::vector<project::Command> commands);
+  void undo();
+  void redo();
+  bool open_project(const std::filesystem::path& path);
+  bool save();
+  void save_as(const std::filesystem::path& path);
+  void export_to(const std::filesystem::path& path);
+  void screenshot_view(Slot slot, const std::filesystem::path& path);
+  void connect_selected();
+  void set_photo(Slot slot, const std::filesystem::path& photo);
+  void ask_path(const std::string& title, bool save, std::vector<std::string> extensions,
+                std::function<void(const std::filesystem::path&)> on_choose);
+  void status(std::string text, bool error = false);
+  int doc_view(Slot slot) const;  ///< the document view a photo slot shows, -1 when none
+  project::ViewSide slot_side(Slot slot) const;
+
+  // ---- panel.cpp
+  void draw_menu_bar();
+  void draw_panel(const Rect& area);
+  void draw_status_bar(const Rect& area);
+  void draw_popups();
+  void draw_browser();
+
+  // ---- photo_views.cpp
+  void update_photo_layer(Slot slot);
+  const ComposedView& compose_photo_view(Slot slot, const Rect& r, ImVec2 fb_scale);
+  void draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl);
+  void photo_view_input(Slot slot, const Rect& r);
+  void fit_photo_view(Slot slot, const Rect& r);
+  tools::PhotoViewContext photo_context(Slot slot, const Rect& r) const;
+  const std::vector<std::vector<glm::dvec2>>& silhouette(project::ViewSide side, double yaw);
+
+  // ---- view3d.cpp
+  const ComposedView& view3d_pixels(const Rect& r, ImVec2 fb_scale);
+  void draw_view3d_overlays(const Rect& r, ImDrawList* dl);
+  void view3d_input(const Rect& r);
+  void frame_all(const Rect& r);
+  tools::VolumeBounds volume_bounds() const;
+
+  // ---- state
+  AppOptions options;
+  std::unique_ptr<WindowContext> window;
+  std::unique_ptr<UiBackend> ui;
+  std::unique_ptr<RenderService> renderer;
+  session::EditSession session;
+  session::PipelineWorker worker;
+  session::Autosave autosave;
+  std::optional<session::Recovery> recovery_offer;
+  std::shared_ptr<const session::PipelineSnapshot> snapshot;
+  std::uint64_t submitted_revision = 0;
+
+  ToolMode tool = ToolMode::Sketch;
+  tools::NavigationPreset preset = tools::NavigationPreset::Blender;
+  tools::StrokeTool strokes;
+  tools::DepthDrag depth_drag;
+  tools::AlignTool align;
+  tools::VolumeTool volume_tool;
+  tools::TemplateTool template_tool;
+  tools::NavigationController navigation;
+  std::array<tools::View2DController, 3> view2d_controls;
+  std::array<tools::View2D, 3> view2d;
+  std::array<bool, 3> view2d_fitted{false, false, false};
+  std::array<PhotoLayer, 3> photos;
+  std::array<ComposedView, 3> composed;
+  std::map<std::string, std::vector<std::vector<glm::dvec2>>> silhouettes;
+  tools::OrbitCamera camera;
+  bool camera_framed = false;
+  std::optional<Slot> maximised;
+  std::optional<Slot> mouse_owner;  ///< the view a drag started in keeps the mouse
+  Rect view_rects[kSlotCount];
+  bool show_field = false, show_surfaces = true, show_curves = true, show_voxels = false;
+  bool show_silhouette = true;
+
+  // 3D view rendering
+  std::shared_ptr<const head::MeshArrays> head_mesh;
+  const void* head_source = nullptr;
+  std::shared_ptr<const Strands> shown_strands;
+  render::LodOrder lod_order;
+  render::LodController lod;
+  std::uint64_t next_request = 1;
+  std::uint64_t requested_key_id = 0;
+  std::string requested_key;     ///< camera + size + strands of the last request
+  bool last_request_full = true;
+  std::map<std::uint64_t, std::pair<bool, std::uint64_t>> request_info;  ///< id -> (full, revision)
+  render::Image view3d_image;
+  std::uint64_t view3d_revision = 0;
+  double last_frame_ms = 0;
+  ComposedView view3d;
+  render::RenderSettings render_settings;  ///< full-quality settings (project lights, colour)
+  bool first_frame_reported = false;
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  std::optional<PendingLatency> latency;
+
+  // UI state
+  std::string status_text;
+  bool status_error = false;
+  bool quit_requested = false, quit_confirmed = false;
+  bool show_quit_prompt = false;
+  std::optional<std::pair<Slot, std::filesystem::path>> screenshot_request;
+  std::vector<std::pair<ImVec2, std::string>> drops;  ///< dropped files at window coordinates
+  Browser browser;
+  int growth_preview = 0;  ///< panel's strand count field
+};
+
+/// Seconds on a monotonic clock (navigation's `moving` window).
+double now_seconds();
+
+}  // namespace coif::app

@@ -1,0 +1,373 @@
+// The photo views: the aligned photo drawn under the head's silhouette, the strokes, their
+// splines, the other views' lifted splines and the guide surfaces, all projected through the
+// view's frame (sketch/view_frame.h) and pan/zoom (tools/view2d.h); input goes to the 2D
+// navigation first, then to the current tool.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <GLFW/glfw3.h>
+#include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
+
+#include "app_state.h"
+#include "coif/core/log.h"
+#include "coif/sketch/sketch.h"
+#include "coif/sketch/view_frame.h"
+
+namespace coif::app {
+namespace {
+
+std::uint8_t to_byte(float v) { return std::uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+
+// An hsv hue wheel over [0, pi): orientation colours (a direction and its opposite alike).
+ImU32 angle_color(float angle, float alpha) {
+  const float h = std::fmod(angle / float(std::numbers::pi), 1.0f) * 6.0f;
+  const float x = 1.0f - std::fabs(std::fmod(h, 2.0f) - 1.0f);
+  float r = 0, g = 0, b = 0;
+  switch (int(h)) {
+    case 0: r = 1, g = x; break;
+    case 1: r = x, g = 1; break;
+    case 2: g = 1, b = x; break;
+    case 3: g = x, b = 1; break;
+    case 4: r = x, b = 1; break;
+    default: r = 1, b = x; break;
+  }
+  return IM_COL32(int(r * 255), int(g * 255), int(b * 255), int(alpha * 255));
+}
+
+tools::Modifiers mods(const ImGuiIO& io) { return {io.KeyShift, io.KeyCtrl, io.KeyAlt}; }
+
+}  // namespace
+
+// The events of one frame in a view, in the tools' terms (positions relative to the view).
+std::vector<tools::InputEvent> view_events(const Rect& r) {
+  const ImGuiIO& io = ImGui::GetIO();
+  std::vector<tools::InputEvent> out;
+  const glm::dvec2 p(io.MousePos.x - r.min.x, io.MousePos.y - r.min.y);
+  const tools::Modifiers m = mods(io);
+  const tools::MouseButton buttons[3] = {tools::MouseButton::Left, tools::MouseButton::Right,
+                                         tools::MouseButton::Middle};
+  if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) out.push_back(tools::mouse_move(p, m));
+  for (int b = 0; b < 3; ++b) {
+    if (io.MouseClicked[b]) out.push_back(tools::mouse_press(buttons[b], p, m));
+    if (io.MouseReleased[b]) out.push_back(tools::mouse_release(buttons[b], p, m));
+  }
+  if (io.MouseWheel != 0) out.push_back(tools::mouse_wheel(io.MouseWheel, p, m));
+  if (!io.WantTextInput) {
+    const std::pair<int, tools::Key> keys[] = {
+        {GLFW_KEY_DELETE, tools::Key::Delete}, {GLFW_KEY_BACKSPACE, tools::Key::Backspace},
+        {GLFW_KEY_ENTER, tools::Key::Enter},   {GLFW_KEY_KP_ENTER, tools::Key::Enter},
+        {GLFW_KEY_ESCAPE, tools::Key::Escape}, {GLFW_KEY_HOME, tools::Key::Home},
+        {GLFW_KEY_A, tools::Key::A},           {GLFW_KEY_F, tools::Key::F},
+        {GLFW_KEY_G, tools::Key::G},           {GLFW_KEY_H, tools::Key::H},
+        {GLFW_KEY_K, tools::Key::K},           {GLFW_KEY_R, tools::Key::R},
+        {GLFW_KEY_X, tools::Key::X},           {GLFW_KEY_KP_0, tools::Key::Numpad0},
+        {GLFW_KEY_KP_1, tools::Key::Numpad1},  {GLFW_KEY_KP_2, tools::Key::Numpad2},
+        {GLFW_KEY_KP_3, tools::Key::Numpad3},  {GLFW_KEY_KP_4, tools::Key::Numpad4},
+        {GLFW_KEY_KP_5, tools::Key::Numpad5},  {GLFW_KEY_KP_6, tools::Key::Numpad6},
+        {GLFW_KEY_KP_7, tools::Key::Numpad7},  {GLFW_KEY_KP_8, tools::Key::Numpad8},
+        {GLFW_KEY_KP_9, tools::Key::Numpad9}};
+    for (const auto& [glfw_key, k] : keys)
+      if (ImGui::IsKeyPressed(glfw_key, true) && !(io.KeyCtrl && k == tools::Key::A))
+        out.push_back(tools::key_press(k, m));
+  }
+  return out;
+}
+
+tools::PhotoViewContext App::photo_context(Slot slot, const Rect& r) const {
+  tools::PhotoViewContext c;
+  c.view = doc_view(slot);
+  c.view2d = view2d[int(slot)];
+  c.viewport = glm::dvec2(r.width(), r.height());
+  return c;
+}
+
+void App::update_photo_layer(Slot slot) {
+  PhotoLayer& layer = photos[int(slot)];
+  const int v = doc_view(slot);
+  const project::Document& doc = session.document();
+  const std::string key = v >= 0 ? (doc.base_dir / doc.views[std::size_t(v)].photo).string() : "";
+  if (key != layer.photo) {
+    layer = PhotoLayer{};
+    layer.photo = key;
+    if (v >= 0) {
+      auto img = sketch::load_view_photo(doc, std::size_t(v));
+      if (!img) {
+        layer.error = img.error().message;
+        status(layer.error, true);
+      } else {
+        layer.photo_size = {img->width, img->height};
+        layer.rgba.resize(std::size_t(img->width) * std::size_t(img->height) * 4);
+        for (int y = 0; y < img->height; ++y)
+          for (int x = 0; x < img->width; ++x) {
+            std::uint8_t* d = &layer.rgba[(std::size_t(y) * std::size_t(img->width) + std::size_t(x)) * 4];
+            const int c = img->channels;
+            const float g = img->at(x, y, 0);
+            d[0] = to_byte(g);
+            d[1] = to_byte(c >= 3 ? img->at(x, y, 1) : g);
+            d[2] = to_byte(c >= 3 ? img->at(x, y, 2) : g);
+            d[3] = 255;
+          }
+      }
+    }
+  }
+  // The orientation overlay, in photo space, from the snapshot's field of this view.
+  const session::ViewField* field = nullptr;
+  if (v >= 0 && snapshot && snapshot->view_fields && std::size_t(v) < snapshot->view_fields->size()) {
+    const auto& f = (*snapshot->view_fields)[std::size_t(v)];
+    if (f.width == layer.photo_size.x && f.height == layer.photo_size.y && f.width > 0) field = &f;
+  }
+  if (field != layer.field_source) {
+    layer.field_source = field;
+    layer.field_rgba.clear();
+    if (field) {
+      layer.field_rgba.resize(std::size_t(field->width) * std::size_t(field->height) * 4);
+      for (std::size_t i = 0; i < field->angle.size(); ++i) {
+        const ImU32 c = angle_color(field->angle[i], 1.0f);
+        const float a = std::clamp(field->confidence[i] * 1.5f, 0.0f, 1.0f);
+        std::uint8_t* d = &layer.field_rgba[i * 4];
+        d[0] = std::uint8_t(c & 0xff), d[1] = std::uint8_t((c >> 8) & 0xff), d[2] = std::uint8_t((c >> 16) & 0xff);
+        d[3] = to_byte(a * 0.8f);
+      }
+    }
+  }
+}
+
+void App::fit_photo_view(Slot slot, const Rect& r) {
+  const glm::dvec2 viewport(r.width(), r.height());
+  const int v = doc_view(slot);
+  const auto& sil = silhouette(v >= 0 ? session.document().views[std::size_t(v)].side : slot_side(slot),
+                               v >= 0 ? session.document().views[std::size_t(v)].yaw : 0.0);
+  glm::dvec2 lo(1e30), hi(-1e30);
+  for (const auto& loop : sil)
+    for (const auto& p : loop) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  // The hair reaches below the head: show down to the shoulders.
+  if (lo.x < hi.x) tools::fit_head_box(view2d[int(slot)], viewport, lo - glm::dvec2(8, 25), hi + glm::dvec2(8, 6));
+  view2d_fitted[int(slot)] = true;
+}
+
+const ComposedView& App::compose_photo_view(Slot slot, const Rect& r, ImVec2 fb) {
+  update_photo_layer(slot);
+  if (!view2d_fitted[int(slot)]) fit_photo_view(slot, r);
+  const PhotoLayer& layer = photos[int(slot)];
+  ComposedView& out = composed[int(slot)];
+  const int w = int(r.width() * fb.x), h = int(r.height() * fb.y);
+  const int v = doc_view(slot);
+  const tools::View2D& v2 = view2d[int(slot)];
+  const project::Alignment* a = v >= 0 ? &session.document().views[std::size_t(v)].alignment : nullptr;
+  const std::string key = fmt::format("{}|{}x{}|{},{},{}|{}|{}|{}", layer.photo, w, h, v2.center.x, v2.center.y,
+                                      v2.pixels_per_cm, a ? fmt::format("{},{},{},{}", a->scale, a->rotation,
+                                      a->translation.x, a->translation.y) : "", show_field,
+                                      static_cast<const void*>(layer.field_source), layer.rgba.size());
+  if (key == out.key) return out;
+  out.key = key;
+  out.width = w;
+  out.height = h;
+  out.rgba.assign(std::size_t(w) * std::size_t(h) * 4, 0);
+  for (std::size_t i = 3; i < out.rgba.size(); i += 4) out.rgba[i] = 255;
+  // Background: the renderer's dark grey, so photo and 3D views match.
+  for (std::size_t i = 0; i < out.rgba.size(); i += 4) out.rgba[i] = 38, out.rgba[i + 1] = 40, out.rgba[i + 2] = 46;
+  if (!a || layer.rgba.empty()) return out;
+  // photo px -> framebuffer px of the view: an affine map; three points fix it.
+  const glm::dvec2 viewport(r.width(), r.height());
+  const glm::dvec2 o = tools::photo_to_screen(v2, viewport, *a, {0, 0});
+  const glm::dvec2 ex = tools::photo_to_screen(v2, viewport, *a, {1, 0}) - o;
+  const glm::dvec2 ey = tools::photo_to_screen(v2, viewport, *a, {0, 1}) - o;
+  cv::Matx23d m(ex.x * fb.x, ey.x * fb.x, o.x * fb.x, ex.y * fb.y, ey.y * fb.y, o.y * fb.y);
+  cv::Mat dst(h, w, CV_8UC4, out.rgba.data());
+  const cv::Mat src(layer.photo_size.y, layer.photo_size.x, CV_8UC4, const_cast<std::uint8_t*>(layer.rgba.data()));
+  cv::warpAffine(src, dst, m, dst.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+  if (show_field && !layer.field_rgba.empty()) {
+    cv::Mat over(h, w, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+    const cv::Mat fsrc(layer.photo_size.y, layer.photo_size.x, CV_8UC4,
+                       const_cast<std::uint8_t*>(layer.field_rgba.data()));
+    cv::warpAffine(fsrc, over, m, over.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+    for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
+      const float al = over.data[i + 3] / 255.0f;
+      for (int c = 0; c < 3; ++c)
+        out.rgba[i + std::size_t(c)] = std::uint8_t(out.rgba[i + std::size_t(c)] * (1 - al) + over.data[i + std::size_t(c)] * al);
+    }
+  }
+  return out;
+}
+
+const std::vector<std::vector<glm::dvec2>>& App::silhouette(project::ViewSide side, double yaw) {
+  const std::string key = fmt::format("{}|{}|{}", int(side), yaw, static_cast<const void*>(head_source));
+  if (auto it = silhouettes.find(key); it != silhouettes.end()) return it->second;
+  auto& loops = silhouettes[key];
+  if (!snapshot || !snapshot->head) return loops;
+  // Rasterise the head's triangles in head-view cm at 1 mm and trace the outline.
+  const session::DrawMesh& m = *snapshot->head;
+  const sketch::ViewFrame f = sketch::view_frame(side, yaw);
+  std::vector<cv::Point2d> uv(m.positions.size());
+  double lo_u = 1e30, lo_v = 1e30, hi_u = -1e30, hi_v = -1e30;
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    const glm::dvec3 q = sketch::to_view(f, glm::dvec3(m.positions[i]));
+    uv[i] = {q.x, q.y};
+    lo_u = std::min(lo_u, q.x), hi_u = std::max(hi_u, q.x), lo_v = std::min(lo_v, q.y), hi_v = std::max(hi_v, q.y);
+  }
+  if (uv.empty()) return loops;
+  const double res = 10.0;  // pixels per cm
+  const int W = int((hi_u - lo_u) * res) + 4, H = int((hi_v - lo_v) * res) + 4;
+  cv::Mat mask(H, W, CV_8U, cv::Scalar(0));
+  auto px = [&](const cv::Point2d& p) { return cv::Point(int((p.x - lo_u) * res) + 2, int((hi_v - p.y) * res) + 2); };
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const cv::Point tri[3] = {px(uv[m.indices[t]]), px(uv[m.indices[t + 1]]), px(uv[m.indices[t + 2]])};
+    cv::fillConvexPoly(mask, tri, 3, cv::Scalar(255));
+  }
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  for (const auto& c : contours) {
+    std::vector<glm::dvec2> loop;
+    for (const cv::Point& p : c) loop.emplace_back((p.x - 2) / res + lo_u, hi_v - (p.y - 2) / res);
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+void App::draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl) {
+  const int v = doc_view(slot);
+  const project::Document& doc = session.document();
+  const glm::dvec2 viewport(r.width(), r.height());
+  const tools::View2D& v2 = view2d[int(slot)];
+  const project::ViewSide side = v >= 0 ? doc.views[std::size_t(v)].side : slot_side(slot);
+  const double yaw = v >= 0 ? doc.views[std::size_t(v)].yaw : 0.0;
+  const sketch::ViewFrame frame = sketch::view_frame(side, yaw);
+  auto head_px = [&](glm::dvec2 cm) {
+    const glm::dvec2 s = tools::head_to_screen(v2, viewport, cm);
+    return ImVec2(r.min.x + float(s.x), r.min.y + float(s.y));
+  };
+  auto world_px = [&](const glm::vec3& p) {
+    const glm::dvec3 q = sketch::to_view(frame, glm::dvec3(p));
+    return head_px({q.x, q.y});
+  };
+  if (v < 0) {
+    dl->AddText(ImVec2(r.min.x + 6, r.min.y + 22), IM_COL32(180, 180, 190, 255),
+                "No photo: drop an image here or use Photos > Open in the panel");
+  } else if (!photos[int(slot)].error.empty()) {
+    dl->AddText(ImVec2(r.min.x + 6, r.min.y + 22), IM_COL32(255, 120, 100, 255), photos[int(slot)].error.c_str());
+  }
+  if (show_silhouette)
+    for (const auto& loop : silhouette(side, yaw)) {
+      std::vector<ImVec2> pts;
+      for (const auto& p : loop) pts.push_back(head_px(p));
+      if (pts.size() > 2) dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(240, 240, 240, 150), ImDrawFlags_Closed, 1.5f);
+    }
+  if (show_surfaces && snapshot && snapshot->surfaces)
+    for (const auto& m : *snapshot->surfaces)
+      for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const ImVec2 a = world_px(m.positions[m.indices[t]]), b = world_px(m.positions[m.indices[t + 1]]),
+                     c = world_px(m.positions[m.indices[t + 2]]);
+        dl->AddTriangleFilled(a, b, c, IM_COL32(90, 200, 120, 40));
+      }
+  if (show_curves && snapshot && snapshot->curves)
+    for (const auto& cu : *snapshot->curves) {
+      std::vector<ImVec2> pts;
+      if (cu.view == v && v >= 0) {
+        const auto& al = doc.views[std::size_t(v)].alignment;
+        for (const auto& p : cu.photo) {
+          const glm::dvec2 s = tools::photo_to_screen(v2, viewport, al, glm::dvec2(p));
+          pts.emplace_back(r.min.x + float(s.x), r.min.y + float(s.y));
+        }
+        const bool sel = std::any_of(strokes.selected_strokes().begin(), strokes.selected_strokes().end(),
+                                     [&](const project::StrokeRef& s) { return s.view == cu.view && s.stroke == cu.stroke; });
+        if (pts.size() > 1) dl->AddPolyline(pts.data(), int(pts.size()), sel ? IM_COL32(255, 170, 40, 255) : IM_COL32(60, 210, 255, 255), 0, 2.0f);
+      } else {
+        for (const auto& p : cu.lifted) pts.push_back(world_px(p));
+        if (pts.size() > 1) dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(200, 120, 255, 170), 0, 1.5f);
+      }
+    }
+  // Control points of this view's strokes (from the document: they show before the worker ran).
+  if (v >= 0) {
+    const auto& view = doc.views[std::size_t(v)];
+    for (std::size_t s = 0; s < view.strokes.size(); ++s)
+      for (std::size_t k = 0; k < view.strokes[s].points.size(); ++k) {
+        const glm::dvec2 sp = tools::photo_to_screen(v2, viewport, view.alignment, view.strokes[s].points[k]);
+        const ImVec2 c(r.min.x + float(sp.x), r.min.y + float(sp.y));
+        const auto sel = strokes.selected_point();
+        const bool hot = sel && sel->view == v && sel->stroke == int(s) && sel->point == int(k);
+        dl->AddRectFilled(ImVec2(c.x - 3, c.y - 3), ImVec2(c.x + 3, c.y + 3), hot ? IM_COL32(255, 230, 80, 255) : IM_COL32(255, 255, 255, 230));
+      }
+    if (auto p = strokes.pending_point(); p && strokes.pending_view() == v) {
+      const glm::dvec2 sp = tools::photo_to_screen(v2, viewport, view.alignment, *p);
+      dl->AddCircleFilled(ImVec2(r.min.x + float(sp.x), r.min.y + float(sp.y)), 4, IM_COL32(255, 230, 80, 255));
+    }
+  }
+  if (auto band = volume_tool.rubber_band(); band && mouse_owner == slot) {
+    const ImVec2 a(r.min.x + float(band->first.x), r.min.y + float(band->first.y));
+    const ImVec2 b(r.min.x + float(band->second.x), r.min.y + float(band->second.y));
+    if (volume_tool.shape() == tools::VolumeShape::Box) dl->AddRect(a, b, IM_COL32(255, 200, 60, 255));
+    else dl->AddCircle(a, std::hypot(b.x - a.x, b.y - a.y), IM_COL32(255, 200, 60, 255), 48);
+  }
+}
+
+void App::photo_view_input(Slot slot, const Rect& r) {
+  const glm::dvec2 viewport(r.width(), r.height());
+  const int v = doc_view(slot);
+  tools::View2DTargets targets;
+  if (v >= 0) {
+    targets.alignment = &session.document().views[std::size_t(v)].alignment;
+    targets.photo_size = glm::dvec2(photos[int(slot)].photo_size);
+  }
+  const auto& sil = silhouette(v >= 0 ? session.document().views[std::size_t(v)].side : slot_side(slot), 0.0);
+  glm::dvec2 lo(1e30), hi(-1e30);
+  for (const auto& loop : sil)
+    for (const auto& p : loop) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  if (lo.x < hi.x) targets.head_lo = lo - glm::dvec2(8, 25), targets.head_hi = hi + glm::dvec2(8, 6);
+  view2d_controls[int(slot)].set_preset(preset);
+  for (const tools::InputEvent& e : view_events(r)) {
+    if (view2d_controls[int(slot)].handle(e, view2d[int(slot)], viewport, targets)) continue;
+    tools::ToolResult res;
+    const project::Document& doc = session.document();
+    switch (tool) {
+      case ToolMode::Sketch:
+        if (v < 0) {
+          if (e.type == tools::EventType::Press && e.button == tools::MouseButton::Left)
+            status("open a photo in this view before sketching (Photos > Open, or drop a file)", true);
+          continue;
+        }
+        // Lifted control points of the other views' strokes: dragging one sets its depth.
+        if (snapshot && snapshot->curves) {
+          std::vector<tools::LiftedPoint> lifted;
+          for (const auto& cu : *snapshot->curves)
+            if (cu.view != v)
+              for (std::size_t k = 0; k < cu.lifted_control.size(); ++k)
+                lifted.push_back({tools::PointRef{cu.view, cu.stroke, int(k)}, glm::dvec3(cu.lifted_control[k])});
+          res = depth_drag.handle(e, doc, v, tools::screen_projection(view2d[int(slot)], viewport, doc.views[std::size_t(v)]), lifted);
+          if (!depth_drag.message().empty()) status(depth_drag.message());
+          if (res.consumed || depth_drag.dragging()) break;
+        }
+        res = strokes.handle(e, doc, photo_context(slot, r));
+        break;
+      case ToolMode::Align:
+        if (v < 0) continue;
+        res = align.handle(e, doc, photo_context(slot, r), targets.photo_size);
+        if (!align.message().empty()) status(align.message());
+        break;
+      case ToolMode::Volume: {
+        project::View fallback;
+        fallback.side = slot_side(slot);
+        const project::View& view = v >= 0 ? doc.views[std::size_t(v)] : fallback;
+        res = volume_tool.handle(e, tools::screen_projection(view2d[int(slot)], viewport, view), volume_bounds());
+        if (!volume_tool.message().empty()) status(volume_tool.message());
+        break;
+      }
+      case ToolMode::Template: {
+        project::View fallback;
+        fallback.side = slot_side(slot);
+        const project::View& view = v >= 0 ? doc.views[std::size_t(v)] : fallback;
+        res = template_tool.handle(e, doc, tools::screen_projection(view2d[int(slot)], viewport, view));
+        break;
+      }
+    }
+    const bool released = e.type == tools::EventType::Release;
+    if (!res.commands.empty()) apply_all(std::move(res.commands));
+    if (released) {
+      session.seal();
+      if (tool == ToolMode::Sketch) latency = PendingLatency{session.revision(), std::chrono::steady_clock::now()};
+    }
+  }
+}
+
+}  // namespace coif::app

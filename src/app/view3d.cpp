@@ -1,0 +1,228 @@
+// The 3D view: the K-buffer hair renderer on its own thread (render_service.h) draws head and
+// hair; while the camera moves, the level of detail (render/level_of_detail.h) keeps frames
+// within 100 ms, and the full-quality frame follows when it stops. Guide surfaces, lifted
+// splines and volume cells are drawn over it as overlays.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "app_state.h"
+#include "coif/core/log.h"
+
+namespace coif::app {
+
+std::vector<tools::InputEvent> view_events(const Rect& r);
+
+namespace {
+
+render::Light to_light(const project::Light& l) {
+  return render::Light{glm::vec3(l.position), glm::vec3(l.color), static_cast<float>(l.intensity)};
+}
+
+ImU32 cell_color(session::CellState s) {
+  switch (s) {
+    case session::CellState::Surface: return IM_COL32(90, 220, 120, 200);
+    case session::CellState::Scalp: return IM_COL32(90, 150, 255, 200);
+    case session::CellState::Skin: return IM_COL32(240, 210, 90, 160);
+    case session::CellState::Deleted: return IM_COL32(255, 80, 70, 200);
+    case session::CellState::Selected: return IM_COL32(255, 160, 40, 230);
+    default: return 0;
+  }
+}
+
+}  // namespace
+
+tools::VolumeBounds App::volume_bounds() const {
+  tools::VolumeBounds b;
+  if (snapshot && snapshot->volume && snapshot->volume->cell_size > 0) {
+    const auto& v = *snapshot->volume;
+    b.lo = glm::dvec3(v.origin);
+    b.hi = glm::dvec3(v.origin) + glm::dvec3(v.dims) * double(v.cell_size);
+  }
+  return b;
+}
+
+void App::frame_all(const Rect& r) {
+  glm::dvec3 lo(1e30), hi(-1e30);
+  auto grow = [&](const glm::vec3& p) { lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p)); };
+  if (head_mesh) for (const auto& p : head_mesh->positions) grow(p);
+  if (shown_strands) for (const auto& p : shown_strands->positions) grow(p);
+  if (lo.x > hi.x) lo = glm::dvec3(-15), hi = glm::dvec3(15);
+  tools::frame(camera, lo, hi, double(r.width()) / std::max(1.0, double(r.height())));
+}
+
+const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
+  const int w = std::max(16, int(r.width() * fb.x)), h = std::max(16, int(r.height() * fb.y));
+  // What to draw: the snapshot's head and final strands.
+  if (snapshot && snapshot->head && snapshot->head.get() != head_source) {
+    head_source = snapshot->head.get();
+    auto m = std::make_shared<head::MeshArrays>();
+    m->positions = snapshot->head->positions;
+    m->indices = snapshot->head->indices;
+    head_mesh = std::move(m);
+    silhouettes.clear();
+  }
+  if (snapshot && snapshot->strands != shown_strands) {
+    shown_strands = snapshot->strands;
+    if (shown_strands) lod_order = render::lod_order(*shown_strands);
+    lod.reset();
+  }
+  if (!camera_framed && (head_mesh || shown_strands)) {
+    frame_all(r);
+    camera_framed = true;
+  }
+
+  // Full-quality settings from the project's render parameters.
+  const project::RenderParams& rp = session.document().parameters.render;
+  render::RenderSettings full = render_settings;
+  full.width = std::uint32_t(w);
+  full.height = std::uint32_t(h);
+  full.key = to_light(rp.key_light);
+  full.fill = to_light(rp.fill_light);
+  full.hair.base_color = glm::vec3(rp.hair_color);
+
+  const render::Camera cam = tools::to_render_camera(camera);
+  const double now = now_seconds();
+  const bool moving = navigation.moving(now);
+  const std::string key = fmt::format(
+      "{},{},{},{},{},{},{},{}|{}x{}|{}|{}|{},{},{}|{},{},{}", camera.target.x, camera.target.y,
+      camera.target.z, camera.yaw, camera.pitch, camera.distance, camera.fov_y, int(camera.projection), w, h,
+      static_cast<const void*>(shown_strands.get()), static_cast<const void*>(head_mesh.get()),
+      full.key.position.x, full.key.position.y, full.key.position.z, full.hair.base_color.r,
+      full.hair.base_color.g, full.hair.base_color.b);
+  const bool changed = key != requested_key;
+  if ((head_mesh || shown_strands) && (changed || (!moving && !last_request_full))) {
+    const bool lod_frame = moving && shown_strands && shown_strands->strand_count() > 0;
+    // While moving, one frame at a time: the next one is sized by this one's time.
+    if (!(lod_frame && renderer->busy())) {
+      RenderRequest req;
+      req.id = next_request++;
+      req.camera = cam;
+      req.head = head_mesh;
+      req.strands = shown_strands;
+      if (lod_frame) {
+        const render::LodState st = lod.next(last_frame_ms);
+        auto subset = std::make_shared<std::vector<std::uint32_t>>(render::lod_subset(lod_order, st.strand_fraction));
+        req.settings = render::interactive_settings(full, st);
+        req.subset = std::move(subset);
+      } else {
+        req.settings = full;
+        lod.reset();
+      }
+      request_info[req.id] = {!lod_frame, snapshot ? snapshot->revision : 0};
+      renderer->request(std::move(req));
+      requested_key = key;
+      last_request_full = !lod_frame;
+    }
+  }
+  if (auto res = renderer->take()) {
+    last_frame_ms = res->wall_ms;
+    const auto info = request_info[res->id];
+    request_info.erase(request_info.begin(), request_info.upper_bound(res->id));
+    view3d_image = std::move(res->image);
+    view3d_revision = info.second;
+    if (!first_frame_reported) {
+      first_frame_reported = true;
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+      log::info("first 3D frame {:.0f} ms after start ({} strands, {:.0f} ms to render)", ms,
+                shown_strands ? shown_strands->strand_count() : 0, res->wall_ms);
+    }
+    if (latency && info.first && view3d_revision >= latency->revision && shown_strands) {
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - latency->released).count();
+      log::info("stroke edit to updated 3D view: {:.0f} ms ({} strands)", ms, shown_strands->strand_count());
+      latency.reset();
+    }
+    view3d.key.clear();
+  }
+  // The last image at the view's size (a reduced LOD frame, or one from before a resize).
+  if (view3d.key.empty() || view3d.width != w || view3d.height != h) {
+    view3d.key = "shown";
+    view3d.width = w;
+    view3d.height = h;
+    if (view3d_image.width == 0) {
+      view3d.rgba.assign(std::size_t(w) * std::size_t(h) * 4, 255);
+      for (std::size_t i = 0; i < view3d.rgba.size(); i += 4)
+        view3d.rgba[i] = 11, view3d.rgba[i + 1] = 13, view3d.rgba[i + 2] = 16;
+    } else if (view3d_image.width == std::uint32_t(w) && view3d_image.height == std::uint32_t(h)) {
+      view3d.rgba = view3d_image.rgba;
+    } else {
+      view3d.rgba = render::upscale(view3d_image, std::uint32_t(w), std::uint32_t(h)).rgba;
+    }
+  }
+  return view3d;
+}
+
+void App::draw_view3d_overlays(const Rect& r, ImDrawList* dl) {
+  const glm::dvec2 viewport(r.width(), r.height());
+  const tools::ScreenProjection sp = tools::screen_projection(camera, viewport);
+  auto px = [&](const glm::vec3& p) -> std::optional<ImVec2> {
+    const auto q = tools::to_pixel(sp, glm::dvec3(p));
+    if (!q) return std::nullopt;
+    return ImVec2(r.min.x + float(q->x), r.min.y + float(q->y));
+  };
+  if (show_surfaces && snapshot && snapshot->surfaces)
+    for (const auto& m : *snapshot->surfaces)
+      for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const auto a = px(m.positions[m.indices[t]]), b = px(m.positions[m.indices[t + 1]]),
+                   c = px(m.positions[m.indices[t + 2]]);
+        if (a && b && c) dl->AddTriangleFilled(*a, *b, *c, IM_COL32(90, 200, 120, 35));
+      }
+  if (show_curves && snapshot && snapshot->curves)
+    for (const auto& cu : *snapshot->curves) {
+      std::vector<ImVec2> pts;
+      for (const auto& p : cu.lifted)
+        if (auto q = px(p)) pts.push_back(*q);
+      if (pts.size() > 1) dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(200, 120, 255, 200), 0, 1.5f);
+    }
+  if (show_voxels && snapshot && snapshot->volume) {
+    const session::VolumeCells& v = *snapshot->volume;
+    const float s = std::max(1.5f, float(tools::pixels_per_cm(sp, camera.target) * v.cell_size * 0.25));
+    for (int k = 0; k < v.dims.z; ++k)
+      for (int j = 0; j < v.dims.y; ++j)
+        for (int i = 0; i < v.dims.x; ++i) {
+          const std::size_t idx = std::size_t(i) + std::size_t(v.dims.x) * (std::size_t(j) + std::size_t(v.dims.y) * std::size_t(k));
+          const ImU32 c = cell_color(v.state[idx]);
+          if (!c) continue;
+          const glm::vec3 centre = v.origin + (glm::vec3(i, j, k) + 0.5f) * v.cell_size;
+          if (auto q = px(centre)) dl->AddRectFilled(ImVec2(q->x - s, q->y - s), ImVec2(q->x + s, q->y + s), c);
+        }
+  }
+  if (renderer->busy())
+    dl->AddText(ImVec2(r.max.x - 80, r.min.y + 4), IM_COL32(200, 200, 120, 255),
+                last_request_full ? "rendering" : "preview");
+  if (auto e = renderer->error())
+    dl->AddText(ImVec2(r.min.x + 6, r.min.y + 22), IM_COL32(255, 120, 100, 255), e->message.c_str());
+  if (auto band = volume_tool.rubber_band(); band && mouse_owner == Slot::Perspective) {
+    const ImVec2 a(r.min.x + float(band->first.x), r.min.y + float(band->first.y));
+    const ImVec2 b(r.min.x + float(band->second.x), r.min.y + float(band->second.y));
+    dl->AddRect(a, b, IM_COL32(255, 200, 60, 255));
+  }
+}
+
+void App::view3d_input(const Rect& r) {
+  const glm::dvec2 viewport(r.width(), r.height());
+  tools::NavigationOptions no = navigation.options();
+  no.preset = preset;
+  navigation.set_options(no);
+  tools::FrameTargets targets;
+  glm::dvec3 lo(1e30), hi(-1e30);
+  if (head_mesh) for (const auto& p : head_mesh->positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+  if (shown_strands) for (const auto& p : shown_strands->positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+  if (lo.x <= hi.x) targets.scene_lo = lo, targets.scene_hi = hi;
+  for (const tools::InputEvent& e : view_events(r)) {
+    if (navigation.handle(e, camera, viewport, now_seconds(), targets)) continue;
+    tools::ToolResult res;
+    const tools::ScreenProjection sp = tools::screen_projection(camera, viewport);
+    if (tool == ToolMode::Volume) {
+      res = volume_tool.handle(e, sp, volume_bounds());
+      if (!volume_tool.message().empty()) status(volume_tool.message());
+    } else if (tool == ToolMode::Template) {
+      res = template_tool.handle(e, session.document(), sp);
+    }
+    if (!res.commands.empty()) apply_all(std::move(res.commands));
+    if (e.type == tools::EventType::Release) session.seal();
+  }
+}
+
+}  // namespace coif::app
