@@ -185,6 +185,7 @@ struct HairRenderer::Impl {
   UniqueFramebuffer fb_shadow_head, fb_shadow_hair, fb_head, fb_hair;
 
   Buffer ubo, points, point_info, point_color, hair_indices, head_vertices, head_indices;
+  Buffer band_indices;  // the segments that reach the band being drawn (bands only)
   Buffer nodes, counter, out_color, out_aov;
   std::uint32_t node_capacity = 0;
   // Hair fragments of the last frame and its size: a frame of the same size that needed bands
@@ -877,6 +878,16 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     vkCmdBindIndexBuffer(cmd, hair_indices.buffer, 0, VK_INDEX_TYPE_UINT32);
     vkCmdDrawIndexed(cmd, hair_index_count, 1, 0, 0, 0);
   };
+  // In bands, the fill pass draws only the segments whose ribbons reach the band (else every
+  // band would pay for every segment's vertices and triangle setup, most of lavapipe's cost).
+  std::uint32_t band_index_count = 0;
+  bool use_band_indices = false;
+  auto draw_hair_fill = [&](VkCommandBuffer cmd) {
+    if (!use_band_indices) return draw_hair(cmd);
+    if (band_index_count == 0) return;
+    vkCmdBindIndexBuffer(cmd, band_indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, band_index_count, 1, 0, 0, 0);
+  };
   auto stamp = [&](VkCommandBuffer cmd, std::uint32_t i,
                    VkPipelineStageFlagBits stage = VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT) {
     if (has_timestamps) record_timestamp(cmd, timestamps, i, stage);
@@ -941,7 +952,7 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     if (has_hair) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_hair);
       push(cmd, 1);
-      draw_hair(cmd);
+      draw_hair_fill(cmd);
     }
     vkCmdEndRenderPass(cmd);
     stamp(cmd, 3);
@@ -1027,6 +1038,50 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
                         static_cast<std::uint32_t>(H * (b + 1) / band_count));
     capacity = max_nodes;
     COIF_TRY(use_pool(capacity));
+    // Rows each segment's ribbon can touch, from its end points in the view camera: the
+    // ribbon is at most half its drawn width plus the edge margin either side of the centre
+    // line (and a pixel of slack for rounding). A segment with an end behind the eye plane
+    // reaches every row.
+    const std::size_t segments = hair_idx.size() / 6;
+    std::vector<float> seg_lo(segments), seg_hi(segments);
+    {
+      const glm::mat4& vp = fc.cam[1].view_proj;
+      const float p11 = fc.cam[1].lens.z, min_px = fc.cam[1].lens.w;
+      auto rows = [&](std::uint32_t q, float& lo, float& hi) {
+        const glm::vec4 c = vp * glm::vec4(glm::vec3(pts[q]), 1.0f);
+        if (!(c.w > 1e-6f)) {
+          lo = -std::numeric_limits<float>::infinity();
+          hi = std::numeric_limits<float>::infinity();
+          return;
+        }
+        const float y = (c.y / c.w * 0.5f + 0.5f) * float(H);
+        const float half = 0.5f * std::max(2.0f * pts[q].w * 0.5f * float(H) * p11 / c.w, min_px) + 1.5f;
+        lo = y - half;
+        hi = y + half;
+      };
+      parallel_for(0, static_cast<std::int64_t>(segments), [&](std::int64_t k) {
+        const std::uint32_t q = hair_idx[std::size_t(k) * 6] / 2;  // first point of the segment
+        float lo0, hi0, lo1, hi1;
+        rows(q, lo0, hi0);
+        rows(q + 1, lo1, hi1);
+        seg_lo[k] = std::min(lo0, lo1);
+        seg_hi[k] = std::max(hi0, hi1);
+      });
+    }
+    std::vector<std::uint32_t> band_idx;
+    auto bin_band = [&](std::uint32_t y0, std::uint32_t y1) -> Status {
+      band_idx.clear();
+      for (std::size_t k = 0; k < segments; ++k)
+        if (seg_hi[k] >= float(y0) && seg_lo[k] <= float(y1))
+          band_idx.insert(band_idx.end(), hair_idx.begin() + k * 6, hair_idx.begin() + k * 6 + 6);
+      band_index_count = static_cast<std::uint32_t>(band_idx.size());
+      use_band_indices = true;
+      if (band_idx.empty()) return {};
+      COIF_TRY(ensure_buffer(band_indices, band_idx.size() * sizeof(std::uint32_t),
+                             VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             MemoryUse::DeviceLocal));
+      return upload(ctx, band_indices, std::as_bytes(std::span(band_idx)));
+    };
     out.stats.hair_fill_ms = out.stats.resolve_ms = 0.0;
     out.stats.bands = 0;
     out.stats.fragments = 0;
@@ -1036,6 +1091,7 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
       const auto [y0, y1] = todo.back();
       todo.pop_back();
       const bool with_scene_passes = !scene_passes_done;
+      COIF_TRY(bin_band(y0, y1));
       COIF_TRY(submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
         begin_frame(cmd);
         if (with_scene_passes) {
