@@ -41,7 +41,33 @@ void on_drop(GLFWwindow* w, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_app->drops.emplace_back(ImVec2(float(x), float(y)), paths[i]);
 }
 
+void on_key(GLFWwindow*, int key, int, int action, int mods) {
+  if (g_app && action != GLFW_RELEASE) g_app->raw_events.push_back({RawEvent::Key, key, action, mods, {}, 0});
+}
+
+void on_button(GLFWwindow* w, int button, int action, int mods) {
+  if (!g_app) return;
+  double x = 0, y = 0;
+  glfwGetCursorPos(w, &x, &y);
+  g_app->raw_events.push_back({RawEvent::Button, button, action, mods, ImVec2(float(x), float(y)), 0});
+}
+
+void on_scroll(GLFWwindow* w, double, double dy) {
+  if (!g_app) return;
+  double x = 0, y = 0;
+  glfwGetCursorPos(w, &x, &y);
+  g_app->raw_events.push_back({RawEvent::Scroll, 0, 0, 0, ImVec2(float(x), float(y)), float(dy)});
+}
+
 }  // namespace
+
+bool pressed(const std::vector<RawEvent>& events, int key, int mods, bool repeat) {
+  const int relevant = GLFW_MOD_SHIFT | GLFW_MOD_CONTROL | GLFW_MOD_ALT;
+  return std::any_of(events.begin(), events.end(), [&](const RawEvent& e) {
+    return e.kind == RawEvent::Key && e.code == key && (e.mods & relevant) == mods &&
+           (e.action == GLFW_PRESS || (repeat && e.action == GLFW_REPEAT));
+  });
+}
 
 App::App(const AppOptions& o) : options(o), worker([&] {
   pipeline::PipelineOptions p;
@@ -219,6 +245,11 @@ int App::run() {
     return 2;
   }
   window = std::move(*w);
+  // Our callbacks first: ImGui's backend chains to them.
+  g_app = this;
+  glfwSetKeyCallback(window->window(), on_key);
+  glfwSetMouseButtonCallback(window->window(), on_button);
+  glfwSetScrollCallback(window->window(), on_scroll);
   float xs = 1, ys = 1;
   glfwGetWindowContentScale(window->window(), &xs, &ys);
   auto u = UiBackend::create(*window, std::max(1.0f, xs));
@@ -227,7 +258,6 @@ int App::run() {
     return 2;
   }
   ui = std::move(*u);
-  g_app = this;
   glfwSetDropCallback(window->window(), on_drop);
 
   render::ContextOptions ro;
@@ -242,8 +272,9 @@ int App::run() {
   }
   if (!options.project) recovery_offer = session::find_recovery(std::nullopt);
 
-  std::string last_title;
+  std::string last_title, last_layout;
   while (true) {
+    raw_events.clear();
     // Idle frames wait for input (lavapipe draws on the CPU the renderer needs); busy ones poll.
     const bool busy = worker.busy() || renderer->busy() || navigation.moving(now_seconds());
     if (busy) glfwWaitEventsTimeout(1.0 / 60.0);
@@ -288,6 +319,16 @@ int App::run() {
       }
       const float x0 = views_area.min.x + (s % 2) * hw, y0 = views_area.min.y + (s / 2) * hh;
       view_rects[s] = Rect{{x0 + 1, y0 + 1}, {x0 + hw - 1, y0 + hh - 1}};
+    }
+
+    // Logged when it changes: where each view is (the end-to-end test aims its clicks by it).
+    std::string layout;
+    for (int s = 0; s < kSlotCount; ++s)
+      layout += fmt::format(" {} {:.0f} {:.0f} {:.0f} {:.0f}", slot_name(Slot(s)), view_rects[s].min.x,
+                            view_rects[s].min.y, view_rects[s].width(), view_rects[s].height());
+    if (layout != last_layout) {
+      log::info("layout:{}", layout);
+      last_layout = layout;
     }
 
     draw_menu_bar();
@@ -342,21 +383,23 @@ int App::run() {
 
     // Global shortcuts (not while typing in a text field).
     if (!io.WantTextInput) {
-      const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-      if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) shift ? redo() : undo();
-      if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y, false)) redo();
-      if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-        if (shift) ask_path("Save project as", true, {".coif"}, [this](const auto& p) { save_as(p); });
-        else save();
-      }
-      if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false))
+      const auto& ev = raw_events;
+      const int C = GLFW_MOD_CONTROL, S = GLFW_MOD_SHIFT;
+      if (pressed(ev, GLFW_KEY_Z, C, true) || pressed(ev, GLFW_KEY_Y, C, true)) pressed(ev, GLFW_KEY_Z, C, true) ? undo() : redo();
+      if (pressed(ev, GLFW_KEY_Z, C | S, true)) redo();
+      if (pressed(ev, GLFW_KEY_S, C)) save();
+      if (pressed(ev, GLFW_KEY_S, C | S))
+        ask_path("Save project as", true, {".coif"}, [this](const auto& p) { save_as(p); });
+      if (pressed(ev, GLFW_KEY_O, C))
         ask_path("Open project", false, {".coif"}, [this](const auto& p) { open_project(p); });
-      if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_E, false))
+      if (pressed(ev, GLFW_KEY_E, C))
         ask_path("Export hair", true, {".glb", ".gltf", ".hair", ".data", ".usda"},
                  [this](const auto& p) { export_to(p); });
-      if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) quit_requested = true;
-      if (!ctrl && tool == ToolMode::Sketch && ImGui::IsKeyPressed(GLFW_KEY_C, false)) connect_selected();
-      if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) {
+      if (pressed(ev, GLFW_KEY_Q, C)) quit_requested = true;
+      if (tool == ToolMode::Sketch && pressed(ev, GLFW_KEY_C, 0)) connect_selected();
+      if (tool != ToolMode::Volume && pressed(ev, GLFW_KEY_G, 0))
+        worker.submit(session.document(), project::stage_bit(project::Stage::Growth), session.revision());
+      if (pressed(ev, GLFW_KEY_SPACE, C)) {
         std::optional<Slot> hovered;
         for (int s = 0; s < kSlotCount; ++s)
           if (view_rects[s].contains(io.MousePos)) hovered = Slot(s);

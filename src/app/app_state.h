@@ -86,6 +86,21 @@ struct Browser {
   std::function<void(const std::filesystem::path&)> on_choose;
 };
 
+/// A GLFW input event as it arrived. Dear ImGui 1.86 only sees the state of keys and buttons
+/// once a frame, so a press and release within one frame (xdotool, fast clicks) would be lost;
+/// the views and shortcuts read this queue instead.
+struct RawEvent {
+  enum Kind { Key, Button, Scroll } kind = Key;
+  int code = 0;    ///< GLFW key or mouse button
+  int action = 0;  ///< GLFW_PRESS, GLFW_RELEASE, GLFW_REPEAT
+  int mods = 0;    ///< GLFW_MOD_* bits
+  ImVec2 pos{0, 0};  ///< cursor, window coordinates
+  float wheel = 0;
+};
+
+/// Whether a frame's raw events hold a press (or repeat) of `key` with exactly these modifiers.
+bool pressed(const std::vector<RawEvent>& events, int key, int mods, bool repeat = false);
+
 class App {
  public:
   explicit App(const AppOptions& options);
@@ -164,6 +179,7 @@ class App {
   std::optional<Slot> mouse_owner;  ///< the view a drag started in keeps the mouse
   Rect view_rects[kSlotCount];
   bool show_field = false, show_surfaces = true, show_curves = true, show_voxels = false;
+  bool show_surfaces_3d = false;  ///< guide surfaces over the shaded hair (off: they hide it)
   bool show_silhouette = true;
 
   // 3D view rendering
@@ -192,7 +208,8 @@ class App {
   bool quit_requested = false, quit_confirmed = false;
   bool show_quit_prompt = false;
   std::optional<std::pair<Slot, std::filesystem::path>> screenshot_request;
-  std::vector<std::pair<ImVec2, std::string>> drops;  ///< dropped files at window coordinates
+  std::vector<std::pair<ImVec2, std::string>> drops;
+  std::vector<RawEvent> raw_events;  ///< this frame's input, in order  ///< dropped files at window coordinates
   Browser browser;
   int growth_preview = 0;  ///< panel's strand count field
 };

@@ -83,7 +83,8 @@ void App::draw_menu_bar() {
     ImGui::MenuItem("Orientation field", nullptr, &show_field);
     ImGui::MenuItem("Head silhouette", nullptr, &show_silhouette);
     ImGui::MenuItem("Splines", nullptr, &show_curves);
-    ImGui::MenuItem("Guide surfaces", nullptr, &show_surfaces);
+    ImGui::MenuItem("Guide surfaces (photo views)", nullptr, &show_surfaces);
+    ImGui::MenuItem("Guide surfaces (3D view)", nullptr, &show_surfaces_3d);
     ImGui::MenuItem("Voxels (3D view)", nullptr, &show_voxels);
     ImGui::Separator();
     for (int s = 0; s < kSlotCount; ++s)
@@ -229,8 +230,7 @@ void App::draw_panel(const Rect& area) {
     project::Seeds seeds = doc.seeds;
     if (ImGui::InputScalar("seed", ImGuiDataType_U64, &seeds.project, nullptr, nullptr, nullptr, ImGuiInputTextFlags_EnterReturnsTrue))
       apply(project::SetSeeds{seeds}, true);
-    if (ImGui::Button("Grow now (G)") || (!ImGui::GetIO().WantTextInput && !ImGui::GetIO().KeyCtrl &&
-                                          ImGui::IsKeyPressed(GLFW_KEY_G, false) && tool != ToolMode::Volume)) {
+    if (ImGui::Button("Grow now (G)")) {
       worker.submit(session.document(), project::stage_bit(project::Stage::Growth), session.revision());
     }
     project::FieldParams f = doc.parameters.field;

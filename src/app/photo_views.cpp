@@ -40,37 +40,46 @@ tools::Modifiers mods(const ImGuiIO& io) { return {io.KeyShift, io.KeyCtrl, io.K
 
 }  // namespace
 
-// The events of one frame in a view, in the tools' terms (positions relative to the view).
-std::vector<tools::InputEvent> view_events(const Rect& r) {
+// The events of one frame in a view, in the tools' terms (positions relative to the view), from
+// the raw GLFW queue so no press or key is lost between frames.
+std::vector<tools::InputEvent> view_events(const Rect& r, const std::vector<RawEvent>& raw) {
   const ImGuiIO& io = ImGui::GetIO();
   std::vector<tools::InputEvent> out;
-  const glm::dvec2 p(io.MousePos.x - r.min.x, io.MousePos.y - r.min.y);
-  const tools::Modifiers m = mods(io);
-  const tools::MouseButton buttons[3] = {tools::MouseButton::Left, tools::MouseButton::Right,
-                                         tools::MouseButton::Middle};
-  if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) out.push_back(tools::mouse_move(p, m));
-  for (int b = 0; b < 3; ++b) {
-    if (io.MouseClicked[b]) out.push_back(tools::mouse_press(buttons[b], p, m));
-    if (io.MouseReleased[b]) out.push_back(tools::mouse_release(buttons[b], p, m));
-  }
-  if (io.MouseWheel != 0) out.push_back(tools::mouse_wheel(io.MouseWheel, p, m));
-  if (!io.WantTextInput) {
-    const std::pair<int, tools::Key> keys[] = {
-        {GLFW_KEY_DELETE, tools::Key::Delete}, {GLFW_KEY_BACKSPACE, tools::Key::Backspace},
-        {GLFW_KEY_ENTER, tools::Key::Enter},   {GLFW_KEY_KP_ENTER, tools::Key::Enter},
-        {GLFW_KEY_ESCAPE, tools::Key::Escape}, {GLFW_KEY_HOME, tools::Key::Home},
-        {GLFW_KEY_A, tools::Key::A},           {GLFW_KEY_F, tools::Key::F},
-        {GLFW_KEY_G, tools::Key::G},           {GLFW_KEY_H, tools::Key::H},
-        {GLFW_KEY_K, tools::Key::K},           {GLFW_KEY_R, tools::Key::R},
-        {GLFW_KEY_X, tools::Key::X},           {GLFW_KEY_KP_0, tools::Key::Numpad0},
-        {GLFW_KEY_KP_1, tools::Key::Numpad1},  {GLFW_KEY_KP_2, tools::Key::Numpad2},
-        {GLFW_KEY_KP_3, tools::Key::Numpad3},  {GLFW_KEY_KP_4, tools::Key::Numpad4},
-        {GLFW_KEY_KP_5, tools::Key::Numpad5},  {GLFW_KEY_KP_6, tools::Key::Numpad6},
-        {GLFW_KEY_KP_7, tools::Key::Numpad7},  {GLFW_KEY_KP_8, tools::Key::Numpad8},
-        {GLFW_KEY_KP_9, tools::Key::Numpad9}};
-    for (const auto& [glfw_key, k] : keys)
-      if (ImGui::IsKeyPressed(glfw_key, true) && !(io.KeyCtrl && k == tools::Key::A))
-        out.push_back(tools::key_press(k, m));
+  auto rel = [&](ImVec2 q) { return glm::dvec2(q.x - r.min.x, q.y - r.min.y); };
+  auto mods_of = [](int m) {
+    return tools::Modifiers{(m & GLFW_MOD_SHIFT) != 0, (m & GLFW_MOD_CONTROL) != 0, (m & GLFW_MOD_ALT) != 0};
+  };
+  if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) out.push_back(tools::mouse_move(rel(io.MousePos), mods(io)));
+  static const std::pair<int, tools::Key> keys[] = {
+      {GLFW_KEY_DELETE, tools::Key::Delete}, {GLFW_KEY_BACKSPACE, tools::Key::Backspace},
+      {GLFW_KEY_ENTER, tools::Key::Enter},   {GLFW_KEY_KP_ENTER, tools::Key::Enter},
+      {GLFW_KEY_ESCAPE, tools::Key::Escape}, {GLFW_KEY_HOME, tools::Key::Home},
+      {GLFW_KEY_A, tools::Key::A},           {GLFW_KEY_F, tools::Key::F},
+      {GLFW_KEY_H, tools::Key::H},           {GLFW_KEY_K, tools::Key::K},
+      {GLFW_KEY_R, tools::Key::R},           {GLFW_KEY_S, tools::Key::S},
+      {GLFW_KEY_X, tools::Key::X},           {GLFW_KEY_KP_0, tools::Key::Numpad0},
+      {GLFW_KEY_KP_1, tools::Key::Numpad1},  {GLFW_KEY_KP_2, tools::Key::Numpad2},
+      {GLFW_KEY_KP_3, tools::Key::Numpad3},  {GLFW_KEY_KP_4, tools::Key::Numpad4},
+      {GLFW_KEY_KP_5, tools::Key::Numpad5},  {GLFW_KEY_KP_6, tools::Key::Numpad6},
+      {GLFW_KEY_KP_7, tools::Key::Numpad7},  {GLFW_KEY_KP_8, tools::Key::Numpad8},
+      {GLFW_KEY_KP_9, tools::Key::Numpad9}};
+  for (const RawEvent& e : raw) {
+    const tools::Modifiers m = mods_of(e.mods);
+    if (e.kind == RawEvent::Button) {
+      const tools::MouseButton b = e.code == GLFW_MOUSE_BUTTON_LEFT    ? tools::MouseButton::Left
+                                 : e.code == GLFW_MOUSE_BUTTON_MIDDLE  ? tools::MouseButton::Middle
+                                 : e.code == GLFW_MOUSE_BUTTON_RIGHT   ? tools::MouseButton::Right
+                                                                       : tools::MouseButton::None;
+      if (b == tools::MouseButton::None) continue;
+      out.push_back(e.action == GLFW_PRESS ? tools::mouse_press(b, rel(e.pos), m) : tools::mouse_release(b, rel(e.pos), m));
+    } else if (e.kind == RawEvent::Scroll) {
+      out.push_back(tools::mouse_wheel(e.wheel, rel(e.pos), mods(io)));
+    } else if (!io.WantTextInput && !(m.ctrl && !m.alt && e.code != GLFW_KEY_KP_1 && e.code != GLFW_KEY_KP_3 &&
+                                      e.code != GLFW_KEY_KP_7)) {
+      // Ctrl+letter belongs to the global shortcuts; Ctrl+numpad to the views.
+      for (const auto& [glfw_key, k] : keys)
+        if (glfw_key == e.code) out.push_back(tools::key_press(k, m));
+    }
   }
   return out;
 }
@@ -316,7 +325,7 @@ void App::photo_view_input(Slot slot, const Rect& r) {
     for (const auto& p : loop) lo = glm::min(lo, p), hi = glm::max(hi, p);
   if (lo.x < hi.x) targets.head_lo = lo - glm::dvec2(8, 25), targets.head_hi = hi + glm::dvec2(8, 6);
   view2d_controls[int(slot)].set_preset(preset);
-  for (const tools::InputEvent& e : view_events(r)) {
+  for (const tools::InputEvent& e : view_events(r, raw_events)) {
     if (view2d_controls[int(slot)].handle(e, view2d[int(slot)], viewport, targets)) continue;
     tools::ToolResult res;
     const project::Document& doc = session.document();

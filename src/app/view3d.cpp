@@ -12,7 +12,7 @@
 
 namespace coif::app {
 
-std::vector<tools::InputEvent> view_events(const Rect& r);
+std::vector<tools::InputEvent> view_events(const Rect& r, const std::vector<RawEvent>& raw);
 
 namespace {
 
@@ -81,6 +81,12 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
   full.key = to_light(rp.key_light);
   full.fill = to_light(rp.fill_light);
   full.hair.base_color = glm::vec3(rp.hair_color);
+  // A preview grown with fewer strands than the project asks for stands for all of them.
+  float preview_density = 1.0f;
+  if (options.preview_strands && shown_strands && shown_strands->strand_count() > 0)
+    preview_density = std::max(1.0f, float(session.document().parameters.growth.strand_count) /
+                                         float(shown_strands->strand_count()));
+  full.strand_density = preview_density;
 
   const render::Camera cam = tools::to_render_camera(camera);
   const double now = now_seconds();
@@ -105,6 +111,7 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
         const render::LodState st = lod.next(last_frame_ms);
         auto subset = std::make_shared<std::vector<std::uint32_t>>(render::lod_subset(lod_order, st.strand_fraction));
         req.settings = render::interactive_settings(full, st);
+        req.settings.strand_density = preview_density / st.strand_fraction;
         req.subset = std::move(subset);
       } else {
         req.settings = full;
@@ -161,7 +168,7 @@ void App::draw_view3d_overlays(const Rect& r, ImDrawList* dl) {
     if (!q) return std::nullopt;
     return ImVec2(r.min.x + float(q->x), r.min.y + float(q->y));
   };
-  if (show_surfaces && snapshot && snapshot->surfaces)
+  if (show_surfaces_3d && snapshot && snapshot->surfaces)
     for (const auto& m : *snapshot->surfaces)
       for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
         const auto a = px(m.positions[m.indices[t]]), b = px(m.positions[m.indices[t + 1]]),
@@ -210,7 +217,7 @@ void App::view3d_input(const Rect& r) {
   if (head_mesh) for (const auto& p : head_mesh->positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
   if (shown_strands) for (const auto& p : shown_strands->positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
   if (lo.x <= hi.x) targets.scene_lo = lo, targets.scene_hi = hi;
-  for (const tools::InputEvent& e : view_events(r)) {
+  for (const tools::InputEvent& e : view_events(r, raw_events)) {
     if (navigation.handle(e, camera, viewport, now_seconds(), targets)) continue;
     tools::ToolResult res;
     const tools::ScreenProjection sp = tools::screen_projection(camera, viewport);

@@ -202,6 +202,7 @@ WindowContext::~WindowContext() {
   if (device_) {
     vkDeviceWaitIdle(device_);
     destroy_swapchain();
+    if (render_pass_) vkDestroyRenderPass(device_, render_pass_, nullptr);
     release(staging_);
     release(readback_);
     if (acquired_) vkDestroySemaphore(device_, acquired_, nullptr);

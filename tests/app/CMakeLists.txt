@@ -1,0 +1,6 @@
+# The desktop app end to end under Xvfb, driven by xdotool (issue 7). The tool state machines
+# are unit-tested apart from the window in tests/tools.
+add_test(NAME app.e2e_sketch_grow_save
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_sketch_grow_save.sh $<TARGET_FILE:coif>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+set_tests_properties(app.e2e_sketch_grow_save PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
