@@ -26,3 +26,9 @@ mkdir -p "$OUT"
 echo
 echo "coif: results are in $OUT:"
 ls -l "$OUT"
+
+# With a display, the bundled example opens in the four-view app as well (close it to finish).
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -z "${COIF_NO_APP:-}" ]; then
+  echo "coif: opening the example in the app (COIF_NO_APP=1 skips this)"
+  "$COIF" open "$EXAMPLE"
+fi

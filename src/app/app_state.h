@@ -73,6 +73,7 @@ struct ComposedView {
 struct PendingLatency {
   std::uint64_t revision = 0;
   std::chrono::steady_clock::time_point released;
+  std::optional<double> preview_ms;  ///< when the first (level-of-detail) frame showed the edit
 };
 
 /// The in-app file browser (used when neither zenity nor kdialog is installed).
@@ -192,6 +193,7 @@ class App {
   std::uint64_t requested_key_id = 0;
   std::string requested_key;     ///< camera + size + strands of the last request
   bool last_request_full = true;
+  const Strands* requested_strands = nullptr;  ///< the hair of the last request
   std::map<std::uint64_t, std::pair<bool, std::uint64_t>> request_info;  ///< id -> (full, revision)
   render::Image view3d_image;
   std::uint64_t view3d_revision = 0;

@@ -374,7 +374,7 @@ void App::photo_view_input(Slot slot, const Rect& r) {
     if (!res.commands.empty()) apply_all(std::move(res.commands));
     if (released) {
       session.seal();
-      if (tool == ToolMode::Sketch) latency = PendingLatency{session.revision(), std::chrono::steady_clock::now()};
+      if (tool == ToolMode::Sketch) latency = PendingLatency{session.revision(), std::chrono::steady_clock::now(), std::nullopt};
     }
   }
 }

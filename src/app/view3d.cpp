@@ -99,7 +99,11 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
       full.hair.base_color.g, full.hair.base_color.b);
   const bool changed = key != requested_key;
   if ((head_mesh || shown_strands) && (changed || (!moving && !last_request_full))) {
-    const bool lod_frame = moving && shown_strands && shown_strands->strand_count() > 0;
+    // New hair shows first as a level-of-detail frame (fast feedback after an edit), then at
+    // full quality; so does every frame while the camera moves.
+    const bool new_hair = shown_strands.get() != requested_strands;
+    const bool lod_frame = (moving || (new_hair && requested_strands)) && shown_strands &&
+                           shown_strands->strand_count() > 0;
     // While moving, one frame at a time: the next one is sized by this one's time.
     if (!(lod_frame && renderer->busy())) {
       RenderRequest req;
@@ -120,6 +124,7 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
       request_info[req.id] = {!lod_frame, snapshot ? snapshot->revision : 0};
       renderer->request(std::move(req));
       requested_key = key;
+      requested_strands = shown_strands.get();
       last_request_full = !lod_frame;
     }
   }
@@ -135,10 +140,14 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
       log::info("first 3D frame {:.0f} ms after start ({} strands, {:.0f} ms to render)", ms,
                 shown_strands ? shown_strands->strand_count() : 0, res->wall_ms);
     }
-    if (latency && info.first && view3d_revision >= latency->revision && shown_strands) {
+    if (latency && view3d_revision >= latency->revision && shown_strands) {
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - latency->released).count();
-      log::info("stroke edit to updated 3D view: {:.0f} ms ({} strands)", ms, shown_strands->strand_count());
-      latency.reset();
+      if (!info.first && !latency->preview_ms) latency->preview_ms = ms;
+      if (info.first) {
+        log::info("stroke edit to updated 3D view: {:.0f} ms at full quality, {:.0f} ms to the first "
+                  "preview ({} strands)", ms, latency->preview_ms.value_or(ms), shown_strands->strand_count());
+        latency.reset();
+      }
     }
     view3d.key.clear();
   }
