@@ -1,6 +1,7 @@
 # coif_bench_field: the field solve at 100^3 (multigrid against OpenNL's Jacobi baseline in the
 # same run, cold and warm), and at 128^3 and 200^3 with peak memory. Run by hand:
-#   OMP_WAIT_POLICY=passive build/tests/bench/field/coif_bench_field
+#   OMP_WAIT_POLICY=passive build/tests/bench/field/coif_bench_field \
+#     --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 add_executable(coif_bench_field field_bench.cpp)
 target_link_libraries(coif_bench_field PRIVATE coif::field benchmark::benchmark)
 target_include_directories(coif_bench_field PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -12,8 +12,10 @@
 // Counters: iters (global CG iterations, all components), start_res (largest relative residual
 // the global CG started from), box_cells / box_iters (the warm start's local solve), cpu_s (CPU
 // seconds of all threads per solve: compare it when the machine is shared).
-// Every case repeats and reports medians (the CPU is shared with other builds: noisy). The
-// summary at the end gives the speed-up and warm/cold ratio from the medians of this one run.
+// Repetitions come from the command line (--benchmark_repetitions=5
+// --benchmark_report_aggregates_only=true: medians; the CPU is shared with other builds, so one
+// repetition is noisy). The summary at the end gives the speed-up and warm/cold ratio from the
+// medians of this one run (or the single runs without repetitions).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
