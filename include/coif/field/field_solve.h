@@ -9,7 +9,7 @@
 //
 // Preconditioners: Multigrid (default) is a symmetric geometric W-cycle over the voxel grid
 // with a matrix-free operator; Jacobi is OpenNL's own Jacobi preconditioner on OpenNL's
-// SparseMatrix, the baseline (about 60x slower at 100^3).
+// SparseMatrix, the baseline (60-80x slower at 100^3).
 //
 // Cost: the multigrid solve is bound by memory bandwidth (a 100^3 grid vector is 8.5 MB), so the
 // work is arranged to stream the grid as few times as possible per CG iteration (about 14 vector
