@@ -140,7 +140,12 @@ def main():
                        "transform": {"translate": [0, 0, 0], "rotate": [0, 0, 0],
                                      "scale": [1, 1, 1]},
                        "params": {}}],
-        "volume": {"cell_size": 1.0, "bounds": {"mode": "auto", "margin": 3.0}, "edits": []},
+        # The paper's volume pruning: the cells in front of the face are deleted, so the field
+        # flows around the face and strands stop at the brow (bangs) instead of falling across it.
+        "volume": {"cell_size": 1.0, "bounds": {"mode": "auto", "margin": 3.0},
+                   "edits": [{"op": "select_box", "mode": "add",
+                              "min": [-6.0, -17.0, 3.5], "max": [6.0, 4.0, 30.0]},
+                             {"op": "delete_selected"}]},
         "parameters": {
             "growth": {"strand_count": 30000, "sampling": "jittered", "length": 38.0,
                        "points_per_strand": 48, "root_radius": 0.006, "tip_radius": 0.002},
