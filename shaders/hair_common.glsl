@@ -22,7 +22,7 @@ layout(std140, set = 0, binding = 0) uniform Frame {
   vec4 spec1;          // rgb primary (R) specular colour, a: exponent
   vec4 spec2;          // rgb secondary (TRT) specular colour (tinted by the base), a: exponent
   vec4 hair_params;    // x primary shift, y secondary shift, z diffuse weight, w colour variation
-  vec4 skin;           // rgb skin colour of the head mesh
+  vec4 skin;           // rgb skin colour of the head mesh; a = 1: the head is a holdout
   vec4 shadow;         // x fibre spacing (cm), y absorption per fibre, z light depth range (cm), w enabled
   vec4 shadow_params;  // x head depth bias (cm), y shadow map size (texels), z PCF radius (texels)
   vec4 model;         // x strand density (fibres per drawn strand), y shading model (0 Kajiya-Kay,

@@ -22,5 +22,6 @@ void main() {
   vec3 skin = frame.skin.rgb;
   vec3 c = frame.ambient.rgb * skin + frame.key_color.rgb * skin * nk * vis +
            frame.fill_color.rgb * skin * max(dot(N, Lf), 0.0);
-  out_color = vec4(c, 1.0);
+  // A holdout head hides the hair behind it but leaves the background (a photo) showing.
+  out_color = frame.skin.a > 0.5 ? vec4(0.0) : vec4(c, 1.0);
 }

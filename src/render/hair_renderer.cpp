@@ -816,7 +816,7 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   fc.spec1 = glm::vec4(hs.primary_specular, hs.primary_exponent);
   fc.spec2 = glm::vec4(hs.secondary_specular, hs.secondary_exponent);
   fc.hair_params = {hs.primary_shift, hs.secondary_shift, hs.diffuse, hs.color_variation};
-  fc.skin = glm::vec4(settings.skin_color, 0.0f);
+  fc.skin = glm::vec4(settings.skin_color, settings.head_holdout ? 1.0f : 0.0f);
   fc.shadow = {settings.shadow.fibre_spacing_cm, settings.shadow.absorption, 2.0f * radius,
                settings.shadow.enabled ? 1.0f : 0.0f};
   fc.shadow_params = {settings.shadow.head_bias_cm, float(S), float(settings.shadow.pcf_radius), 0.0f};

@@ -185,6 +185,44 @@ TEST_F(HairRendererTest, AnOccluderInFrontOfTheKeyLightDarkensTheHair) {
   EXPECT_LT(l_lit, mean_hair_luminance(unshadowed));
 }
 
+// A holdout head (hair over a photo in the app) hides the hair behind it and leaves its own
+// pixels transparent; the hair in front is drawn as with a visible head.
+TEST_F(HairRendererTest, AHoldoutHeadHidesHairBehindItAndStaysTransparent) {
+  const auto head = make_sphere({0, 0, 0}, 8.0f, 16, 24);
+  const Strands hair = make_hair(HairStyle::Straight, 600, 8.0f, 7);
+  RenderSettings s = small_settings();
+  s.background = {0.0f, 0.0f, 0.0f, 0.0f};
+  const Camera cam = frame_bounds(ViewPreset::Front, {-10, -14, -10}, {10, 10, 10}, 1.0f);
+  const Image shown = render(make_scene(&hair, &head), cam, s);
+  RenderSettings h = s;
+  h.head_holdout = true;
+  const Image holdout = render(make_scene(&hair, &head), cam, h);
+  const Image head_only = render(make_scene(nullptr, &head), cam, s);
+  const Image hair_only = render(make_scene(&hair, nullptr), cam, s);
+  std::size_t head_px = 0, hidden = 0, same_front = 0, front_px = 0;
+  for (std::size_t i = 0; i < std::size_t(s.width) * s.height; ++i) {
+    const float a_head = head_only.linear[i * 4 + 3], a_hold = holdout.linear[i * 4 + 3];
+    const float a_hair = hair_only.linear[i * 4 + 3], a_shown = shown.linear[i * 4 + 3];
+    ASSERT_TRUE(std::isfinite(a_hold));
+    if (a_head > 0.99f) {
+      ++head_px;
+      // Over the head, the holdout image's alpha is the hair in front only: never more than
+      // where the head is drawn, and no more than all the hair.
+      EXPECT_LE(a_hold, a_shown + 1e-4f);
+      EXPECT_LE(a_hold, a_hair + 1e-4f);
+      if (a_hair > 0.2f && a_hold < 0.5f * a_hair) ++hidden;  // hair behind the head, hidden
+    } else if (a_hair > 0.05f) {
+      ++front_px;
+      if (std::fabs(a_hold - a_hair) < 0.02f) ++same_front;  // beside the head: as without it
+    }
+  }
+  ASSERT_GT(head_px, 100u);
+  EXPECT_GT(hidden, head_px / 20) << "hair behind the holdout head must not show";
+  ASSERT_GT(front_px, 50u);
+  EXPECT_GT(same_front, front_px * 9 / 10);
+  EXPECT_EQ(log_->count(), 0);
+}
+
 TEST_F(HairRendererTest, TwoRendersAreBitIdenticalAndFinite) {
   const auto head = make_sphere({0, 0, 0}, 8.0f, 16, 24);
   const Strands hair = make_hair(HairStyle::Wavy, 800, 8.0f, 11);

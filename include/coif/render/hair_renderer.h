@@ -109,6 +109,9 @@ struct RenderSettings {
   glm::vec3 ambient{0.05f, 0.05f, 0.06f};
   HairShading hair;
   glm::vec3 skin_color{0.50f, 0.33f, 0.26f};  ///< linear RGB of the head mesh
+  /// The head hides the hair behind it but is not drawn: its pixels keep the background
+  /// (transparent with a transparent background), for hair composited over a photo.
+  bool head_holdout = false;
   ShadowSettings shadow;
   std::uint32_t k_nearest = 8;        ///< fragments sorted and blended exactly, 1..32
   float min_ribbon_width_px = 1.0f;   ///< thinner fibres are drawn this wide with less alpha
