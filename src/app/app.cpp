@@ -276,7 +276,8 @@ int App::run() {
   while (true) {
     raw_events.clear();
     // Idle frames wait for input (lavapipe draws on the CPU the renderer needs); busy ones poll.
-    const bool busy = worker.busy() || renderer->busy() || navigation.moving(now_seconds());
+    const bool busy = worker.busy() || renderer->busy() || (photo_renderer && photo_renderer->busy()) ||
+                      navigation.moving(now_seconds());
     if (busy) glfwWaitEventsTimeout(1.0 / 60.0);
     else glfwWaitEventsTimeout(0.25);
     if (glfwWindowShouldClose(window->window()) && !quit_requested) {
@@ -337,6 +338,7 @@ int App::run() {
     draw_popups();
     draw_browser();
 
+    take_photo_hair();
     // The views: their pixels go to the swapchain, their overlays to the background draw list.
     std::vector<ViewPixels> pixels;
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
@@ -397,7 +399,7 @@ int App::run() {
                  [this](const auto& p) { export_to(p); });
       if (pressed(ev, GLFW_KEY_Q, C)) quit_requested = true;
       if (tool == ToolMode::Sketch && pressed(ev, GLFW_KEY_C, 0)) connect_selected();
-      if (tool != ToolMode::Volume && pressed(ev, GLFW_KEY_G, 0))
+      if ((tool == ToolMode::Sketch || tool == ToolMode::Align) && pressed(ev, GLFW_KEY_G, 0))
         worker.submit(session.document(), project::stage_bit(project::Stage::Growth), session.revision());
       if (pressed(ev, GLFW_KEY_SPACE, C)) {
         std::optional<Slot> hovered;
@@ -434,7 +436,7 @@ int App::run() {
     // The title tells the state (the end-to-end test reads it with xdotool).
     const session::WorkerProgress wp = worker.progress();
     std::string state = wp.busy ? fmt::format("updating {} {:.0f}%", wp.stage, 100 * wp.fraction)
-                      : renderer->busy() ? std::string("rendering")
+                      : renderer->busy() || (photo_renderer && photo_renderer->busy()) ? std::string("rendering")
                       : snapshot && snapshot->outcome == session::UpdateOutcome::Failed ? std::string("error")
                       : std::string("ready");
     const std::string title = fmt::format("Coif - {} - {}", session.title(), state);
@@ -447,15 +449,17 @@ int App::run() {
 
   worker.cancel();
   renderer->wait_idle();
+  if (photo_renderer) photo_renderer->wait_idle();
   if (!session.is_modified()) autosave.discard(session);
   window->wait_idle();
   // Counted after the devices are destroyed: leaked objects are reported there.
   const std::shared_ptr<render::ValidationLog> window_log = window->validation_log();
   ui.reset();
   renderer.reset();
+  photo_renderer.reset();
   window.reset();
   g_app = nullptr;
-  const int messages = window_log->count() + render_log->count();
+  const int messages = window_log->count() + render_log->count() + photo_render_log->count();
   if (options.validation) {
     log::info("validation layer: {} message(s)", messages);
     if (messages > 0) return 2;

@@ -136,10 +136,18 @@ class App {
   void update_photo_layer(Slot slot);
   const ComposedView& compose_photo_view(Slot slot, const Rect& r, ImVec2 fb_scale);
   void draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl);
+  /// The Template tool's handles of the selected template in a view (axes red, green, blue).
+  void draw_template_handles(const tools::ScreenProjection& projection, const Rect& r, ImDrawList* dl);
   void photo_view_input(Slot slot, const Rect& r);
   void fit_photo_view(Slot slot, const Rect& r);
   tools::PhotoViewContext photo_context(Slot slot, const Rect& r) const;
   const std::vector<std::vector<glm::dvec2>>& silhouette(project::ViewSide side, double yaw);
+
+  // ---- photo_hair.cpp: the built hair drawn over each photo, from the view's own camera
+  void request_photo_hair(Slot slot, const Rect& r, ImVec2 fb_scale);
+  void take_photo_hair();
+  /// Blends the slot's hair image over `out` (the composed photo, RGBA8, view size).
+  void blend_photo_hair(Slot slot, ComposedView& out);
 
   // ---- view3d.cpp
   const ComposedView& view3d_pixels(const Rect& r, ImVec2 fb_scale);
@@ -180,7 +188,8 @@ class App {
   std::optional<Slot> mouse_owner;  ///< the view a drag started in keeps the mouse
   Rect view_rects[kSlotCount];
   bool show_field = false, show_surfaces = true, show_curves = true, show_voxels = false;
-  bool show_surfaces_3d = false;  ///< guide surfaces over the shaded hair (off: they hide it)
+  bool show_surfaces_3d = false;
+  bool show_free_cells = false;  ///< voxels: also the free (unknown) and removed cells  ///< guide surfaces over the shaded hair (off: they hide it)
   bool show_silhouette = true;
 
   // 3D view rendering
@@ -203,6 +212,20 @@ class App {
   bool first_frame_reported = false;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::optional<PendingLatency> latency;
+
+  // Hair over the photos (a second renderer thread, below the 3D view in priority)
+  std::unique_ptr<RenderService> photo_renderer;
+  std::shared_ptr<render::ValidationLog> photo_render_log = std::make_shared<render::ValidationLog>();
+  bool show_photo_hair = true;
+  float photo_hair_opacity = 0.7f;
+  struct PhotoHair {
+    std::string requested_key;  ///< view framing, size and hair of the last request
+    std::uint64_t requested_id = 0;
+    render::Image image;        ///< the latest finished render (any size: scaled when blended)
+    std::uint64_t image_id = 0;
+  };
+  std::array<PhotoHair, 3> photo_hair;
+  std::map<std::uint64_t, int> photo_request_slot;  ///< request id -> slot
 
   // UI state
   std::string status_text;

@@ -81,6 +81,8 @@ void App::draw_menu_bar() {
   }
   if (ImGui::BeginMenu("View")) {
     ImGui::MenuItem("Orientation field", nullptr, &show_field);
+    ImGui::MenuItem("Hair over the photos", nullptr, &show_photo_hair);
+    ImGui::SliderFloat("hair opacity", &photo_hair_opacity, 0.1f, 1.0f);
     ImGui::MenuItem("Head silhouette", nullptr, &show_silhouette);
     ImGui::MenuItem("Splines", nullptr, &show_curves);
     ImGui::MenuItem("Guide surfaces (photo views)", nullptr, &show_surfaces);
@@ -211,7 +213,15 @@ void App::draw_panel(const Rect& area) {
       if (ImGui::Button(ops[i].first)) apply(tools::volume_command(ops[i].second), true);
     }
     ImGui::Checkbox("show voxels in the 3D view", &show_voxels);
-    ImGui::Text("%zu volume edits", doc.volume.edits.size());
+    ImGui::SameLine();
+    ImGui::Checkbox("free and removed too", &show_free_cells);
+    ImGui::TextColored(ImVec4(0.35f, 0.86f, 0.47f, 1), "surface"); ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.35f, 0.59f, 1, 1), "scalp"); ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.94f, 0.82f, 0.35f, 1), "skin"); ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.31f, 0.27f, 1), "deleted"); ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.63f, 0.16f, 1), "selected");
+    ImGui::Text("%zu volume edits (hidden cells are not drawn)", doc.volume.edits.size());
+    if (tool == ToolMode::Template) ImGui::TextUnformatted("Template tool: G move, R rotate, S scale");
   }
 
   if (ImGui::CollapsingHeader("Growth", ImGuiTreeNodeFlags_DefaultOpen)) {

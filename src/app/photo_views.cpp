@@ -159,16 +159,18 @@ void App::fit_photo_view(Slot slot, const Rect& r) {
 const ComposedView& App::compose_photo_view(Slot slot, const Rect& r, ImVec2 fb) {
   update_photo_layer(slot);
   if (!view2d_fitted[int(slot)]) fit_photo_view(slot, r);
+  request_photo_hair(slot, r, fb);
   const PhotoLayer& layer = photos[int(slot)];
   ComposedView& out = composed[int(slot)];
   const int w = int(r.width() * fb.x), h = int(r.height() * fb.y);
   const int v = doc_view(slot);
   const tools::View2D& v2 = view2d[int(slot)];
   const project::Alignment* a = v >= 0 ? &session.document().views[std::size_t(v)].alignment : nullptr;
-  const std::string key = fmt::format("{}|{}x{}|{},{},{}|{}|{}|{}", layer.photo, w, h, v2.center.x, v2.center.y,
+  const std::string key = fmt::format("{}|{}x{}|{},{},{}|{}|{}|{}|{}|{}", layer.photo, w, h, v2.center.x, v2.center.y,
                                       v2.pixels_per_cm, a ? fmt::format("{},{},{},{}", a->scale, a->rotation,
                                       a->translation.x, a->translation.y) : "", show_field,
-                                      static_cast<const void*>(layer.field_source), layer.rgba.size());
+                                      static_cast<const void*>(layer.field_source), layer.rgba.size(),
+                                      show_photo_hair ? photo_hair[int(slot)].image_id : 0, photo_hair_opacity);
   if (key == out.key) return out;
   out.key = key;
   out.width = w;
@@ -177,7 +179,10 @@ const ComposedView& App::compose_photo_view(Slot slot, const Rect& r, ImVec2 fb)
   for (std::size_t i = 3; i < out.rgba.size(); i += 4) out.rgba[i] = 255;
   // Background: the renderer's dark grey, so photo and 3D views match.
   for (std::size_t i = 0; i < out.rgba.size(); i += 4) out.rgba[i] = 38, out.rgba[i + 1] = 40, out.rgba[i + 2] = 46;
-  if (!a || layer.rgba.empty()) return out;
+  if (!a || layer.rgba.empty()) {
+    blend_photo_hair(slot, out);
+    return out;
+  }
   // photo px -> framebuffer px of the view: an affine map; three points fix it.
   const glm::dvec2 viewport(r.width(), r.height());
   const glm::dvec2 o = tools::photo_to_screen(v2, viewport, *a, {0, 0});
@@ -198,6 +203,7 @@ const ComposedView& App::compose_photo_view(Slot slot, const Rect& r, ImVec2 fb)
         out.rgba[i + std::size_t(c)] = std::uint8_t(out.rgba[i + std::size_t(c)] * (1 - al) + over.data[i + std::size_t(c)] * al);
     }
   }
+  blend_photo_hair(slot, out);
   return out;
 }
 
@@ -302,6 +308,11 @@ void App::draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl) {
       const glm::dvec2 sp = tools::photo_to_screen(v2, viewport, view.alignment, *p);
       dl->AddCircleFilled(ImVec2(r.min.x + float(sp.x), r.min.y + float(sp.y)), 4, IM_COL32(255, 230, 80, 255));
     }
+  }
+  if (tool == ToolMode::Template) {
+    project::View fallback;
+    fallback.side = slot_side(slot);
+    draw_template_handles(tools::screen_projection(v2, viewport, v >= 0 ? doc.views[std::size_t(v)] : fallback), r, dl);
   }
   if (auto band = volume_tool.rubber_band(); band && mouse_owner == slot) {
     const ImVec2 a(r.min.x + float(band->first.x), r.min.y + float(band->first.y));

@@ -20,8 +20,10 @@ render::Light to_light(const project::Light& l) {
   return render::Light{glm::vec3(l.position), glm::vec3(l.color), static_cast<float>(l.intensity)};
 }
 
-ImU32 cell_color(session::CellState s) {
+ImU32 cell_color(session::CellState s, bool all) {
   switch (s) {
+    case session::CellState::Free: return all ? IM_COL32(160, 160, 170, 40) : 0;
+    case session::CellState::Body: return all ? IM_COL32(150, 60, 60, 60) : 0;
     case session::CellState::Surface: return IM_COL32(90, 220, 120, 200);
     case session::CellState::Scalp: return IM_COL32(90, 150, 255, 200);
     case session::CellState::Skin: return IM_COL32(240, 210, 90, 160);
@@ -198,12 +200,13 @@ void App::draw_view3d_overlays(const Rect& r, ImDrawList* dl) {
       for (int j = 0; j < v.dims.y; ++j)
         for (int i = 0; i < v.dims.x; ++i) {
           const std::size_t idx = std::size_t(i) + std::size_t(v.dims.x) * (std::size_t(j) + std::size_t(v.dims.y) * std::size_t(k));
-          const ImU32 c = cell_color(v.state[idx]);
+          const ImU32 c = cell_color(v.state[idx], show_free_cells);
           if (!c) continue;
           const glm::vec3 centre = v.origin + (glm::vec3(i, j, k) + 0.5f) * v.cell_size;
           if (auto q = px(centre)) dl->AddRectFilled(ImVec2(q->x - s, q->y - s), ImVec2(q->x + s, q->y + s), c);
         }
   }
+  if (tool == ToolMode::Template) draw_template_handles(sp, r, dl);
   if (renderer->busy())
     dl->AddText(ImVec2(r.max.x - 80, r.min.y + 4), IM_COL32(200, 200, 120, 255),
                 last_request_full ? "rendering" : "preview");
@@ -226,6 +229,15 @@ void App::view3d_input(const Rect& r) {
   if (head_mesh) for (const auto& p : head_mesh->positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
   if (shown_strands) for (const auto& p : shown_strands->positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
   if (lo.x <= hi.x) targets.scene_lo = lo, targets.scene_hi = hi;
+  // F frames the selected strokes (their lifted splines).
+  if (snapshot && snapshot->curves && !strokes.selected_strokes().empty()) {
+    glm::dvec3 slo(1e30), shi(-1e30);
+    for (const auto& cu : *snapshot->curves)
+      for (const auto& ref : strokes.selected_strokes())
+        if (ref.view == cu.view && ref.stroke == cu.stroke)
+          for (const auto& p : cu.lifted) slo = glm::min(slo, glm::dvec3(p)), shi = glm::max(shi, glm::dvec3(p));
+    if (slo.x <= shi.x) targets.selection_lo = slo, targets.selection_hi = shi;
+  }
   for (const tools::InputEvent& e : view_events(r, raw_events)) {
     if (navigation.handle(e, camera, viewport, now_seconds(), targets)) continue;
     tools::ToolResult res;
@@ -238,6 +250,23 @@ void App::view3d_input(const Rect& r) {
     }
     if (!res.commands.empty()) apply_all(std::move(res.commands));
     if (e.type == tools::EventType::Release) session.seal();
+  }
+}
+
+void App::draw_template_handles(const tools::ScreenProjection& projection, const Rect& r, ImDrawList* dl) {
+  const ImU32 colors[4] = {IM_COL32(235, 80, 80, 255), IM_COL32(90, 220, 90, 255),
+                           IM_COL32(90, 140, 255, 255), IM_COL32(240, 240, 240, 255)};
+  for (const tools::Handle& h : template_tool.handles(session.document(), projection)) {
+    const ImVec2 a(r.min.x + float(h.a_px.x), r.min.y + float(h.a_px.y));
+    const ImVec2 b(r.min.x + float(h.b_px.x), r.min.y + float(h.b_px.y));
+    const ImU32 c = colors[std::clamp(h.axis, 0, 3)];
+    const float w = template_tool.active_axis() == h.axis ? 3.5f : 2.0f;
+    if (h.ring) dl->AddCircle(a, float(h.ring_radius_px), c, 48, w);
+    else if (h.axis == 3) dl->AddRect(ImVec2(a.x - 5, a.y - 5), ImVec2(a.x + 5, a.y + 5), c, 0, 0, w);
+    else {
+      dl->AddLine(a, b, c, w);
+      dl->AddCircleFilled(b, 4.5f, c);
+    }
   }
 }
 
