@@ -235,6 +235,10 @@ void App::ask_path(const std::string& title, bool save_mode, std::vector<std::st
 }
 
 int App::run() {
+  // The project first: a bad path or file is bad input (exit 1), display or not.
+  if (options.project && !open_project(*options.project)) return 1;
+  if (!options.project) recovery_offer = session::find_recovery(std::nullopt);
+
   WindowOptions wo;
   wo.width = options.width;
   wo.height = options.height;
@@ -266,11 +270,6 @@ int App::run() {
   const std::shared_ptr<render::ValidationLog> render_log = ro.validation_log;
   renderer = std::make_unique<RenderService>(ro);
 
-  if (options.project && !open_project(*options.project)) {
-    g_app = nullptr;
-    return 1;
-  }
-  if (!options.project) recovery_offer = session::find_recovery(std::nullopt);
 
   std::string last_title, last_layout;
   while (true) {

@@ -62,8 +62,19 @@ TEST(Cli, HelpForEverySubcommandExitsZero) {
   }
 }
 
-TEST(Cli, NoOrUnknownSubcommandIsBadInput) {
-  EXPECT_EQ(run_coif({}).status, 1);
+// With no subcommand `coif` opens the app; without a display that is an environment failure
+// (exit 2) whose message says so, and `coif open` of a missing project is bad input naming it.
+TEST(Cli, TheAppWithoutADisplaySaysSoAndAMissingProjectIsBadInput) {
+  const std::vector<std::string> no_display{"DISPLAY=", "WAYLAND_DISPLAY="};
+  const CommandResult app = run_coif({}, no_display);
+  EXPECT_EQ(app.status, 2);
+  EXPECT_NE(app.err.find("display"), std::string::npos) << app.err;
+  const CommandResult missing = run_coif({"open", "/nonexistent/hair.coif"}, no_display);
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.err.find("/nonexistent/hair.coif"), std::string::npos) << missing.err;
+}
+
+TEST(Cli, UnknownSubcommandOrFlagIsBadInput) {
   const CommandResult r = run_coif({"frobnicate"});
   EXPECT_EQ(r.status, 1);
   EXPECT_FALSE(r.err.empty());
