@@ -347,15 +347,20 @@ void App::photo_view_input(Slot slot, const Rect& r) {
             status("open a photo in this view before sketching (Photos > Open, or drop a file)", true);
           continue;
         }
-        // Lifted control points of the other views' strokes: dragging one sets its depth.
+        // Lifted control points of the strokes of views across this one (not the ones looking
+        // along the same axis, front and back): dragging one sets its depth.
         if (snapshot && snapshot->curves) {
+          const glm::dvec3 axis = sketch::view_frame(doc.views[std::size_t(v)]).toward;
           std::vector<tools::LiftedPoint> lifted;
-          for (const auto& cu : *snapshot->curves)
-            if (cu.view != v)
-              for (std::size_t k = 0; k < cu.lifted_control.size(); ++k)
-                lifted.push_back({tools::PointRef{cu.view, cu.stroke, int(k)}, glm::dvec3(cu.lifted_control[k])});
+          for (const auto& cu : *snapshot->curves) {
+            if (cu.view == v || cu.view < 0 || std::size_t(cu.view) >= doc.views.size()) continue;
+            const glm::dvec3 other = sketch::view_frame(doc.views[std::size_t(cu.view)]).toward;
+            if (std::fabs(glm::dot(axis, other)) > 0.9) continue;
+            for (std::size_t k = 0; k < cu.lifted_control.size(); ++k)
+              lifted.push_back({tools::PointRef{cu.view, cu.stroke, int(k)}, glm::dvec3(cu.lifted_control[k])});
+          }
           res = depth_drag.handle(e, doc, v, tools::screen_projection(view2d[int(slot)], viewport, doc.views[std::size_t(v)]), lifted);
-          if (!depth_drag.message().empty()) status(depth_drag.message());
+          if (!depth_drag.message().empty() && depth_drag.message() != status_text) status(depth_drag.message());
           if (res.consumed || depth_drag.dragging()) break;
         }
         res = strokes.handle(e, doc, photo_context(slot, r));
