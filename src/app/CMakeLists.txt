@@ -6,6 +6,6 @@ coif_add_stage(app
     app.cpp panel.cpp photo_views.cpp photo_hair.cpp view3d.cpp render_service.cpp ui_backend.cpp
     window_context.cpp
   PUBLIC_DEPS coif::core
-  PRIVATE_DEPS coif::session coif::tools coif::render coif::sketch coif::pipeline coif::project
+  PRIVATE_DEPS coif::session coif::tools coif::render coif::sketch coif::imaging coif::pipeline coif::project
                coif::head glfw PkgConfig::IMGUI Vulkan::Vulkan ${OpenCV_LIBS} fmt::fmt glm::glm)
 target_include_directories(coif_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 
 #include "app_state.h"
 #include "coif/core/log.h"
+#include "coif/imaging/image.h"
 #include "coif/project/project_io.h"
 #include "coif/render/image_io.h"
 #include "coif/session/export.h"
@@ -196,6 +197,9 @@ void App::set_photo(Slot slot, const std::filesystem::path& photo) {
     const auto rel = std::filesystem::relative(photo, base, ec);
     if (!ec && !rel.empty() && rel.native().rfind("..", 0) != 0) p = rel;
   }
+  // Read it first: a missing or corrupt photo is reported and the document stays as it was.
+  auto image = imaging::load_image(photo);
+  if (!image) return status(image.error().message, true);
   const int v = doc_view(slot);
   if (v >= 0) {
     apply(project::SetViewPhoto{v, p.string()}, true);
@@ -203,7 +207,14 @@ void App::set_photo(Slot slot, const std::filesystem::path& photo) {
     project::View view;
     view.photo = p.string();
     view.side = slot_side(slot);
+    // A starting alignment to refine with the Align tool or landmarks: the photo's longer side
+    // spans 60 cm (head and shoulders), centred on the head, its top edge above the crown.
+    const double longer = std::max(image->width, image->height);
+    view.alignment.scale = 60.0 / longer;
+    view.alignment.translation = {-0.5 * image->width * view.alignment.scale, 16.0};
     apply(project::AddView{view}, true);
+    status(fmt::format("{} is in the {} view: align it with the Align tool or Landmarks", photo.filename().string(),
+                       slot_name(slot)));
   }
   view2d_fitted[int(slot)] = false;
   photos[int(slot)] = {};

@@ -404,6 +404,17 @@ Status Pipeline::update(Progress& progress) {
     m.dirty |= project::from_stage(Stage::Sketch);
   }
 
+#if COIF_PIPELINE_HAS_SURFACES
+  // A stroke edit dirties only the sketch, but the first snapping stroke of a view needs the
+  // photo's orientation field, which the imaging stage skipped while the view had none.
+  if (project::has_stage(m.dirty, Stage::Sketch) && !project::has_stage(m.dirty, Stage::Imaging)) {
+    for (std::size_t v = 0; v < m.doc.views.size(); ++v)
+      if (sketch::view_needs_field(m.doc.views[v]) && (v >= m.fields.size() || m.fields[v].empty())) {
+        m.dirty |= project::from_stage(Stage::Imaging);
+        break;
+      }
+  }
+#endif
   for (int i = 0; i < int(Stage::Render); ++i) {
     const Stage s = Stage(i);
     if (!project::has_stage(m.dirty, s)) continue;

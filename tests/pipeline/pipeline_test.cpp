@@ -226,3 +226,28 @@ TEST_F(PipelineTest, PhotoEditReloadsPhotos) {
 
 }  // namespace
 }  // namespace coif::pipeline
+
+namespace coif::pipeline {
+namespace {
+
+// A view whose photo was added before any stroke has no orientation field (imaging skips views
+// nothing snaps in); its first snapping stroke dirties only the sketch, and the pipeline must
+// compute the field then instead of failing on it.
+TEST(PipelineFirstStroke, TheFirstSnappingStrokeOfAViewGetsItsField) {
+  test::TempDir dir("pipeline-first-stroke");
+  project::Document doc = test::small_project(dir.path);
+  std::vector<project::Stroke> strokes = doc.views[0].strokes;
+  doc.views[0].strokes.clear();
+  doc.surfaces.clear();
+  Pipeline p(doc);
+  ASSERT_TRUE(p.update());
+  ASSERT_TRUE(p.view_fields().empty() || p.view_fields()[0].empty());
+  ASSERT_TRUE(p.apply(project::AddStroke{0, strokes[0]}));
+  auto s = p.update();
+  ASSERT_TRUE(s) << s.error().message;
+  ASSERT_EQ(p.view_fields().size(), 1u);
+  EXPECT_FALSE(p.view_fields()[0].empty());
+}
+
+}  // namespace
+}  // namespace coif::pipeline
