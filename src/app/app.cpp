@@ -191,8 +191,11 @@ void App::set_photo(Slot slot, const std::filesystem::path& photo) {
   if (slot == Slot::Perspective) return status("drop photos on the front, side or back view", true);
   std::filesystem::path p = photo;
   // Relative to the project's folder when it is inside it (the file stays portable).
-  const std::filesystem::path base = session.document().base_dir;
+  // An untitled document's paths are relative to the working directory (Save As rebases them).
   std::error_code ec;
+  const std::filesystem::path base = session.document().base_dir.empty()
+                                         ? std::filesystem::current_path(ec)
+                                         : session.document().base_dir;
   if (!base.empty()) {
     const auto rel = std::filesystem::relative(photo, base, ec);
     if (!ec && !rel.empty() && rel.native().rfind("..", 0) != 0) p = rel;
