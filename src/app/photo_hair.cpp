@@ -31,8 +31,9 @@ void App::request_photo_hair(Slot slot, const Rect& r, ImVec2 fb) {
   const std::string key = fmt::format("{}|{}|{}x{}|{},{},{}|{}", int(side), yaw, w, h, v2.center.x, v2.center.y,
                                       v2.pixels_per_cm, static_cast<const void*>(shown_strands.get()));
   if (key == ph.requested_key) return;
-  // One overlay at a time, and never while the 3D view is rendering.
-  if (renderer->busy() || photo_renderer->busy()) return;
+  // One overlay at a time, and never while the pipeline updates or the 3D view renders (they
+  // share two cores with it).
+  if (renderer->busy() || photo_renderer->busy() || worker.busy()) return;
   const sketch::ViewFrame f = sketch::view_frame(side, yaw);
   render::Camera cam;
   cam.projection = render::Projection::Orthographic;

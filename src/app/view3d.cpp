@@ -147,7 +147,9 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
       if (!info.first && !latency->preview_ms) latency->preview_ms = ms;
       if (info.first) {
         log::info("stroke edit to updated 3D view: {:.0f} ms at full quality, {:.0f} ms to the first "
-                  "preview ({} strands)", ms, latency->preview_ms.value_or(ms), shown_strands->strand_count());
+                  "preview ({} strands; the pipeline update took {:.0f} ms)", ms,
+                  latency->preview_ms.value_or(ms), shown_strands->strand_count(),
+                  snapshot ? snapshot->update_seconds * 1000.0 : 0.0);
         latency.reset();
       }
     }
