@@ -300,6 +300,19 @@ bool PipelineWorker::busy() const {
   return running_ || pending_.has_value();
 }
 
+void PipelineWorker::pause() {
+  std::lock_guard lock(mutex_);
+  paused_ = true;
+}
+
+void PipelineWorker::resume() {
+  {
+    std::lock_guard lock(mutex_);
+    paused_ = false;
+  }
+  changed_.notify_all();
+}
+
 void PipelineWorker::cancel() {
   std::lock_guard lock(mutex_);
   pending_.reset();
@@ -319,7 +332,7 @@ bool PipelineWorker::wait_for(std::uint64_t revision, std::chrono::milliseconds 
 void PipelineWorker::run() {
   std::unique_lock lock(mutex_);
   while (true) {
-    changed_.wait(lock, [&] { return stop_ || pending_.has_value(); });
+    changed_.wait(lock, [&] { return stop_ || (pending_.has_value() && !paused_); });
     if (stop_) return;
     Job job = std::move(*pending_);
     pending_.reset();

@@ -230,6 +230,10 @@ TEST_F(ExampleWorker, StylingEditSharesEverythingBeforeStyling) {
 // Pending submissions are replaced by newer ones, and their dirty stages are merged: a stroke
 // edit followed at once by a styling edit must still recompute the sketch.
 TEST_F(ExampleWorker, SupersededSubmissionsMergeTheirDirtyStages) {
+  // Idle first, then held, so every submission queues whatever the thread timing.
+  for (int i = 0; i < 600 && worker_->busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_FALSE(worker_->busy());
+  worker_->pause();
   auto before = worker_->latest();
   const int started = worker_->updates_started();
   std::vector<std::uint64_t> revs;
@@ -244,16 +248,17 @@ TEST_F(ExampleWorker, SupersededSubmissionsMergeTheirDirtyStages) {
         project::SetStylingStep{int(session_->document().styling.size()) - 1, step}));
     revs.push_back(submit(*worker_, *session_));
   }
+  EXPECT_EQ(worker_->updates_started(), started) << "no update may start while paused";
+  worker_->resume();
   ASSERT_TRUE(worker_->wait_for(revs.back(), kWait));
   auto after = worker_->latest();
   EXPECT_EQ(after->revision, revs.back());
   EXPECT_TRUE(after->complete()) << to_string(after->outcome);
-  // At most: the first submission, then one for everything queued behind it (or a cancelled
-  // first one and the merged rest).
-  EXPECT_LE(worker_->updates_started() - started, 2);
+  // All five submissions merged into one update that still ran every stage they dirtied.
+  EXPECT_EQ(worker_->updates_started() - started, 1);
   EXPECT_GE(runs(*after, PipelineStage::Sketch), runs(*before, PipelineStage::Sketch) + 1);
   EXPECT_EQ(runs(*after, PipelineStage::Imaging), runs(*before, PipelineStage::Imaging));
-  // Both stroke edits reached the curves, the first one from a superseded submission.
+  // Both stroke edits reached the curves, the first one from a superseded (merged) submission.
   for (auto [view, stroke] : {std::pair{0, 1}, std::pair{2, 0}}) {
     const StrokeCurves* b = nullptr;
     const StrokeCurves* a = nullptr;

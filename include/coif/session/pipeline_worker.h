@@ -175,6 +175,11 @@ class PipelineWorker {
   /// Cancels the running update and drops the pending one; the cancelled update is published
   /// with an ErrorKind::Cancelled status. The next submit() starts again.
   void cancel();
+  /// Holds new updates back: the running one (if any) finishes, submissions keep merging into
+  /// one pending job until resume(). (For batches of edits that should be one update, and for
+  /// tests that need the merge to happen whatever the thread timing.)
+  void pause();
+  void resume();
 
   /// Blocks until a snapshot of at least `revision` is published and nothing is pending or
   /// running, or `timeout` passes; true when it was. (Exports, tests.)
@@ -209,6 +214,7 @@ class PipelineWorker {
   bool submitted_ = false;
   std::optional<pipeline::PipelineOptions> early_options_;  // set_options before any submit
   bool user_cancel_ = false;  // the running update is being cancelled by cancel()
+  bool paused_ = false;       // pause(): pending jobs wait for resume()
   std::shared_ptr<const PipelineSnapshot> latest_;
   std::atomic<int> updates_started_{0};
   std::thread thread_;
