@@ -289,10 +289,12 @@ int App::run() {
   while (true) {
     raw_events.clear();
     // Idle frames wait for input (lavapipe draws on the CPU the renderer needs); busy ones poll.
-    const bool busy = worker.busy() || renderer->busy() || (photo_renderer && photo_renderer->busy()) ||
-                      navigation.moving(now_seconds());
-    if (busy) glfwWaitEventsTimeout(1.0 / 60.0);
-    else glfwWaitEventsTimeout(0.25);
+    // Input wakes the loop at once. Without input: 60 frames a second while the camera moves or
+    // a drag is on, 15 while only background work runs (each frame costs the CPU that the
+    // pipeline and the renderer share with lavapipe), 4 when idle.
+    const bool interactive = navigation.moving(now_seconds()) || mouse_owner.has_value();
+    const bool busy = worker.busy() || renderer->busy() || (photo_renderer && photo_renderer->busy());
+    glfwWaitEventsTimeout(interactive ? 1.0 / 60.0 : busy ? 1.0 / 15.0 : 0.25);
     if (glfwWindowShouldClose(window->window()) && !quit_requested) {
       glfwSetWindowShouldClose(window->window(), GLFW_FALSE);
       quit_requested = true;
