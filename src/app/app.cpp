@@ -402,8 +402,8 @@ int App::run() {
     if (!io.WantTextInput) {
       const auto& ev = raw_events;
       const int C = GLFW_MOD_CONTROL, S = GLFW_MOD_SHIFT;
-      if (pressed(ev, GLFW_KEY_Z, C, true) || pressed(ev, GLFW_KEY_Y, C, true)) pressed(ev, GLFW_KEY_Z, C, true) ? undo() : redo();
-      if (pressed(ev, GLFW_KEY_Z, C | S, true)) redo();
+      if (pressed(ev, GLFW_KEY_Z, C, true)) undo();
+      if (pressed(ev, GLFW_KEY_Z, C | S, true) || pressed(ev, GLFW_KEY_Y, C, true)) redo();
       if (pressed(ev, GLFW_KEY_S, C)) save();
       if (pressed(ev, GLFW_KEY_S, C | S))
         ask_path("Save project as", true, {".coif"}, [this](const auto& p) { save_as(p); });

@@ -142,6 +142,12 @@ class App {
   void fit_photo_view(Slot slot, const Rect& r);
   tools::PhotoViewContext photo_context(Slot slot, const Rect& r) const;
   const std::vector<std::vector<glm::dvec2>>& silhouette(project::ViewSide side, double yaw);
+  /// What a photo view frames: the head's silhouette, down to the shoulders (head-view cm);
+  /// nullopt before the head is loaded.
+  std::optional<std::pair<glm::dvec2, glm::dvec2>> head_box(Slot slot);
+  /// The document view a photo slot shows, or (none yet) a view of the slot's side: what its
+  /// projection and silhouette come from.
+  project::View slot_view(Slot slot) const;
 
   // ---- photo_hair.cpp: the built hair drawn over each photo, from the view's own camera
   void request_photo_hair(Slot slot, const Rect& r, ImVec2 fb_scale);
@@ -152,6 +158,12 @@ class App {
   // ---- view3d.cpp
   const ComposedView& view3d_pixels(const Rect& r, ImVec2 fb_scale);
   void draw_view3d_overlays(const Rect& r, ImDrawList* dl);
+  /// Full-quality settings at w x h: the panel's render_settings with the project's lights and
+  /// hair colour, and the preview's density compensation.
+  render::RenderSettings full_render_settings(int w, int h) const;
+  /// Strands each drawn strand stands for: project count / preview count with
+  /// --preview-strands, else 1.
+  float preview_density() const;
   void view3d_input(const Rect& r);
   void frame_all(const Rect& r);
   tools::VolumeBounds volume_bounds() const;
@@ -196,10 +208,11 @@ class App {
   std::shared_ptr<const head::MeshArrays> head_mesh;
   const void* head_source = nullptr;
   std::shared_ptr<const Strands> shown_strands;
+  /// Bounds of head and shown strands (frame all), kept with them: not recomputed per frame.
+  glm::dvec3 scene_lo{1e30}, scene_hi{-1e30};
   render::LodOrder lod_order;
   render::LodController lod;
   std::uint64_t next_request = 1;
-  std::uint64_t requested_key_id = 0;
   std::string requested_key;     ///< camera + size + strands of the last request
   bool last_request_full = true;
   const Strands* requested_strands = nullptr;  ///< the hair of the last request
@@ -236,7 +249,6 @@ class App {
   std::vector<std::pair<ImVec2, std::string>> drops;
   std::vector<RawEvent> raw_events;  ///< this frame's input, in order  ///< dropped files at window coordinates
   Browser browser;
-  int growth_preview = 0;  ///< panel's strand count field
 };
 
 /// Seconds on a monotonic clock (navigation's `moving` window).

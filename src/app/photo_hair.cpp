@@ -25,9 +25,9 @@ void App::request_photo_hair(Slot slot, const Rect& r, ImVec2 fb) {
   PhotoHair& ph = photo_hair[int(slot)];
   const int w = std::max(16, int(r.width() * fb.x)), h = std::max(16, int(r.height() * fb.y));
   const tools::View2D& v2 = view2d[int(slot)];
-  const int v = doc_view(slot);
-  const project::ViewSide side = v >= 0 ? session.document().views[std::size_t(v)].side : slot_side(slot);
-  const double yaw = v >= 0 ? session.document().views[std::size_t(v)].yaw : 0.0;
+  const project::View view = slot_view(slot);
+  const project::ViewSide side = view.side;
+  const double yaw = view.yaw;
   const std::string key = fmt::format("{}|{}|{}x{}|{},{},{}|{}", int(side), yaw, w, h, v2.center.x, v2.center.y,
                                       v2.pixels_per_cm, static_cast<const void*>(shown_strands.get()));
   if (key == ph.requested_key) return;
@@ -41,13 +41,7 @@ void App::request_photo_hair(Slot slot, const Rect& r, ImVec2 fb) {
   cam.eye = glm::vec3(sketch::to_world(f, v2.center, 300.0));
   cam.up = glm::vec3(f.up);
   cam.ortho_half_height = float(0.5 * r.height() / v2.pixels_per_cm);
-  const project::RenderParams& rp = session.document().parameters.render;
-  render::RenderSettings full = render_settings;
-  full.width = std::uint32_t(w);
-  full.height = std::uint32_t(h);
-  full.key = render::Light{glm::vec3(rp.key_light.position), glm::vec3(rp.key_light.color), float(rp.key_light.intensity)};
-  full.fill = render::Light{glm::vec3(rp.fill_light.position), glm::vec3(rp.fill_light.color), float(rp.fill_light.intensity)};
-  full.hair.base_color = glm::vec3(rp.hair_color);
+  const render::RenderSettings full = full_render_settings(w, h);
   // Half resolution and at most ~6k strands (density-compensated): an overlay, not the render.
   const float fraction = std::min(1.0f, 6000.0f / float(shown_strands->strand_count()));
   RenderRequest req;
@@ -58,10 +52,7 @@ void App::request_photo_hair(Slot slot, const Rect& r, ImVec2 fb) {
   req.settings = render::interactive_settings(full, render::LodState{fraction, 0.5f});
   req.settings.background = glm::vec4(0.0f);
   req.settings.head_holdout = true;
-  float preview = 1.0f;
-  if (options.preview_strands)
-    preview = std::max(1.0f, float(session.document().parameters.growth.strand_count) / float(shown_strands->strand_count()));
-  req.settings.strand_density = preview / fraction;
+  req.settings.strand_density = full.strand_density / fraction;
   if (fraction < 1.0f)
     req.subset = std::make_shared<std::vector<std::uint32_t>>(render::lod_subset(lod_order, fraction));
   ph.requested_key = key;

@@ -143,16 +143,33 @@ void App::update_photo_layer(Slot slot) {
   }
 }
 
-void App::fit_photo_view(Slot slot, const Rect& r) {
-  const glm::dvec2 viewport(r.width(), r.height());
+project::View App::slot_view(Slot slot) const {
+  project::View frame;  // side, yaw and alignment only: cheap to make every frame
   const int v = doc_view(slot);
-  const auto& sil = silhouette(v >= 0 ? session.document().views[std::size_t(v)].side : slot_side(slot),
-                               v >= 0 ? session.document().views[std::size_t(v)].yaw : 0.0);
+  if (v < 0) {
+    frame.side = slot_side(slot);
+    return frame;
+  }
+  const project::View& view = session.document().views[std::size_t(v)];
+  frame.side = view.side;
+  frame.yaw = view.yaw;
+  frame.alignment = view.alignment;
+  return frame;
+}
+
+std::optional<std::pair<glm::dvec2, glm::dvec2>> App::head_box(Slot slot) {
+  const project::View view = slot_view(slot);
   glm::dvec2 lo(1e30), hi(-1e30);
-  for (const auto& loop : sil)
+  for (const auto& loop : silhouette(view.side, view.yaw))
     for (const auto& p : loop) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  if (!(lo.x < hi.x)) return std::nullopt;
   // The hair reaches below the head: show down to the shoulders.
-  if (lo.x < hi.x) tools::fit_head_box(view2d[int(slot)], viewport, lo - glm::dvec2(8, 25), hi + glm::dvec2(8, 6));
+  return std::make_pair(lo - glm::dvec2(8, 25), hi + glm::dvec2(8, 6));
+}
+
+void App::fit_photo_view(Slot slot, const Rect& r) {
+  if (const auto box = head_box(slot))
+    tools::fit_head_box(view2d[int(slot)], glm::dvec2(r.width(), r.height()), box->first, box->second);
   view2d_fitted[int(slot)] = true;
 }
 
@@ -246,8 +263,9 @@ void App::draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl) {
   const project::Document& doc = session.document();
   const glm::dvec2 viewport(r.width(), r.height());
   const tools::View2D& v2 = view2d[int(slot)];
-  const project::ViewSide side = v >= 0 ? doc.views[std::size_t(v)].side : slot_side(slot);
-  const double yaw = v >= 0 ? doc.views[std::size_t(v)].yaw : 0.0;
+  const project::View shown = slot_view(slot);
+  const project::ViewSide side = shown.side;
+  const double yaw = shown.yaw;
   const sketch::ViewFrame frame = sketch::view_frame(side, yaw);
   auto head_px = [&](glm::dvec2 cm) {
     const glm::dvec2 s = tools::head_to_screen(v2, viewport, cm);
@@ -310,9 +328,7 @@ void App::draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl) {
     }
   }
   if (tool == ToolMode::Template) {
-    project::View fallback;
-    fallback.side = slot_side(slot);
-    draw_template_handles(tools::screen_projection(v2, viewport, v >= 0 ? doc.views[std::size_t(v)] : fallback), r, dl);
+    draw_template_handles(tools::screen_projection(v2, viewport, slot_view(slot)), r, dl);
   }
   if (auto band = volume_tool.rubber_band(); band && mouse_owner == slot) {
     const ImVec2 a(r.min.x + float(band->first.x), r.min.y + float(band->first.y));
@@ -330,11 +346,10 @@ void App::photo_view_input(Slot slot, const Rect& r) {
     targets.alignment = &session.document().views[std::size_t(v)].alignment;
     targets.photo_size = glm::dvec2(photos[int(slot)].photo_size);
   }
-  const auto& sil = silhouette(v >= 0 ? session.document().views[std::size_t(v)].side : slot_side(slot), 0.0);
-  glm::dvec2 lo(1e30), hi(-1e30);
-  for (const auto& loop : sil)
-    for (const auto& p : loop) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  if (lo.x < hi.x) targets.head_lo = lo - glm::dvec2(8, 25), targets.head_hi = hi + glm::dvec2(8, 6);
+  if (const auto box = head_box(slot)) targets.head_lo = box->first, targets.head_hi = box->second;
+  const project::View frame_view = slot_view(slot);
+  // Per event: a pan or zoom earlier in the same frame moves the view.
+  auto projection = [&] { return tools::screen_projection(view2d[int(slot)], viewport, frame_view); };
   view2d_controls[int(slot)].set_preset(preset);
   for (const tools::InputEvent& e : view_events(r, raw_events)) {
     if (view2d_controls[int(slot)].handle(e, view2d[int(slot)], viewport, targets)) continue;
@@ -359,7 +374,7 @@ void App::photo_view_input(Slot slot, const Rect& r) {
             for (std::size_t k = 0; k < cu.lifted_control.size(); ++k)
               lifted.push_back({tools::PointRef{cu.view, cu.stroke, int(k)}, glm::dvec3(cu.lifted_control[k])});
           }
-          res = depth_drag.handle(e, doc, v, tools::screen_projection(view2d[int(slot)], viewport, doc.views[std::size_t(v)]), lifted);
+          res = depth_drag.handle(e, doc, v, projection(), lifted);
           if (!depth_drag.message().empty() && depth_drag.message() != status_text) status(depth_drag.message());
           if (res.consumed || depth_drag.dragging()) break;
         }
@@ -370,21 +385,13 @@ void App::photo_view_input(Slot slot, const Rect& r) {
         res = align.handle(e, doc, photo_context(slot, r), targets.photo_size);
         if (!align.message().empty()) status(align.message());
         break;
-      case ToolMode::Volume: {
-        project::View fallback;
-        fallback.side = slot_side(slot);
-        const project::View& view = v >= 0 ? doc.views[std::size_t(v)] : fallback;
-        res = volume_tool.handle(e, tools::screen_projection(view2d[int(slot)], viewport, view), volume_bounds());
+      case ToolMode::Volume:
+        res = volume_tool.handle(e, projection(), volume_bounds());
         if (!volume_tool.message().empty()) status(volume_tool.message());
         break;
-      }
-      case ToolMode::Template: {
-        project::View fallback;
-        fallback.side = slot_side(slot);
-        const project::View& view = v >= 0 ? doc.views[std::size_t(v)] : fallback;
-        res = template_tool.handle(e, doc, tools::screen_projection(view2d[int(slot)], viewport, view));
+      case ToolMode::Template:
+        res = template_tool.handle(e, doc, projection());
         break;
-      }
     }
     const bool released = e.type == tools::EventType::Release;
     if (!res.commands.empty()) apply_all(std::move(res.commands));

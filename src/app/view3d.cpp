@@ -20,6 +20,10 @@ render::Light to_light(const project::Light& l) {
   return render::Light{glm::vec3(l.position), glm::vec3(l.color), static_cast<float>(l.intensity)};
 }
 
+void grow_bounds(glm::dvec3& lo, glm::dvec3& hi, const std::vector<glm::vec3>& points) {
+  for (const auto& p : points) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
+}
+
 ImU32 cell_color(session::CellState s, bool all) {
   switch (s) {
     case session::CellState::Free: return all ? IM_COL32(160, 160, 170, 40) : 0;
@@ -45,37 +49,13 @@ tools::VolumeBounds App::volume_bounds() const {
   return b;
 }
 
-void App::frame_all(const Rect& r) {
-  glm::dvec3 lo(1e30), hi(-1e30);
-  auto grow = [&](const glm::vec3& p) { lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p)); };
-  if (head_mesh) for (const auto& p : head_mesh->positions) grow(p);
-  if (shown_strands) for (const auto& p : shown_strands->positions) grow(p);
-  if (lo.x > hi.x) lo = glm::dvec3(-15), hi = glm::dvec3(15);
-  tools::frame(camera, lo, hi, double(r.width()) / std::max(1.0, double(r.height())));
+float App::preview_density() const {
+  if (!options.preview_strands || !shown_strands || shown_strands->strand_count() == 0) return 1.0f;
+  return std::max(1.0f, float(session.document().parameters.growth.strand_count) /
+                            float(shown_strands->strand_count()));
 }
 
-const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
-  const int w = std::max(16, int(r.width() * fb.x)), h = std::max(16, int(r.height() * fb.y));
-  // What to draw: the snapshot's head and final strands.
-  if (snapshot && snapshot->head && snapshot->head.get() != head_source) {
-    head_source = snapshot->head.get();
-    auto m = std::make_shared<head::MeshArrays>();
-    m->positions = snapshot->head->positions;
-    m->indices = snapshot->head->indices;
-    head_mesh = std::move(m);
-    silhouettes.clear();
-  }
-  if (snapshot && snapshot->strands != shown_strands) {
-    shown_strands = snapshot->strands;
-    if (shown_strands) lod_order = render::lod_order(*shown_strands);
-    lod.reset();
-  }
-  if (!camera_framed && (head_mesh || shown_strands)) {
-    frame_all(r);
-    camera_framed = true;
-  }
-
-  // Full-quality settings from the project's render parameters.
+render::RenderSettings App::full_render_settings(int w, int h) const {
   const project::RenderParams& rp = session.document().parameters.render;
   render::RenderSettings full = render_settings;
   full.width = std::uint32_t(w);
@@ -84,11 +64,45 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
   full.fill = to_light(rp.fill_light);
   full.hair.base_color = glm::vec3(rp.hair_color);
   // A preview grown with fewer strands than the project asks for stands for all of them.
-  float preview_density = 1.0f;
-  if (options.preview_strands && shown_strands && shown_strands->strand_count() > 0)
-    preview_density = std::max(1.0f, float(session.document().parameters.growth.strand_count) /
-                                         float(shown_strands->strand_count()));
-  full.strand_density = preview_density;
+  full.strand_density = preview_density();
+  return full;
+}
+
+void App::frame_all(const Rect& r) {
+  const bool empty = scene_lo.x > scene_hi.x;
+  tools::frame(camera, empty ? glm::dvec3(-15) : scene_lo, empty ? glm::dvec3(15) : scene_hi,
+               double(r.width()) / std::max(1.0, double(r.height())));
+}
+
+const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
+  const int w = std::max(16, int(r.width() * fb.x)), h = std::max(16, int(r.height() * fb.y));
+  // What to draw: the snapshot's head and final strands.
+  const bool new_head = snapshot && snapshot->head && snapshot->head.get() != head_source;
+  const bool new_strands = snapshot && snapshot->strands != shown_strands;
+  if (new_head) {
+    head_source = snapshot->head.get();
+    auto m = std::make_shared<head::MeshArrays>();
+    m->positions = snapshot->head->positions;
+    m->indices = snapshot->head->indices;
+    head_mesh = std::move(m);
+    silhouettes.clear();
+  }
+  if (new_strands) {
+    shown_strands = snapshot->strands;
+    if (shown_strands) lod_order = render::lod_order(*shown_strands);
+    lod.reset();
+  }
+  if (new_head || new_strands) {
+    scene_lo = glm::dvec3(1e30), scene_hi = glm::dvec3(-1e30);
+    if (head_mesh) grow_bounds(scene_lo, scene_hi, head_mesh->positions);
+    if (shown_strands) grow_bounds(scene_lo, scene_hi, shown_strands->positions);
+  }
+  if (!camera_framed && (head_mesh || shown_strands)) {
+    frame_all(r);
+    camera_framed = true;
+  }
+
+  const render::RenderSettings full = full_render_settings(w, h);
 
   const render::Camera cam = tools::to_render_camera(camera);
   const double now = now_seconds();
@@ -117,7 +131,7 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
         const render::LodState st = lod.next(last_frame_ms);
         auto subset = std::make_shared<std::vector<std::uint32_t>>(render::lod_subset(lod_order, st.strand_fraction));
         req.settings = render::interactive_settings(full, st);
-        req.settings.strand_density = preview_density / st.strand_fraction;
+        req.settings.strand_density = full.strand_density / st.strand_fraction;
         req.subset = std::move(subset);
       } else {
         req.settings = full;
@@ -227,10 +241,7 @@ void App::view3d_input(const Rect& r) {
   no.preset = preset;
   navigation.set_options(no);
   tools::FrameTargets targets;
-  glm::dvec3 lo(1e30), hi(-1e30);
-  if (head_mesh) for (const auto& p : head_mesh->positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
-  if (shown_strands) for (const auto& p : shown_strands->positions) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
-  if (lo.x <= hi.x) targets.scene_lo = lo, targets.scene_hi = hi;
+  if (scene_lo.x <= scene_hi.x) targets.scene_lo = scene_lo, targets.scene_hi = scene_hi;
   // F frames the selected strokes (their lifted splines).
   if (snapshot && snapshot->curves && !strokes.selected_strokes().empty()) {
     glm::dvec3 slo(1e30), shi(-1e30);
