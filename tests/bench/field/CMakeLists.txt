@@ -6,3 +6,10 @@ add_executable(coif_bench_field field_bench.cpp)
 target_link_libraries(coif_bench_field PRIVATE coif::field benchmark::benchmark)
 target_include_directories(coif_bench_field PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 coif_target_warnings(coif_bench_field)
+
+# coif_bench_field_floor: the spectrum of the preconditioned operator and the residual the best
+# local repair of a one-stroke edit leaves (what bounds a warm re-solve; see warm_floor.cpp).
+add_executable(coif_bench_field_floor warm_floor.cpp)
+target_link_libraries(coif_bench_field_floor PRIVATE coif::field)
+target_include_directories(coif_bench_field_floor PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
+coif_target_warnings(coif_bench_field_floor)
