@@ -97,13 +97,16 @@ Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOp
 /// in a band and the stroke's flow turns 10 degrees): cells the edit frees start from their old
 /// Dirichlet value (|r| = 0.039 |b|; from 0 it would be 0.33 |b|); a box solve around the changed
 /// cells (FieldOptions::local_margin, src/field/local_correction.h) takes that to 5e-4 |b| (x),
-/// 6e-5 |b| (y, z). The global CG still needs 7 + 5 + 4 iterations against 11 + 11 + 11 cold: the
-/// correction an edit makes is global (it decays only like a power of the distance from the edit,
-/// so a box 2x wider leaves 0.6x the residual), and from its starting residual multigrid-PCG
-/// gains about 0.35-0.4 per iteration, as from a cold start. The re-solve also rebuilds the
-/// system and, when kinds changed, the hierarchy, then normalises and fills the field. Together
-/// that is about 60% of a cold solve's time, not the 30%: that would need the global CG
-/// to start near 1e-5 |b|, which no box of useful size reaches.
+/// 6e-5 |b| (y, z). The global CG still needs 7 + 5 + 4 iterations against 11 + 11 + 11 cold,
+/// and the re-solve also rebuilds the system (and, when kinds changed, the hierarchy), then
+/// normalises and fills the field: about 60% of a cold solve's time, not the 30%.
+/// tests/bench/field/warm_floor.cpp (coif_bench_field_floor) shows why no repair gets much
+/// further: the preconditioned operator's spectrum is continuous (Ritz values 0.36-1.18, no
+/// outliers for deflation or Krylov recycling to remove), so every solve gains ~0.26-0.29 per
+/// iteration, warm or cold; and the correction an edit makes is global, so even the exact
+/// correction inside the box with the exact far field at half resolution outside leaves
+/// 2e-4 |b| (x): at least 9 global iterations plus the box solve, ~37% of a cold solve's
+/// iterations before the fixed costs both solves pay.
 class FieldSolver {
  public:
   explicit FieldSolver(FieldOptions options = {});
