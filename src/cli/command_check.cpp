@@ -1,10 +1,12 @@
 // `coif check PROJECT`: validates a project file and prints every problem by its JSON path.
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include <fmt/core.h>
 
+#include "coif/pipeline/pipeline.h"
 #include "coif/project/project_io.h"
 #include "command.h"
 
@@ -12,7 +14,18 @@ namespace coif::cli {
 namespace {
 
 int run_check(const std::filesystem::path& path) {
-  const std::vector<project::Problem> problems = project::check_project(path);
+  std::vector<project::Problem> problems = project::check_project(path);
+  // A document that reads also gets the checks only a stage can make (styling steps' tools and
+  // parameters), so `check` passes exactly the projects `build` accepts.
+  const bool reads = std::none_of(problems.begin(), problems.end(), [](const project::Problem& p) {
+    return p.severity == project::Severity::Error;
+  });
+  if (reads) {
+    project::LoadOptions lo;
+    lo.check_files = false;
+    if (auto doc = project::load_project(path, lo))
+      for (project::Problem& p : pipeline::check_stage_inputs(*doc)) problems.push_back(std::move(p));
+  }
   int errors = 0, warnings = 0;
   for (const auto& p : problems) {
     const bool is_error = p.severity == project::Severity::Error;

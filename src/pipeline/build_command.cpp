@@ -67,7 +67,15 @@ Result<BuildSummary> run_build(const BuildArgs& args, Progress& progress) {
   PipelineOptions options;
   options.strand_count = args.strands;
   Pipeline pipeline(std::move(*doc), options);
-  COIF_TRY(pipeline.update(progress));
+  if (auto s = pipeline.update(progress); !s) {
+    // A problem with the project's content (a step, a photo) names the project file too.
+    Error e = s.error();
+    const std::string file = args.project.string();
+    if ((e.kind == ErrorKind::BadInput || e.kind == ErrorKind::NotFound) &&
+        e.message.rfind(file, 0) != 0)
+      e.prepend(file);
+    return e;
+  }
 
   const auto t_export = clock::now();
   const Strands& strands = pipeline.strands();

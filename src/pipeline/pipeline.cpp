@@ -345,6 +345,19 @@ struct Pipeline::Impl {
   }
 };
 
+std::vector<project::Problem> check_stage_inputs(const project::Document& doc) {
+  std::vector<project::Problem> out;
+#if COIF_PIPELINE_HAS_STYLING
+  // The seed does not affect the checks; prepare_step's message names the step's field.
+  for (std::size_t i = 0; i < doc.styling.size(); ++i)
+    if (auto prep = styling::prepare_step(doc.styling[i], i, 0); !prep)
+      out.push_back({project::Severity::Error, prep.error().kind, "", prep.error().message});
+#else
+  (void)doc;
+#endif
+  return out;
+}
+
 Pipeline::Pipeline(project::Document doc, PipelineOptions options)
     : impl_(std::make_unique<Impl>(std::move(doc), options)) {}
 Pipeline::~Pipeline() = default;
@@ -384,6 +397,9 @@ Status Pipeline::update(Progress& progress) {
   Impl& m = *impl_;
   using clock = std::chrono::steady_clock;
   for (auto& r : m.reports) r.ran_last_update = false;
+  if (project::has_stage(m.dirty, Stage::Styling))
+    if (const auto problems = check_stage_inputs(m.doc); !problems.empty())
+      return Error{problems.front().kind, problems.front().text()};
 
   // The head: reloaded when the document names another one (or a relative mesh path now
   // resolves elsewhere); everything it feeds (sketch onwards) then recomputes.

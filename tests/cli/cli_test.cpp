@@ -150,6 +150,31 @@ TEST(Cli, CheckReportsTheBadFieldByItsPath) {
   fs::remove_all(dir);
 }
 
+// Styling steps are checked by the styling stage's own rules, so `check` passes exactly what
+// `build` accepts: an unknown tool and an out-of-range parameter are errors naming the step.
+TEST(Cli, CheckReportsABadStylingStep) {
+  const fs::path dir = temp_dir("check-styling");
+  write_file(dir / "front.png", "x");
+  std::string text = minimal_project("front.png");
+  const std::string steps = R"(,
+  "styling": [
+    {"tool": "cut", "params": {"mode": "length", "length": 20}},
+    {"tool": "frizz", "params": {}},
+    {"tool": "wisps", "params": {"k": -3}}
+  ]
+})";
+  text.replace(text.rfind('}'), 1, steps);
+  write_file(dir / "styling.coif", text);
+  const CommandResult r = run_coif({"check", (dir / "styling.coif").string()});
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("styling[1].tool"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("frizz"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("styling[2]"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("styling[0]"), std::string::npos) << "a valid step is no problem: " << r.err;
+  EXPECT_NE(r.err.find("2 error(s)"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
 fs::path example_project() {
   return fs::path(COIF_SOURCE_DIR) / "assets" / "examples" / "long_straight" / "long_straight.coif";
 }

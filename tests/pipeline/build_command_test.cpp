@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "coif/io/strands_io.h"
+#include "coif/pipeline/pipeline.h"
 #include "coif/project/project_io.h"
 #include "test_project.h"
 
@@ -81,6 +82,33 @@ TEST(RunBuild, RefusesBadInputBeforeWork) {
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("--strands"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(args.out));
+}
+
+// A styling step the styling stage would refuse fails the build before the first stage runs
+// (not after growth), names the project file and the step, and writes nothing.
+TEST(RunBuild, RefusesABadStylingStepBeforeAnyStage) {
+  test::TempDir dir("build_bad_step");
+  auto doc = test::small_project(dir.path);
+  project::StylingStep step;
+  step.tool = "frizz";
+  doc.styling.push_back(step);
+  ASSERT_TRUE(project::save_project(doc, dir.path / "hair.coif"));
+  EXPECT_FALSE(check_stage_inputs(doc).empty());
+  BuildArgs args;
+  args.project = dir.path / "hair.coif";
+  args.out = dir.path / "hair.glb";
+  auto r = run_build(args);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().kind, ErrorKind::BadInput);
+  EXPECT_NE(r.error().message.find("hair.coif"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("styling[0].tool"), std::string::npos) << r.error().message;
+  EXPECT_FALSE(std::filesystem::exists(args.out));
+
+  // The pipeline itself: no stage ran, and nothing is marked clean.
+  Pipeline p(doc);
+  ASSERT_FALSE(p.update());
+  for (const StageReport& rep : p.reports()) EXPECT_FALSE(rep.ran_last_update) << to_string(rep.stage);
+  EXPECT_EQ(p.dirty(), project::kAllStages);
 }
 
 }  // namespace

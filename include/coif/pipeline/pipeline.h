@@ -37,6 +37,7 @@
 #include "coif/project/commands.h"
 #include "coif/project/dirty.h"
 #include "coif/project/document.h"
+#include "coif/project/validate.h"
 #include "coif/volume/volume.h"
 #include "coif/volume/voxelize.h"
 
@@ -67,6 +68,11 @@ struct StageReport {
   /// "strands", "points".
   std::vector<std::pair<std::string, double>> sizes;
 };
+
+/// Problems of `doc` that only a stage can judge, found without running anything: every styling
+/// step's tool, parameters and selection. `coif check` reports them, and update() refuses to
+/// start on them, so a bad step fails a build at once instead of after the growth stage.
+std::vector<project::Problem> check_stage_inputs(const project::Document& doc);
 
 struct PipelineOptions {
   /// Overrides parameters.growth.strand_count (`coif build --strands`).
