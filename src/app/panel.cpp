@@ -353,8 +353,7 @@ void App::draw_popups() {
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard it")) {
-      std::error_code ec;
-      std::filesystem::remove(recovery_offer->autosave, ec);
+      session::discard_recovery(*recovery_offer);
       recovery_offer.reset();
       ImGui::CloseCurrentPopup();
     }

@@ -3,7 +3,7 @@
 # for drawing, exports, and the native file dialogs.
 find_package(Threads REQUIRED)
 coif_add_stage(session
-  SOURCES edit_session.cpp autosave.cpp pipeline_worker.cpp export.cpp file_dialog.cpp
+  SOURCES edit_session.cpp autosave.cpp file_lock.cpp pipeline_worker.cpp export.cpp file_dialog.cpp
   PUBLIC_DEPS coif::core coif::project coif::pipeline coif::growth coif::volume glm::glm
               Threads::Threads
   PRIVATE_DEPS coif::io coif::sketch coif::head fmt::fmt nlohmann_json::nlohmann_json)

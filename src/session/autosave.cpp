@@ -1,5 +1,9 @@
 #include "coif/session/autosave.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -11,6 +15,7 @@
 #include "coif/core/atomic_write.h"
 #include "coif/core/log.h"
 #include "coif/project/project_io.h"
+#include "file_lock.h"
 
 namespace coif::session {
 
@@ -61,6 +66,51 @@ void remove_quietly(const fs::path& p) {
   if (ec) log::warning("{}: cannot delete the autosave: {}", p.string(), ec.message());
 }
 
+fs::path lock_path(const fs::path& autosave) { return fs::path(autosave.string() + ".lock"); }
+
+constexpr std::string_view kUntitledPrefix = "untitled", kAutosaveSuffix = ".autosave.coif";
+
+// "untitled.autosave.coif" (before instances) or "untitled-<instance>.autosave.coif".
+bool is_untitled_autosave(const std::string& name) {
+  if (name.size() <= kAutosaveSuffix.size() ||
+      name.compare(name.size() - kAutosaveSuffix.size(), kAutosaveSuffix.size(), kAutosaveSuffix) != 0 ||
+      name.rfind(kUntitledPrefix, 0) != 0)
+    return false;
+  const std::string middle = name.substr(kUntitledPrefix.size(),
+                                         name.size() - kUntitledPrefix.size() - kAutosaveSuffix.size());
+  return middle.empty() || (middle.size() > 1 && middle[0] == '-');
+}
+
+std::string next_instance() {
+  static std::atomic<int> counter{0};
+  return fmt::format("{}-{}", ::getpid(), ++counter);
+}
+
+// The newest untitled autosave whose writer is gone (its lock can be taken) and that reads.
+std::optional<Recovery> find_untitled_recovery(const AutosaveOptions& options) {
+  auto dir = untitled_autosave_dir(options);
+  if (!dir) return std::nullopt;
+  std::error_code ec;
+  std::vector<std::pair<fs::file_time_type, fs::path>> found;
+  for (fs::directory_iterator it(*dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code fe;
+    if (!it->is_regular_file(fe) || !is_untitled_autosave(it->path().filename().string())) continue;
+    const auto t = fs::last_write_time(it->path(), fe);
+    if (!fe) found.emplace_back(t, it->path());
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [time, path] : found) {
+    auto lock = detail::FileLock::try_acquire(lock_path(path));
+    if (!lock) continue;  // its window is still open
+    if (auto doc = read_autosave(path); !doc) {
+      log::warning("ignoring an autosave that cannot be read: {}", doc.error().message);
+      continue;
+    }
+    return Recovery{path, std::nullopt, to_wall(time), std::move(lock)};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Result<fs::path> untitled_autosave_dir(const AutosaveOptions& options) {
@@ -76,11 +126,12 @@ Result<fs::path> untitled_autosave_dir(const AutosaveOptions& options) {
 }
 
 Result<fs::path> autosave_path(const std::optional<fs::path>& project,
-                               const AutosaveOptions& options) {
+                               const AutosaveOptions& options, std::string_view instance) {
   if (!project) {
     auto dir = untitled_autosave_dir(options);
     if (!dir) return dir.error();
-    return *dir / "untitled.autosave.coif";
+    if (instance.empty()) return *dir / fmt::format("{}{}", kUntitledPrefix, kAutosaveSuffix);
+    return *dir / fmt::format("{}-{}{}", kUntitledPrefix, instance, kAutosaveSuffix);
   }
   // "hair.coif" -> "hair.autosave.coif"; a project without the extension keeps its whole name.
   fs::path name = project->filename();
@@ -127,6 +178,7 @@ Result<project::Document> read_autosave(const fs::path& path) {
 
 std::optional<Recovery> find_recovery(const std::optional<fs::path>& project,
                                       const AutosaveOptions& options) {
+  if (!project) return find_untitled_recovery(options);
   auto where = autosave_path(project, options);
   if (!where) return std::nullopt;
   std::error_code ec;
@@ -138,8 +190,8 @@ std::optional<Recovery> find_recovery(const std::optional<fs::path>& project,
     log::warning("ignoring an autosave that cannot be read: {}", autosaved.error().message);
     return std::nullopt;
   }
-  Recovery r{*where, project, to_wall(saved)};
-  if (!project || !fs::exists(*project, ec)) return r;  // nothing else holds this work
+  Recovery r{*where, project, to_wall(saved), nullptr};
+  if (!fs::exists(*project, ec)) return r;  // nothing else holds this work
   const auto project_time = fs::last_write_time(*project, ec);
   if (ec) return r;
   if (saved <= project_time) return std::nullopt;  // the project was saved after the autosave
@@ -152,17 +204,47 @@ std::optional<Recovery> find_recovery(const std::optional<fs::path>& project,
   return r;
 }
 
-Autosave::Autosave(AutosaveOptions options) : options_(std::move(options)) {
+void discard_recovery(const Recovery& recovery) {
+  remove_quietly(recovery.autosave);
+  if (recovery.hold) recovery.hold->remove_file();
+  else if (!recovery.project) remove_quietly(lock_path(recovery.autosave));
+}
+
+Autosave::Autosave(AutosaveOptions options)
+    : options_(std::move(options)), instance_(next_instance()) {
   if (options_.interval.count() <= 0) options_.interval = std::chrono::seconds(120);
+}
+Autosave::~Autosave() = default;
+Autosave::Autosave(Autosave&&) noexcept = default;
+Autosave& Autosave::operator=(Autosave&&) noexcept = default;
+
+void Autosave::forget(const fs::path& path) {
+  remove_quietly(path);
+  if (lock_ && lock_->path() == lock_path(path)) {
+    lock_->remove_file();
+    lock_.reset();
+  }
 }
 
 Status Autosave::write_now(const EditSession& session) {
   if (!session.is_modified()) return {};
-  auto path = autosave_path(session.path(), options_);
+  auto path = autosave_path(session.path(), options_, instance_);
   if (!path) return path.error();
+  // An untitled autosave is locked before it first exists, so recovery in another window never
+  // takes it for an orphan.
+  std::shared_ptr<detail::FileLock> lock;
+  if (!session.path() && !(lock_ && lock_->path() == lock_path(*path))) {
+    std::error_code ec;
+    fs::create_directories(path->parent_path(), ec);
+    lock = detail::FileLock::try_acquire(lock_path(*path));
+    if (!lock)
+      return io_error(fmt::format("{}: cannot create or lock the autosave's lock file; check "
+                                  "that the folder is writable", lock_path(*path).string()));
+  }
   COIF_TRY(write_autosave(session.document(), session.path(), *path));
   // After Save As the session's autosave moved: the old one (often the untitled one) is stale.
-  if (written_ && !same_file(*written_, *path)) remove_quietly(*written_);
+  if (written_ && !same_file(*written_, *path)) forget(*written_);
+  if (lock) lock_ = std::move(lock);
   written_ = *path;
   written_revision_ = session.revision();
   pending_since_.reset();
@@ -175,7 +257,7 @@ Result<bool> Autosave::tick(const EditSession& session, WallClock::time_point no
     pending_since_.reset();
     written_revision_.reset();
     if (written_) {
-      remove_quietly(*written_);
+      forget(*written_);
       written_.reset();
     }
     return false;
@@ -198,14 +280,15 @@ Status Autosave::recover(EditSession& session, const Recovery& recovery) {
   if (!doc) return doc.error();
   session.reset(std::move(*doc), recovery.project, true);
   written_ = recovery.autosave;
+  lock_ = recovery.hold;
   written_revision_ = session.revision();
   pending_since_.reset();
   return {};
 }
 
 void Autosave::discard(const EditSession& session) {
-  if (auto path = autosave_path(session.path(), options_)) remove_quietly(*path);
-  if (written_) remove_quietly(*written_);
+  if (auto path = autosave_path(session.path(), options_, instance_)) forget(*path);
+  if (written_) forget(*written_);
   written_.reset();
   written_revision_.reset();
   pending_since_.reset();

@@ -1,5 +1,7 @@
 #include "coif/session/autosave.h"
 
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include "coif/project/project_io.h"
@@ -126,12 +128,15 @@ TEST(Autosave, UntitledGoesToTheStateFolderAndMovesOnSaveAs) {
   const WallClock::time_point t0{};
   EXPECT_FALSE(*a.tick(s, t0));
   ASSERT_TRUE(*a.tick(s, t0 + 1s));
-  const fs::path untitled = dir.path / "state" / "untitled.autosave.coif";
+  const fs::path untitled = *autosave_path(std::nullopt, options_in(dir.path), a.instance());
+  EXPECT_EQ(untitled.parent_path(), dir.path / "state");
   ASSERT_TRUE(fs::exists(untitled));
+  ASSERT_TRUE(fs::exists(untitled.string() + ".lock"));
 
   ASSERT_TRUE(s.save_as(dir.path / "named.coif"));
   a.discard(s);
   EXPECT_FALSE(fs::exists(untitled));
+  EXPECT_FALSE(fs::exists(untitled.string() + ".lock"));
   EXPECT_FALSE(fs::exists(dir.path / "named.autosave.coif"));
 }
 
@@ -228,6 +233,82 @@ TEST(Recovery, RecoverKeepsTheRealPathAndIsModified) {
   a.discard(next);
   EXPECT_FALSE(fs::exists(r->autosave));
   EXPECT_FALSE(find_recovery(path, o));
+}
+
+// Two untitled windows (two Autosave instances; flock locks conflict inside one process too)
+// keep their own autosaves; a window's autosave is offered only once that window is gone, to
+// one window at a time, the newest first; declining deletes it with its lock file.
+TEST(Recovery, UntitledAutosavesBelongToTheirWindow) {
+  TempDir dir("two_windows");
+  const auto o = options_in(dir.path, 1s);
+  const WallClock::time_point t0{};
+  EditSession first(test::one_stroke_document()), second(test::one_stroke_document());
+  ASSERT_TRUE(first.apply(project::SetName{"first"}));
+  ASSERT_TRUE(second.apply(project::SetName{"second"}));
+  auto a = std::make_unique<Autosave>(o);
+  auto b = std::make_unique<Autosave>(o);
+  EXPECT_NE(a->instance(), b->instance());
+  for (Autosave* w : {a.get(), b.get()}) {
+    EditSession& s = w == a.get() ? first : second;
+    EXPECT_FALSE(*w->tick(s, t0));
+    ASSERT_TRUE(*w->tick(s, t0 + 1s));
+  }
+  const fs::path fa = *a->written(), fb = *b->written();
+  ASSERT_NE(fa, fb);
+  EXPECT_EQ(read_autosave(fa)->name, "first");
+  EXPECT_EQ(read_autosave(fb)->name, "second");
+  EXPECT_FALSE(find_recovery(std::nullopt, o)) << "both windows are open";
+
+  // The first window crashes (its object goes without discard), then the second one: the
+  // newest orphan is offered first, and while that offer is open nobody else gets it.
+  set_mtime(fa, fs::file_time_type::clock::now() - 10s);
+  a.reset();
+  auto offer = find_recovery(std::nullopt, o);
+  ASSERT_TRUE(offer);
+  EXPECT_EQ(offer->autosave, fa);
+  b.reset();
+  offer = find_recovery(std::nullopt, o);
+  ASSERT_TRUE(offer);
+  EXPECT_EQ(offer->autosave, fb) << "the newer orphan first";
+  const auto other = find_recovery(std::nullopt, o);
+  ASSERT_TRUE(other);
+  EXPECT_EQ(other->autosave, fa) << "the offered one is held by its offer";
+
+  // Declining deletes the file and its lock; recovering adopts the file until Save As.
+  discard_recovery(*offer);
+  EXPECT_FALSE(fs::exists(fb));
+  EXPECT_FALSE(fs::exists(fb.string() + ".lock"));
+  EditSession recovered;
+  Autosave c(o);
+  ASSERT_TRUE(c.recover(recovered, *other));
+  EXPECT_EQ(recovered.document().name, "first");
+  EXPECT_FALSE(find_recovery(std::nullopt, o)) << "adopted by a live window";
+  ASSERT_TRUE(recovered.apply(project::SetName{"first, recovered"}));
+  EXPECT_FALSE(*c.tick(recovered, t0));
+  ASSERT_TRUE(*c.tick(recovered, t0 + 1s));
+  EXPECT_FALSE(fs::exists(fa)) << "its own autosave replaces the adopted one";
+  EXPECT_FALSE(fs::exists(fa.string() + ".lock"));
+  ASSERT_TRUE(recovered.save_as(dir.path / "kept.coif"));
+  c.discard(recovered);
+  EXPECT_FALSE(fs::exists(*autosave_path(std::nullopt, o, c.instance())));
+}
+
+// Autosaves written before instances ("untitled.autosave.coif") are still offered.
+TEST(Recovery, TheUntitledAutosaveOfEarlierBuildsIsOffered) {
+  TempDir dir("legacy");
+  const auto o = options_in(dir.path, 1s);
+  const fs::path legacy = *autosave_path(std::nullopt, o);
+  EXPECT_EQ(legacy.filename(), "untitled.autosave.coif");
+  project::Document doc = test::one_stroke_document();
+  doc.name = "older";
+  fs::create_directories(legacy.parent_path());
+  ASSERT_TRUE(write_autosave(doc, std::nullopt, legacy));
+  const auto offer = find_recovery(std::nullopt, o);
+  ASSERT_TRUE(offer);
+  EXPECT_EQ(offer->autosave, legacy);
+  discard_recovery(*offer);
+  EXPECT_FALSE(fs::exists(legacy));
+  EXPECT_FALSE(find_recovery(std::nullopt, o));
 }
 
 // An untitled document's relative photo paths are relative to its base_dir, not to the state

@@ -6,8 +6,13 @@
 // so tests need not sleep) to a file of its own, never to the project:
 //   project "dir/hair.coif"  ->  "dir/hair.autosave.coif"   (same folder: the document's relative
 //                                                            photo paths resolve the same way)
-//   untitled                 ->  "$XDG_STATE_HOME/coif/untitled.autosave.coif"
+//   untitled                 ->  "$XDG_STATE_HOME/coif/untitled-<instance>.autosave.coif"
 //                                (XDG_STATE_HOME unset or relative: "$HOME/.local/state")
+// Every Autosave object is an instance ("<pid>-<n>"), so two untitled windows never write over
+// each other's work. The instance holds an advisory lock on "<autosave>.lock" while it owns its
+// untitled autosave; the kernel drops it when the process ends, crash or not. Recovery offers
+// only untitled autosaves whose lock it can take (their writer is gone), the newest first, and
+// keeps the lock while the offer is open, so a second window starting meanwhile skips it.
 // The autosave file is an ordinary project file with one extra top-level key that older and
 // newer builds keep as an unknown key:
 //   "coif_autosave": {"base_dir": "/abs/folder", "project": "/abs/hair.coif" | null}
@@ -21,7 +26,10 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include "coif/core/result.h"
 #include "coif/project/document.h"
@@ -44,9 +52,11 @@ struct AutosaveOptions {
 /// $HOME/.local/state/coif. NotFound when neither variable is set to an absolute path.
 Result<std::filesystem::path> untitled_autosave_dir(const AutosaveOptions& options = {});
 
-/// Where the autosave of `project` (nullopt = untitled) lives (see the top of this file).
+/// Where the autosave of `project` lives (see the top of this file); untitled (nullopt): that of
+/// the Autosave `instance`, or "untitled.autosave.coif" (the name before instances) when empty.
 Result<std::filesystem::path> autosave_path(const std::optional<std::filesystem::path>& project,
-                                            const AutosaveOptions& options = {});
+                                            const AutosaveOptions& options = {},
+                                            std::string_view instance = {});
 
 /// Writes `doc` as an autosave file at `path` (atomic, no ".bak"), recording doc.base_dir and
 /// `project` under kAutosaveKey. Refuses to write over `project` itself.
@@ -54,19 +64,28 @@ Status write_autosave(const project::Document& doc,
                       const std::optional<std::filesystem::path>& project,
                       const std::filesystem::path& path);
 
+namespace detail {
+class FileLock;
+}
+
 /// An autosave file offered at start-up.
 struct Recovery {
   std::filesystem::path autosave;                ///< the autosave file
   std::optional<std::filesystem::path> project;  ///< the project it belongs to (nullopt: untitled)
   WallClock::time_point saved_at;                ///< the autosave's modification time
+  /// Untitled: the autosave's lock, held while this offer lives (see the top of this file).
+  std::shared_ptr<detail::FileLock> hold;
 };
 
-/// The autosave of `project` (nullopt: the untitled one) when there is one worth offering: it
-/// exists, reads as a project, and either the project file is gone or the autosave is newer
-/// than it and holds a different document. nullopt otherwise (also when it cannot be read:
-/// an unreadable autosave is logged as a warning, never an error at start-up).
+/// The autosave of `project` when there is one worth offering: it exists, reads as a project,
+/// and either the project file is gone or the autosave is newer than it and holds a different
+/// document. Untitled (nullopt): the newest untitled autosave that reads and whose writer is gone.
+/// nullopt otherwise (an unreadable autosave is logged as a warning, never an error at start-up).
 std::optional<Recovery> find_recovery(const std::optional<std::filesystem::path>& project,
                                       const AutosaveOptions& options = {});
+
+/// Deletes an offered autosave the user declined (and its lock file).
+void discard_recovery(const Recovery& recovery);
 
 /// Reads an autosave file: the document with kAutosaveKey removed and base_dir restored.
 Result<project::Document> read_autosave(const std::filesystem::path& path);
@@ -76,6 +95,9 @@ Result<project::Document> read_autosave(const std::filesystem::path& path);
 class Autosave {
  public:
   explicit Autosave(AutosaveOptions options = {});
+  ~Autosave();
+  Autosave(Autosave&&) noexcept;
+  Autosave& operator=(Autosave&&) noexcept;
 
   /// Writes the autosave when the session has had unsaved, not yet autosaved changes for at
   /// least options.interval (measured from the first tick that saw them). Returns true when it
@@ -100,9 +122,17 @@ class Autosave {
   /// The file this object last wrote, if it still exists as far as it knows.
   const std::optional<std::filesystem::path>& written() const { return written_; }
   const AutosaveOptions& options() const { return options_; }
+  /// This object's name among the instances writing untitled autosaves ("<pid>-<n>").
+  const std::string& instance() const { return instance_; }
 
  private:
+  /// Deletes `path` (written earlier) and, when it is the untitled autosave this object holds
+  /// locked, the lock file and the lock.
+  void forget(const std::filesystem::path& path);
+
   AutosaveOptions options_;
+  std::string instance_;
+  std::shared_ptr<detail::FileLock> lock_;         ///< of the untitled autosave written_ names
   std::optional<std::uint64_t> written_revision_;  ///< session revision last written
   std::optional<WallClock::time_point> pending_since_;
   std::optional<std::filesystem::path> written_;
