@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <unordered_set>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -38,6 +39,10 @@ glm::dvec3 G(const Point3& p) { return {p.x(), p.y(), p.z()}; }
 Point3 C(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
 
 constexpr double kMinRayDistance = 1e-7;
+// A hit this far beyond max_distance still counts: a segment query and a ray construct the same
+// hit point to within rounding (1e-14 cm here), and a cast of exactly a hit's distance must find
+// it whichever query answered.
+constexpr double kMaxDistanceSlack = 1e-9;
 
 }  // namespace
 
@@ -241,26 +246,40 @@ std::optional<RayHit> HeadModel::ray_cast(const glm::dvec3& origin, const glm::d
   const double len = glm::length(direction);
   if (!(len > 0.0) || !std::isfinite(len)) return std::nullopt;
   const glm::dvec3 d = direction / len;
-  const Ray3 ray(C(origin), Vector3(d.x, d.y, d.z));
-  using Hit = Tree::Intersection_and_primitive_id<Ray3>::Type;
-  std::vector<Hit> hits;
-  impl_->tree.all_intersections(ray, std::back_inserter(hits));
   double best = std::numeric_limits<double>::infinity();
   int best_face = -1;
-  for (const Hit& h : hits) {
-    double t = std::numeric_limits<double>::infinity();
-    if (const Point3* p = boost::get<Point3>(&h.first)) {
-      t = glm::dot(G(*p) - origin, d);
-    } else if (const Kernel::Segment_3* s = boost::get<Kernel::Segment_3>(&h.first)) {
-      // The ray runs inside the triangle's plane: its entry point is the nearer end.
-      const double t0 = glm::dot(G(s->source()) - origin, d), t1 = glm::dot(G(s->target()) - origin, d);
-      t = std::min(t0, t1) > kMinRayDistance ? std::min(t0, t1) : std::max(t0, t1);
+  // A short cast (a growing strand's next step) asks the tree about a segment: it visits only
+  // the boxes near the step, where a ray would descend to every triangle it meets beyond it.
+  auto nearest = [&](const auto& query) {
+    using Hit = typename Tree::template Intersection_and_primitive_id<
+        std::decay_t<decltype(query)>>::Type;
+    std::vector<Hit> hits;
+    impl_->tree.all_intersections(query, std::back_inserter(hits));
+    for (const Hit& h : hits) {
+      double t = std::numeric_limits<double>::infinity();
+      if (const Point3* p = boost::get<Point3>(&h.first)) {
+        t = glm::dot(G(*p) - origin, d);
+      } else if (const Kernel::Segment_3* s = boost::get<Kernel::Segment_3>(&h.first)) {
+        // The ray runs inside the triangle's plane: its entry point is the nearer end.
+        const double t0 = glm::dot(G(s->source()) - origin, d),
+                     t1 = glm::dot(G(s->target()) - origin, d);
+        t = std::min(t0, t1) > kMinRayDistance ? std::min(t0, t1) : std::max(t0, t1);
+      }
+      const int face = static_cast<int>(h.second);
+      if (t > kMinRayDistance && t <= max_distance + kMaxDistanceSlack &&
+          (t < best || (t == best && face < best_face))) {
+        best = t;
+        best_face = face;
+      }
     }
-    const int face = static_cast<int>(h.second);
-    if (t > kMinRayDistance && t <= max_distance && (t < best || (t == best && face < best_face))) {
-      best = t;
-      best_face = face;
-    }
+  };
+  const double span = glm::length(impl_->hi - impl_->lo);
+  if (max_distance < span) {
+    // Longer by the slack, so a hit at max_distance is not lost to the rounding of the end point.
+    const glm::dvec3 end = origin + (max_distance + 2 * kMaxDistanceSlack) * d;
+    nearest(Kernel::Segment_3(C(origin), C(end)));
+  } else {
+    nearest(Ray3(C(origin), Vector3(d.x, d.y, d.z)));
   }
   if (best_face < 0) return std::nullopt;
   RayHit hit;

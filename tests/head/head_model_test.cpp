@@ -142,6 +142,42 @@ TEST(HeadModel, RayCastsAgreeWithInsideTest) {
   EXPECT_FALSE(m.ray_cast({0, 30, 0}, {0, -1, 0}, 5.0).has_value()) << "max_distance";
 }
 
+// A short cast (max_distance below the model's size: the growth stage's steps) is answered from
+// a segment query; it must find exactly what the unbounded ray finds within that distance,
+// including hits right at max_distance and steps that start on the surface.
+TEST(HeadModel, ShortCastsAgreeWithTheRay) {
+  const HeadModel& m = canonical_model();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), len(0.05, 3.0);
+  int hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // Points near the surface, where strands slide along the skin.
+    const glm::dvec3 a = glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)));
+    const auto near = m.closest(glm::dvec3(0, -8, 0) + 25.0 * a);
+    const glm::dvec3 o = near.point + 1.5 * unit(rng) * near.normal;
+    const glm::dvec3 d = glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)));
+    const double h = len(rng);
+    const auto ray = m.ray_cast(o, d);
+    const auto cast = m.ray_cast(o, d, h);
+    const bool ray_within = ray && ray->distance <= h;
+    ASSERT_EQ(cast.has_value(), ray_within) << "cast " << i << " h " << h
+                                            << " ray distance " << (ray ? ray->distance : -1);
+    if (!cast) continue;
+    ++hits;
+    EXPECT_NEAR(cast->distance, ray->distance, 1e-9) << "cast " << i;
+    EXPECT_EQ(cast->face, ray->face) << "cast " << i;
+    // Exactly at max_distance still counts.
+    const auto at_end = m.ray_cast(o, d, ray->distance);
+    ASSERT_TRUE(at_end) << "cast " << i;
+    EXPECT_EQ(at_end->face, ray->face);
+    // Starting on the hit point, the cast leaves it (t > 1e-7) like the ray.
+    const auto from_hit = m.ray_cast(ray->point, d, 1.0);
+    const auto from_hit_ray = m.ray_cast(ray->point, d);
+    EXPECT_EQ(from_hit.has_value(), from_hit_ray && from_hit_ray->distance <= 1.0) << "cast " << i;
+  }
+  EXPECT_GT(hits, 2000);
+}
+
 // Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).
 glm::dvec3 closest_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;

@@ -70,8 +70,10 @@ class HeadModel {
   glm::dvec3 bounds_min() const;
   glm::dvec3 bounds_max() const;
 
-  /// Nearest hit along origin + t*direction for t in (1e-7 cm, max_distance] (direction need not
-  /// be unit; distance is in cm). The lower bound lets a ray leave the surface point it starts on.
+  /// Nearest hit along origin + t*direction for t in (1e-7 cm, max_distance + 1e-9 cm] (direction
+  /// need not be unit; distance is in cm). The lower bound lets a ray leave the surface point it
+  /// starts on; the upper slack keeps a hit at exactly max_distance whatever the rounding. A cast
+  /// shorter than the model asks the AABB tree about a segment, which visits only nearby boxes.
   std::optional<RayHit> ray_cast(const glm::dvec3& origin, const glm::dvec3& direction,
                                  double max_distance = 1e9) const;
   /// True when p is inside the closed surface (points on the surface count as inside).
