@@ -29,7 +29,7 @@ SIDES = {
 # Per view, the surfaces to sketch: each a list of root azimuths in degrees (0 = the face, 90 =
 # the subject's left, 180 = the back), neighbouring strokes of one guide surface.
 PLAN = {
-    "front": [[-60.0, -45.0], [45.0, 60.0]],
+    "front": [[-60.0, -45.0], [70.0, 85.0]],
     "left": [[95.0, 110.0], [125.0, 140.0]],
     "back": [[140.0, 160.0], [200.0, 220.0]],
 }
