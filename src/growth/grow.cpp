@@ -182,7 +182,7 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
     if ((near_[g.index(cp)] || near_[iq]) &&
         distance_bound(g, centre_dist_, p) <= h * (1 + 1e-9)) {
       ++out.body_tests;
-      if (head_->ray_cast(p, d, h)) { out.stop = GrowStop::Body; break; }
+      if (head_->segment_hits(p, q)) { out.stop = GrowStop::Body; break; }
     }
     poly.push_back(q);
     travelled += h;

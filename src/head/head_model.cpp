@@ -291,6 +291,14 @@ std::optional<RayHit> HeadModel::ray_cast(const glm::dvec3& origin, const glm::d
   return hit;
 }
 
+bool HeadModel::segment_hits(const glm::dvec3& a, const glm::dvec3& b) const {
+  const double len = glm::length(b - a);
+  if (!(len > kMinRayDistance) || !std::isfinite(len)) return false;
+  const glm::dvec3 d = (b - a) / len;
+  return impl_->tree.do_intersect(
+      Kernel::Segment_3(C(a + kMinRayDistance * d), C(b + kMaxDistanceSlack * d)));
+}
+
 bool HeadModel::inside(const glm::dvec3& p) const {
   return (*impl_->side)(C(p)) != CGAL::ON_UNBOUNDED_SIDE;
 }

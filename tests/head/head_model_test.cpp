@@ -162,6 +162,7 @@ TEST(HeadModel, ShortCastsAgreeWithTheRay) {
     const bool ray_within = ray && ray->distance <= h;
     ASSERT_EQ(cast.has_value(), ray_within) << "cast " << i << " h " << h
                                             << " ray distance " << (ray ? ray->distance : -1);
+    ASSERT_EQ(m.segment_hits(o, o + h * d), ray_within) << "segment " << i;
     if (!cast) continue;
     ++hits;
     EXPECT_NEAR(cast->distance, ray->distance, 1e-9) << "cast " << i;

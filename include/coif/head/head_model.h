@@ -76,6 +76,10 @@ class HeadModel {
   /// shorter than the model asks the AABB tree about a segment, which visits only nearby boxes.
   std::optional<RayHit> ray_cast(const glm::dvec3& origin, const glm::dvec3& direction,
                                  double max_distance = 1e9) const;
+  /// Whether the segment from a to b meets the surface, a itself excluded as in ray_cast (the
+  /// segment starts 1e-7 cm along it): ray_cast(a, b - a, |b - a|) without finding the nearest
+  /// hit, so the AABB tree stops at the first triangle it meets (the growth stage's body test).
+  bool segment_hits(const glm::dvec3& a, const glm::dvec3& b) const;
   /// True when p is inside the closed surface (points on the surface count as inside).
   bool inside(const glm::dvec3& p) const;
   SurfacePoint closest(const glm::dvec3& p) const;
