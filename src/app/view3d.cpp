@@ -9,16 +9,13 @@
 
 #include "app_state.h"
 #include "coif/core/log.h"
+#include "coif/render/project_look.h"
 
 namespace coif::app {
 
 std::vector<tools::InputEvent> view_events(const Rect& r, const std::vector<RawEvent>& raw);
 
 namespace {
-
-render::Light to_light(const project::Light& l) {
-  return render::Light{glm::vec3(l.position), glm::vec3(l.color), static_cast<float>(l.intensity)};
-}
 
 void grow_bounds(glm::dvec3& lo, glm::dvec3& hi, const std::vector<glm::vec3>& points) {
   for (const auto& p : points) lo = glm::min(lo, glm::dvec3(p)), hi = glm::max(hi, glm::dvec3(p));
@@ -56,13 +53,10 @@ float App::preview_density() const {
 }
 
 render::RenderSettings App::full_render_settings(int w, int h) const {
-  const project::RenderParams& rp = session.document().parameters.render;
   render::RenderSettings full = render_settings;
   full.width = std::uint32_t(w);
   full.height = std::uint32_t(h);
-  full.key = to_light(rp.key_light);
-  full.fill = to_light(rp.fill_light);
-  full.hair.base_color = glm::vec3(rp.hair_color);
+  render::apply_project_look(session.document().parameters.render, full);
   // A preview grown with fewer strands than the project asks for stands for all of them.
   full.strand_density = preview_density();
   return full;

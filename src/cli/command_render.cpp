@@ -20,6 +20,7 @@
 #include "coif/pipeline/pipeline.h"
 #include "coif/project/project_io.h"
 #include "coif/render/hair_renderer.h"
+#include "coif/render/project_look.h"
 #include "coif/sketch/alignment.h"
 #include "coif/sketch/splines_command.h"
 #include "command.h"
@@ -129,16 +130,7 @@ int run_render(const RenderOptions& o) {
   settings.width = width;
   settings.height = height;
   settings.shadow.enabled = !o.no_shadows;
-  if (built) {
-    // The project's lights and hair colour.
-    const project::RenderParams& r = built->document().parameters.render;
-    auto light = [](const project::Light& l) {
-      return render::Light{glm::vec3(l.position), glm::vec3(l.color), static_cast<float>(l.intensity)};
-    };
-    settings.key = light(r.key_light);
-    settings.fill = light(r.fill_light);
-    settings.hair.base_color = glm::vec3(r.hair_color);
-  }
+  if (built) render::apply_project_look(built->document().parameters.render, settings);
   if (!o.key_light.empty()) settings.key.position = {o.key_light[0], o.key_light[1], o.key_light[2]};
   if (Status ok = render::validate(settings); !ok) return report(ok.error());
 
