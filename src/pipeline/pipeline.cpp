@@ -456,6 +456,14 @@ Status Pipeline::update(Progress& progress) {
   return {};
 }
 
+const sketch::Sketch* Pipeline::sketch() const {
+#if COIF_PIPELINE_HAS_SURFACES
+  return impl_->sketch ? &*impl_->sketch : nullptr;
+#else
+  return nullptr;
+#endif
+}
+
 const head::HeadModel& Pipeline::head() const {
   assert(impl_->head);
   return *impl_->head;

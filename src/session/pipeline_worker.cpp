@@ -149,15 +149,11 @@ std::vector<ViewField> view_fields(const pipeline::Pipeline& p) {
   return out;
 }
 
-// The pipeline keeps its sketch to itself, so the splines for drawing are built again from the
-// same inputs (a few milliseconds: no photo is read, the fields are the pipeline's).
+// The pipeline's own splines, sampled for drawing (none before the sketch stage has run).
 std::vector<StrokeCurves> stroke_curves(const pipeline::Pipeline& p) {
   std::vector<StrokeCurves> out;
-  auto sketch = sketch::build_sketch(p.document(), p.head(), p.view_fields());
-  if (!sketch) {
-    log::warning("stroke curves for drawing: {}", sketch.error().message);
-    return out;
-  }
+  const sketch::Sketch* sketch = p.sketch();
+  if (sketch == nullptr) return out;
   constexpr int kSamplesPerSegment = 12;
   for (std::size_t v = 0; v < sketch->views.size(); ++v) {
     const auto& strokes = sketch->views[v].strokes;

@@ -41,6 +41,10 @@
 #include "coif/volume/volume.h"
 #include "coif/volume/voxelize.h"
 
+namespace coif::sketch {
+struct Sketch;
+}
+
 namespace coif::pipeline {
 
 /// The stages the Pipeline reports on, in data-flow order (head first: it is loaded once and
@@ -110,6 +114,9 @@ class Pipeline {
   const head::HeadModel& head() const;
   /// One per view (empty where a view needs no field).
   const std::vector<imaging::OrientationField>& view_fields() const;
+  /// The sketch stage's strokes (fitted, snapped and lifted), for drawing them; nullptr before
+  /// it ran, after it failed, and in a build without the sketch and surfaces stages.
+  const sketch::Sketch* sketch() const;
   /// The guide surfaces (sketched, then templates) as the volume stage borrows them; they
   /// point into the pipeline's cache and stay valid until the next update().
   std::vector<volume::SurfaceView> surface_views() const;
