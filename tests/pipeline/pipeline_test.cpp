@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "coif/project/validate.h"
+#include "coif/sketch/sketch.h"
 #include "test_project.h"
 
 namespace coif::pipeline {
@@ -127,6 +128,8 @@ TEST_F(PipelineTest, SeedEditRegrowsDifferentHair) {
 TEST_F(PipelineTest, StrokeEditRecomputesFromSketchWithoutReloadingPhotos) {
   Pipeline& p = *pipeline_;
   const Runs before = runs(p);
+  ASSERT_NE(p.sketch(), nullptr);
+  const auto control_before = p.sketch()->views.at(0).strokes.at(0).photo.control;
   project::SetStrokePoints move;
   move.view = 0;
   move.stroke = 0;
@@ -137,6 +140,9 @@ TEST_F(PipelineTest, StrokeEditRecomputesFromSketchWithoutReloadingPhotos) {
   ASSERT_TRUE(p.apply(move));
   ASSERT_TRUE(p.update());
   EXPECT_EQ(reran(before, runs(p)), from(PipelineStage::Sketch));
+  // The sketch the pipeline lends out is the new one.
+  ASSERT_NE(p.sketch(), nullptr);
+  EXPECT_NE(p.sketch()->views.at(0).strokes.at(0).photo.control, control_before);
   // The field re-solve started from the previous solution (same grid).
   const auto& sizes = p.report(PipelineStage::Field).sizes;
   EXPECT_EQ(sizes.back().first, "warm");
