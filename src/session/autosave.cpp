@@ -92,12 +92,25 @@ std::optional<Recovery> find_untitled_recovery(const AutosaveOptions& options) {
   if (!dir) return std::nullopt;
   std::error_code ec;
   std::vector<std::pair<fs::file_time_type, fs::path>> found;
+  std::vector<fs::path> stray_locks;
   for (fs::directory_iterator it(*dir, ec), end; !ec && it != end; it.increment(ec)) {
     std::error_code fe;
-    if (!it->is_regular_file(fe) || !is_untitled_autosave(it->path().filename().string())) continue;
+    if (!it->is_regular_file(fe)) continue;
+    const std::string name = it->path().filename().string();
+    if (name.size() > 5 && name.compare(name.size() - 5, 5, ".lock") == 0 &&
+        is_untitled_autosave(name.substr(0, name.size() - 5)) &&
+        !fs::exists(it->path().parent_path() / name.substr(0, name.size() - 5), fe)) {
+      stray_locks.push_back(it->path());
+      continue;
+    }
+    if (!is_untitled_autosave(name)) continue;
     const auto t = fs::last_write_time(it->path(), fe);
     if (!fe) found.emplace_back(t, it->path());
   }
+  // Lock files whose autosave is gone (deleted by hand, or a window that died between the two)
+  // are removed once nobody holds them.
+  for (const fs::path& l : stray_locks)
+    if (auto held = detail::FileLock::try_acquire(l)) held->remove_file();
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& [time, path] : found) {
     auto lock = detail::FileLock::try_acquire(lock_path(path));

@@ -309,6 +309,18 @@ TEST(Recovery, TheUntitledAutosaveOfEarlierBuildsIsOffered) {
   discard_recovery(*offer);
   EXPECT_FALSE(fs::exists(legacy));
   EXPECT_FALSE(find_recovery(std::nullopt, o));
+
+  // A lock file left without its autosave is cleaned up by the next search, unless held.
+  const fs::path stray = legacy.parent_path() / "untitled-1-1.autosave.coif.lock";
+  test::write_file(stray, "");
+  Autosave live(o);
+  EditSession s(test::one_stroke_document());
+  ASSERT_TRUE(s.apply(project::SetName{"live"}));
+  ASSERT_TRUE(live.write_now(s));
+  EXPECT_FALSE(find_recovery(std::nullopt, o));
+  EXPECT_FALSE(fs::exists(stray));
+  EXPECT_TRUE(fs::exists(*live.written()));
+  EXPECT_TRUE(fs::exists(live.written()->string() + ".lock")) << "a live window's lock stays";
 }
 
 // An untitled document's relative photo paths are relative to its base_dir, not to the state
