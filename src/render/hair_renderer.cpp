@@ -40,6 +40,7 @@ static_assert(sizeof(CameraGPU) == 128);
 static_assert(sizeof(FrameConstants) == 2 * 128 + 14 * 16);
 
 constexpr VkDeviceSize kNodeBytes = 20;  // struct Node in shaders/ppll.glsl
+constexpr VkDeviceSize kOutColorBytes = 16;  // per pixel: the resolve's float RGBA
 constexpr std::uint32_t kMaxK = 32;
 constexpr std::uint32_t kTimestampCount = 5;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
@@ -518,6 +519,19 @@ Status HairRenderer::Impl::ensure_buffer(Buffer& b, VkDeviceSize bytes, VkBuffer
 }
 
 Status HairRenderer::Impl::ensure_targets(std::uint32_t w, std::uint32_t h, std::uint32_t s) {
+  // The resolve writes the whole image to one storage buffer of float RGBA: say so before any
+  // allocation fails with a buffer-level message (about 8.4 million pixels on lavapipe: 3840 x
+  // 2160 fits, 4096 x 2160 does not).
+  const VkDeviceSize range = ctx.properties.limits.maxStorageBufferRange;
+  if (VkDeviceSize(w) * h * kOutColorBytes > range) {
+    const auto most = static_cast<std::uint64_t>(range / kOutColorBytes);
+    const auto side = static_cast<std::uint64_t>(std::sqrt(double(most)));
+    return bad_input(fmt::format(
+        "render: a {} x {} image needs {:.0f} MiB for its colour buffer, more than {} allows in "
+        "one buffer ({:.0f} MiB): at most {} pixels here (e.g. {} x {}); lower the width and height",
+        w, h, double(VkDeviceSize(w) * h * kOutColorBytes) / (1 << 20), ctx.device_name(),
+        double(range) / (1 << 20), most, side, side));
+  }
   auto framebuffer = [&](VkRenderPass rp, std::initializer_list<VkImageView> views,
                          std::uint32_t fw, std::uint32_t fh) -> Result<UniqueFramebuffer> {
     std::vector<VkImageView> v(views);
@@ -579,7 +593,7 @@ Status HairRenderer::Impl::ensure_targets(std::uint32_t w, std::uint32_t h, std:
   const VkDeviceSize pixels = VkDeviceSize(w) * h;
   const VkBufferUsageFlags out_usage =
       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-  COIF_TRY(ensure_buffer(out_color, pixels * 16, out_usage, MemoryUse::DeviceLocal));
+  COIF_TRY(ensure_buffer(out_color, pixels * kOutColorBytes, out_usage, MemoryUse::DeviceLocal));
   COIF_TRY(ensure_buffer(out_aov, pixels * 8, out_usage, MemoryUse::DeviceLocal));
   return ensure_buffer(counter, 16,
                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |

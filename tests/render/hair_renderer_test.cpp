@@ -441,6 +441,22 @@ TEST_F(HairRendererTest, BadInputIsRejectedWithTheFieldNamed) {
   r = renderer_->render({}, cam, small_settings());
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("eye and target"), std::string::npos);
+
+  // An image larger than one colour buffer can hold (float RGBA in one storage buffer) is bad
+  // input that says how large an image can be; the renderer renders the next frame as before.
+  const auto limit = renderer_->context().properties.limits.maxStorageBufferRange;
+  const auto side = static_cast<std::uint32_t>(std::sqrt(double(limit) / 16.0)) + 1;
+  if (side <= renderer_->context().properties.limits.maxImageDimension2D) {
+    r = renderer_->render({}, ortho_front(), small_settings(side, side));
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().kind, ErrorKind::BadInput);
+    EXPECT_NE(r.error().message.find("colour buffer"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find("lower the width and height"), std::string::npos);
+  }
+  const Strands strand = line_strand({0, 1, 0}, 0.2f);
+  Scene ok;
+  ok.strands = &strand;
+  EXPECT_TRUE(renderer_->render(ok, ortho_front(), small_settings()));
 }
 
 }  // namespace
