@@ -18,6 +18,7 @@
 #include "coif/core/progress.h"
 #include "coif/head/head_model.h"
 #include "coif/imaging/image.h"
+#include "coif/imaging/orientation_field.h"
 #include "coif/pipeline/pipeline.h"
 #include "coif/project/project_io.h"
 #include "coif/render/hair_renderer.h"
@@ -86,7 +87,20 @@ int run_score(const ScoreOptions& o) {
     if (!fit) return report(fit.error());
     auto photo = sketch::load_view_photo(*doc, v);
     if (!photo) return report(photo.error());
-    inputs.push_back({fit->alignment, std::move(*photo)});
+    // A photo larger than the analysis size (imaging::kAnalysisSize) is scored at that size,
+    // where the pipeline's field was computed, its alignment rescaled to the reduced pixels; so
+    // it also renders within the device's image limits.
+    project::Alignment alignment = fit->alignment;
+    const double k = imaging::analysis_scale(photo->width, photo->height);
+    if (k > 1.0) {
+      const int w = std::max(1, int(std::lround(photo->width / k)));
+      const int h = std::max(1, int(std::lround(photo->height / k)));
+      const double sx = double(photo->width) / w, sy = double(photo->height) / h;
+      *photo = imaging::resize_image(*photo, w, h);
+      alignment.scale *= 0.5 * (sx + sy);
+      for (project::Landmark& l : alignment.landmarks) l.photo /= glm::dvec2(sx, sy);
+    }
+    inputs.push_back({alignment, std::move(*photo)});
   }
 
   pipeline::PipelineOptions options;
@@ -130,9 +144,12 @@ int run_score(const ScoreOptions& o) {
     // The pipeline's field when it computed one (same parameters), else the photo's own.
     imaging::OrientationField field;
     if (v < built.view_fields().size() && !built.view_fields()[v].empty()) {
-      field = built.view_fields()[v];
+      const imaging::OrientationField& f = built.view_fields()[v];
+      field = f.width == photo.width && f.height == photo.height
+                  ? f
+                  : imaging::resample_orientation_field(f, photo.width, photo.height);
     } else {
-      auto computed = imaging::compute_orientation_field(photo, field_params);
+      auto computed = imaging::compute_photo_orientation_field(photo, field_params);
       if (!computed) {
         computed.error().prepend(where);
         return report(computed.error());

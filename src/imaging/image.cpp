@@ -12,6 +12,8 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "coif/core/log.h"
 #include "oiio_write.h"
@@ -278,6 +280,17 @@ Status write_image(const Image& image, const std::filesystem::path& path,
   }
   if (options.orientation != 1) spec.attribute("Orientation", options.orientation);
   return detail::write_atomically(path, plugin, spec, image.pixels.data());
+}
+
+Image resize_image(const Image& image, int width, int height) {
+  if (image.empty() || width <= 0 || height <= 0) return {};
+  Image out = make_image(width, height, image.channels, image.encoding);
+  const cv::Mat src(image.height, image.width, CV_32FC(image.channels),
+                    const_cast<float*>(image.pixels.data()));
+  cv::Mat dst(height, width, CV_32FC(image.channels), out.pixels.data());
+  const bool shrinks = width < image.width || height < image.height;
+  cv::resize(src, dst, dst.size(), 0, 0, shrinks ? cv::INTER_AREA : cv::INTER_LINEAR);
+  return out;
 }
 
 }  // namespace coif::imaging

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "coif/core/parallel.h"
 
 namespace coif::imaging {
 namespace {
@@ -292,6 +293,40 @@ OrientationSample sample(const OrientationField& field, glm::vec2 p) {
 
 glm::vec2 sample_direction(const OrientationField& field, glm::vec2 p) {
   return direction(sample(field, p).angle);
+}
+
+double analysis_scale(int width, int height) {
+  return std::max(1.0, double(std::max(width, height)) / kAnalysisSize);
+}
+
+OrientationField resample_orientation_field(const OrientationField& field, int width, int height) {
+  OrientationField out;
+  if (field.empty() || width <= 0 || height <= 0) return out;
+  out.width = width;
+  out.height = height;
+  out.angle.resize(std::size_t(width) * height);
+  out.confidence.resize(out.angle.size());
+  const float sx = float(field.width) / float(width), sy = float(field.height) / float(height);
+  parallel_for(0, height, [&](std::int64_t y) {
+    for (int x = 0; x < width; ++x) {
+      const OrientationSample s =
+          sample(field, {(float(x) + 0.5f) * sx, (float(y) + 0.5f) * sy});
+      out.angle[out.index(x, int(y))] = s.angle;
+      out.confidence[out.index(x, int(y))] = s.confidence;
+    }
+  });
+  return out;
+}
+
+Result<OrientationField> compute_photo_orientation_field(const Image& photo,
+                                                         const OrientationParams& params) {
+  const double scale = analysis_scale(photo.width, photo.height);
+  if (photo.empty() || scale <= 1.0) return compute_orientation_field(photo, params);
+  const int w = std::max(1, int(std::lround(photo.width / scale)));
+  const int h = std::max(1, int(std::lround(photo.height / scale)));
+  auto field = compute_orientation_field(resize_image(photo, w, h), params);
+  if (!field) return field.error();
+  return resample_orientation_field(*field, photo.width, photo.height);
 }
 
 }  // namespace coif::imaging

@@ -38,7 +38,7 @@ Result<std::vector<imaging::OrientationField>> compute_view_fields(const project
     if (!view_needs_field(doc.views[v])) continue;
     auto photo = load_view_photo(doc, v);
     if (!photo) return photo.error();
-    auto field = imaging::compute_orientation_field(*photo, params);
+    auto field = imaging::compute_photo_orientation_field(*photo, params);
     if (!field) {
       field.error().prepend(fmt::format("views[{}]", v));
       return field.error();
@@ -63,11 +63,19 @@ Result<ViewSketch> build_view_sketch(const project::Document& doc, std::size_t v
   if (!fit) return fit.error();
   out.alignment = *fit;
   const project::Alignment& a = out.alignment.alignment;
+  // Snapping's steps and reach are in analysis pixels (imaging::kAnalysisSize), like the field.
+  SketchOptions scaled = options;
+  if (field != nullptr && !field->empty()) {
+    const double k = imaging::analysis_scale(field->width, field->height);
+    scaled.spline.snap.trace_step *= k;
+    scaled.spline.snap.max_step *= k;
+    scaled.spline.snap.max_distance *= k;
+  }
   for (std::size_t si = 0; si < view.strokes.size(); ++si) {
     const project::Stroke& stroke = view.strokes[si];
     const std::string where = fmt::format("{}.strokes[{}]", vp, si);
     SketchedStroke s;
-    auto spline = build_stroke_spline(stroke, field, options.spline, where);
+    auto spline = build_stroke_spline(stroke, field, scaled.spline, where);
     if (!spline) return spline.error();
     s.photo = std::move(*spline);
     // A similarity is affine, so the Hermite curve of the mapped knots and tangents is exactly

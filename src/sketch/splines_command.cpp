@@ -48,7 +48,8 @@ Result<SplinesSummary> run_splines_command(const SplinesCommandArgs& args, Progr
   if (progress.cancelled()) return cancelled();
   imaging::OrientationField field;
   {
-    auto f = imaging::compute_orientation_field(*photo, orientation_params(doc->parameters.imaging));
+    auto f = imaging::compute_photo_orientation_field(*photo,
+                                                      orientation_params(doc->parameters.imaging));
     if (!f) return f.error().prepend(fmt::format("views[{}]", *vi));
     field = std::move(*f);
   }

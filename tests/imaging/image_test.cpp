@@ -303,5 +303,23 @@ TEST(ImageTest, WriteImageRoundTripsAndLeavesNoTemporaryFiles) {
   EXPECT_NE(missing.error().message.find("does not exist"), std::string::npos);
 }
 
+TEST(ImageTest, ResizeAveragesAndKeepsChannels) {
+  Image img = make_image(8, 6, 3);
+  for (int y = 0; y < 6; ++y)
+    for (int x = 0; x < 8; ++x)
+      for (int c = 0; c < 3; ++c) img.at(x, y, c) = (x % 2 == 0 ? 0.2f : 0.6f) + 0.1f * c;
+  const Image half = resize_image(img, 4, 3);
+  ASSERT_EQ(half.width, 4);
+  ASSERT_EQ(half.height, 3);
+  ASSERT_EQ(half.channels, 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x)
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(half.at(x, y, c), 0.4f + 0.1f * c, 1e-5f);
+  const Image twice = resize_image(half, 8, 6);
+  EXPECT_EQ(twice.width, 8);
+  EXPECT_NEAR(twice.at(5, 4, 2), 0.6f, 1e-5f);
+  EXPECT_TRUE(resize_image(img, 0, 3).empty());
+}
+
 }  // namespace
 }  // namespace coif::imaging

@@ -236,5 +236,68 @@ TEST(OrientationFieldTest, DirectionHelpers) {
   EXPECT_NEAR(angle_difference(0.05f, kPi - 0.05f), 0.1f, 1e-5);
 }
 
+// A photo up to the analysis size is analysed as it is; a larger one at the analysis size, its
+// field resampled to the photo's pixels: a sharper photo of the same hair gives the same field.
+TEST(OrientationFieldTest, LargePhotosAreAnalysedAtTheAnalysisSize) {
+  SyntheticHairParams hp;
+  hp.width = hp.height = kAnalysisSize;
+  hp.flow = HairFlow::Wavy;
+  auto hair = generate_synthetic_hair(hp);
+  ASSERT_TRUE(hair) << hair.error().message;
+  OrientationParams params;
+  params.scales = {1.0f, 2.0f};
+  auto direct = compute_orientation_field(hair->image, params);
+  auto photo = compute_photo_orientation_field(hair->image, params);
+  ASSERT_TRUE(direct && photo);
+  EXPECT_EQ(photo->angle, direct->angle) << "at the analysis size nothing changes";
+  EXPECT_EQ(analysis_scale(kAnalysisSize, 10), 1.0);
+  EXPECT_EQ(analysis_scale(10, 3 * kAnalysisSize), 3.0);
+
+  const Image sharp = resize_image(hair->image, 2 * kAnalysisSize, 2 * kAnalysisSize);
+  ASSERT_EQ(sharp.width, 2 * kAnalysisSize);
+  auto large = compute_photo_orientation_field(sharp, params);
+  ASSERT_TRUE(large) << large.error().message;
+  ASSERT_EQ(large->width, sharp.width);
+  ASSERT_EQ(large->height, sharp.height);
+  double diff = 0;
+  int n = 0;
+  for (int y = 8; y < kAnalysisSize - 8; y += 7)
+    for (int x = 8; x < kAnalysisSize - 8; x += 7) {
+      if (direct->confidence[direct->index(x, y)] < 0.5f) continue;
+      const OrientationSample s = sample(*large, {2.0f * (x + 0.5f), 2.0f * (y + 0.5f)});
+      diff += angle_difference(s.angle, direct->angle[direct->index(x, y)]);
+      ++n;
+    }
+  ASSERT_GT(n, 1000);
+  EXPECT_LT(diff / n, 0.02) << "mean difference " << diff / n << " rad over " << n << " pixels";
+  // Without the analysis size the 7 px window would see a quarter of the hair it sees here.
+  auto unscaled = compute_orientation_field(sharp, params);
+  ASSERT_TRUE(unscaled);
+  double diff_unscaled = 0;
+  for (int y = 8; y < kAnalysisSize - 8; y += 7)
+    for (int x = 8; x < kAnalysisSize - 8; x += 7) {
+      if (direct->confidence[direct->index(x, y)] < 0.5f) continue;
+      const OrientationSample s = sample(*unscaled, {2.0f * (x + 0.5f), 2.0f * (y + 0.5f)});
+      diff_unscaled += angle_difference(s.angle, direct->angle[direct->index(x, y)]);
+    }
+  EXPECT_LT(diff, diff_unscaled);
+}
+
+TEST(OrientationFieldTest, ResamplingKeepsAUniformFieldAndTheSize) {
+  OrientationField f;
+  f.width = 4;
+  f.height = 3;
+  f.angle.assign(12, 0.4f);
+  f.confidence.assign(12, 0.8f);
+  const OrientationField r = resample_orientation_field(f, 9, 7);
+  ASSERT_EQ(r.width, 9);
+  ASSERT_EQ(r.height, 7);
+  for (std::size_t i = 0; i < r.angle.size(); ++i) {
+    EXPECT_NEAR(r.angle[i], 0.4f, 1e-5f);
+    EXPECT_NEAR(r.confidence[i], 0.8f, 1e-5f);
+  }
+  EXPECT_TRUE(resample_orientation_field(OrientationField{}, 5, 5).empty());
+}
+
 }  // namespace
 }  // namespace coif::imaging

@@ -93,6 +93,54 @@ TEST(Sketch, BuildsAlignedSnappedAndLiftedStrokes) {
   EXPECT_FALSE(draw_sketch_overlay(*photo, wrong, sk->views[0]));
 }
 
+// The same hair photographed at twice the analysis size: strokes drawn at the same places snap
+// to the same places (in the photo's own pixels, twice as far), because both the field and the
+// snapping work at the analysis size (imaging::kAnalysisSize).
+TEST(Sketch, ASharperPhotoSnapsTheSameStrokesTheSameWay) {
+  test::TempDir dir;
+  imaging::SyntheticHairParams hp;
+  hp.width = hp.height = imaging::kAnalysisSize;
+  hp.flow = imaging::HairFlow::Wavy;
+  hp.angle = kAngle;
+  auto hair = imaging::generate_synthetic_hair(hp);
+  ASSERT_TRUE(hair) << hair.error().message;
+  ASSERT_TRUE(imaging::write_image(hair->image, dir / "base.png"));
+  const int big = 2 * imaging::kAnalysisSize;
+  ASSERT_TRUE(imaging::write_image(imaging::resize_image(hair->image, big, big), dir / "sharp.png"));
+  auto make = [&](const char* photo, double k) {
+    project::Document doc;
+    doc.base_dir = dir.path();
+    project::View v;
+    v.photo = photo;
+    v.alignment.scale = 0.05 / k;
+    v.alignment.translation = {-25.6, 17.8};
+    const glm::dvec2 d{std::cos(kAngle), std::sin(kAngle)}, n{-d.y, d.x};
+    const double jitter[] = {0, 10, -9, 10, 0};  // pixels of the base photo: beyond 12 / 2
+    project::Stroke s;
+    for (int i = 0; i < 5; ++i)
+      s.points.push_back(k * (glm::dvec2{400, 200} + 120.0 * i * d + jitter[i] * n));
+    v.strokes.push_back(s);
+    doc.views.push_back(v);
+    return doc;
+  };
+  const auto base = make("base.png", 1.0), sharp = make("sharp.png", 2.0);
+  auto fb = compute_view_fields(base), fs = compute_view_fields(sharp);
+  ASSERT_TRUE(fb && fs);
+  ASSERT_EQ((*fs)[0].width, big);
+  auto sb = build_sketch(base, test::canonical_head(), *fb);
+  auto ss = build_sketch(sharp, test::canonical_head(), *fs);
+  ASSERT_TRUE(sb && ss);
+  const auto& cb = sb->views[0].strokes[0].photo.control;
+  const auto& cs = ss->views[0].strokes[0].photo.control;
+  ASSERT_EQ(cb.size(), cs.size());
+  double moved = 0;
+  for (std::size_t i = 0; i < cb.size(); ++i) {
+    EXPECT_LT(glm::length(cs[i] / 2.0 - cb[i]), 1.5) << "control point " << i;
+    moved = std::max(moved, glm::length(cb[i] - base.views[0].strokes[0].points[i]));
+  }
+  EXPECT_GT(moved, 6.0) << "the strokes were drawn off the hair: snapping had to move them";
+}
+
 TEST(Sketch, LandmarksDriveTheAlignment) {
   test::TempDir dir;
   auto doc = make_project(dir);

@@ -50,6 +50,10 @@ struct Image {
 Image make_image(int width, int height, int channels,
                  ColorEncoding encoding = ColorEncoding::AsStored);
 
+/// The image resampled to width x height (area averaging when it shrinks, bilinear when it
+/// grows; OpenCV's resize); channels and encoding are kept.
+Image resize_image(const Image& image, int width, int height);
+
 /// Grayscale luminance, one channel: Rec. 709 weights (0.2126 R + 0.7152 G + 0.0722 B) applied
 /// to the values as stored (no linearisation: the orientation field needs edges, not photometry).
 /// Gray input is copied; alpha is ignored.

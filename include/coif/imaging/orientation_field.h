@@ -66,6 +66,26 @@ struct OrientationField {
 Result<OrientationField> compute_orientation_field(const Image& image,
                                                    const OrientationParams& params = {});
 
+/// Reference photos are analysed at most this many pixels on their long side. The structure
+/// tensor's window and scales, and stroke snapping's steps and reach, are in pixels of the photo
+/// at that size, so a sharper photo of the same hair (a 4000 px scan rather than a 1000 px one)
+/// gives the same field and snaps the same strokes the same distance in centimetres.
+inline constexpr int kAnalysisSize = 1024;
+
+/// Photo pixels per analysis pixel: 1 up to kAnalysisSize on the long side, beyond it the long
+/// side over kAnalysisSize.
+double analysis_scale(int width, int height);
+
+/// The field of a reference photo: computed on the photo reduced to its analysis size (area
+/// averaging) when it is larger, then resampled to the photo's own pixels with sample(), so
+/// callers index it like the photo. Equal to compute_orientation_field() up to kAnalysisSize.
+Result<OrientationField> compute_photo_orientation_field(const Image& photo,
+                                                         const OrientationParams& params = {});
+
+/// The field resampled to width x height pixels with sample() (doubled-angle bilinear): the
+/// pixel centres of the new grid map onto the old one by the ratio of the sizes.
+OrientationField resample_orientation_field(const OrientationField& field, int width, int height);
+
 /// The paper's strawman, for comparisons only: the direction of one 3x3 Sobel gradient per
 /// pixel rotated by 90 degrees, with no tensor smoothing. Confidence is 1 where the gradient is
 /// non-zero, else 0.

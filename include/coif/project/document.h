@@ -257,6 +257,8 @@ struct Volume {
 
 /// 2D orientation field of the photos (structure tensor, paper Sec. 3).
 struct ImagingParams {
+  // Pixels of the photo, or of the photo reduced to imaging::kAnalysisSize (1024 px on its long
+  // side) when it is larger: that is the size reference photos are analysed at.
   double window = 4.0;                     ///< "window": tensor smoothing sigma, px, (0, 100]
   std::vector<double> scales{1.0, 2.0, 4.0};  ///< "scales": gradient sigmas, px, 1-8 of (0, 64]
   Extras extras;
