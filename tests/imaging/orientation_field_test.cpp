@@ -1,5 +1,6 @@
 #include "coif/imaging/orientation_field.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -259,28 +260,28 @@ TEST(OrientationFieldTest, LargePhotosAreAnalysedAtTheAnalysisSize) {
   ASSERT_TRUE(large) << large.error().message;
   ASSERT_EQ(large->width, sharp.width);
   ASSERT_EQ(large->height, sharp.height);
-  double diff = 0;
+  // Mean angle difference from the base photo's field over its confident pixels, sampling `f`
+  // at the same places of the sharp photo.
   int n = 0;
-  for (int y = 8; y < kAnalysisSize - 8; y += 7)
-    for (int x = 8; x < kAnalysisSize - 8; x += 7) {
-      if (direct->confidence[direct->index(x, y)] < 0.5f) continue;
-      const OrientationSample s = sample(*large, {2.0f * (x + 0.5f), 2.0f * (y + 0.5f)});
-      diff += angle_difference(s.angle, direct->angle[direct->index(x, y)]);
-      ++n;
-    }
+  auto mean_difference = [&](const OrientationField& f) {
+    double sum = 0;
+    n = 0;
+    for (int y = 8; y < kAnalysisSize - 8; y += 7)
+      for (int x = 8; x < kAnalysisSize - 8; x += 7) {
+        if (direct->confidence[direct->index(x, y)] < 0.5f) continue;
+        const OrientationSample s = sample(f, {2.0f * (x + 0.5f), 2.0f * (y + 0.5f)});
+        sum += angle_difference(s.angle, direct->angle[direct->index(x, y)]);
+        ++n;
+      }
+    return sum / std::max(n, 1);
+  };
+  const double diff = mean_difference(*large);
   ASSERT_GT(n, 1000);
-  EXPECT_LT(diff / n, 0.02) << "mean difference " << diff / n << " rad over " << n << " pixels";
+  EXPECT_LT(diff, 0.02) << "mean difference " << diff << " rad over " << n << " pixels";
   // Without the analysis size the 7 px window would see a quarter of the hair it sees here.
   auto unscaled = compute_orientation_field(sharp, params);
   ASSERT_TRUE(unscaled);
-  double diff_unscaled = 0;
-  for (int y = 8; y < kAnalysisSize - 8; y += 7)
-    for (int x = 8; x < kAnalysisSize - 8; x += 7) {
-      if (direct->confidence[direct->index(x, y)] < 0.5f) continue;
-      const OrientationSample s = sample(*unscaled, {2.0f * (x + 0.5f), 2.0f * (y + 0.5f)});
-      diff_unscaled += angle_difference(s.angle, direct->angle[direct->index(x, y)]);
-    }
-  EXPECT_LT(diff, diff_unscaled);
+  EXPECT_LT(diff, mean_difference(*unscaled));
 }
 
 TEST(OrientationFieldTest, ResamplingKeepsAUniformFieldAndTheSize) {
