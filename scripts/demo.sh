@@ -4,7 +4,11 @@
 set -euo pipefail
 source "$(dirname "$0")/env.sh"
 bash "$COIF_ROOT/scripts/install-deps.sh"
-bash "$COIF_ROOT/scripts/build.sh" "$COIF_ROOT/build" -DCOIF_BUILD_TESTS=OFF
+# A fresh build folder skips the tests (this job needs only the app); one that is already set up
+# keeps its setting, so running this in a developer's tree never leaves ctest with stale tests.
+extra=()
+[ -f "$COIF_ROOT/build/CMakeCache.txt" ] || extra=(-DCOIF_BUILD_TESTS=OFF)
+bash "$COIF_ROOT/scripts/build.sh" "$COIF_ROOT/build" "${extra[@]}"
 
 COIF="$COIF_ROOT/build/bin/coif"
 EXAMPLE="$COIF_ROOT/assets/examples/long_straight/long_straight.coif"
