@@ -241,8 +241,7 @@ void App::view3d_input(const Rect& r) {
     glm::dvec3 slo(1e30), shi(-1e30);
     for (const auto& cu : *snapshot->curves)
       for (const auto& ref : strokes.selected_strokes())
-        if (ref.view == cu.view && ref.stroke == cu.stroke)
-          for (const auto& p : cu.lifted) slo = glm::min(slo, glm::dvec3(p)), shi = glm::max(shi, glm::dvec3(p));
+        if (ref.view == cu.view && ref.stroke == cu.stroke) grow_bounds(slo, shi, cu.lifted);
     if (slo.x <= shi.x) targets.selection_lo = slo, targets.selection_hi = shi;
   }
   for (const tools::InputEvent& e : view_events(r, raw_events)) {

@@ -91,12 +91,10 @@ int run_score(const ScoreOptions& o) {
     // where the pipeline's field was computed, its alignment rescaled to the reduced pixels; so
     // it also renders within the device's image limits.
     project::Alignment alignment = fit->alignment;
-    const double k = imaging::analysis_scale(photo->width, photo->height);
-    if (k > 1.0) {
-      const int w = std::max(1, int(std::lround(photo->width / k)));
-      const int h = std::max(1, int(std::lround(photo->height / k)));
-      const double sx = double(photo->width) / w, sy = double(photo->height) / h;
-      *photo = imaging::resize_image(*photo, w, h);
+    if (imaging::analysis_scale(photo->width, photo->height) > 1.0) {
+      imaging::Image reduced = imaging::reduce_to_analysis_size(*photo);
+      const double sx = double(photo->width) / reduced.width, sy = double(photo->height) / reduced.height;
+      *photo = std::move(reduced);
       alignment.scale *= 0.5 * (sx + sy);
       for (project::Landmark& l : alignment.landmarks) l.photo /= glm::dvec2(sx, sy);
     }

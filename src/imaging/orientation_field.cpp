@@ -318,13 +318,18 @@ OrientationField resample_orientation_field(const OrientationField& field, int w
   return out;
 }
 
+Image reduce_to_analysis_size(const Image& photo) {
+  const double scale = analysis_scale(photo.width, photo.height);
+  if (photo.empty() || scale <= 1.0) return photo;
+  return resize_image(photo, std::max(1, int(std::lround(photo.width / scale))),
+                      std::max(1, int(std::lround(photo.height / scale))));
+}
+
 Result<OrientationField> compute_photo_orientation_field(const Image& photo,
                                                          const OrientationParams& params) {
-  const double scale = analysis_scale(photo.width, photo.height);
-  if (photo.empty() || scale <= 1.0) return compute_orientation_field(photo, params);
-  const int w = std::max(1, int(std::lround(photo.width / scale)));
-  const int h = std::max(1, int(std::lround(photo.height / scale)));
-  auto field = compute_orientation_field(resize_image(photo, w, h), params);
+  if (analysis_scale(photo.width, photo.height) <= 1.0)
+    return compute_orientation_field(photo, params);
+  auto field = compute_orientation_field(reduce_to_analysis_size(photo), params);
   if (!field) return field.error();
   return resample_orientation_field(*field, photo.width, photo.height);
 }

@@ -96,16 +96,17 @@ std::optional<Recovery> find_untitled_recovery(const AutosaveOptions& options) {
   for (fs::directory_iterator it(*dir, ec), end; !ec && it != end; it.increment(ec)) {
     std::error_code fe;
     if (!it->is_regular_file(fe)) continue;
-    const std::string name = it->path().filename().string();
-    if (name.size() > 5 && name.compare(name.size() - 5, 5, ".lock") == 0 &&
-        is_untitled_autosave(name.substr(0, name.size() - 5)) &&
-        !fs::exists(it->path().parent_path() / name.substr(0, name.size() - 5), fe)) {
-      stray_locks.push_back(it->path());
+    // An autosave, or the lock file lock_path() names for one.
+    const fs::path& path = it->path();
+    const bool is_lock = path.extension() == ".lock";
+    const fs::path autosave = is_lock ? fs::path(path).replace_extension() : path;
+    if (!is_untitled_autosave(autosave.filename().string())) continue;
+    if (is_lock) {
+      if (!fs::exists(autosave, fe)) stray_locks.push_back(path);
       continue;
     }
-    if (!is_untitled_autosave(name)) continue;
-    const auto t = fs::last_write_time(it->path(), fe);
-    if (!fe) found.emplace_back(t, it->path());
+    const auto t = fs::last_write_time(path, fe);
+    if (!fe) found.emplace_back(t, path);
   }
   // Lock files whose autosave is gone (deleted by hand, or a window that died between the two)
   // are removed once nobody holds them.
@@ -220,7 +221,6 @@ std::optional<Recovery> find_recovery(const std::optional<fs::path>& project,
 void discard_recovery(const Recovery& recovery) {
   remove_quietly(recovery.autosave);
   if (recovery.hold) recovery.hold->remove_file();
-  else if (!recovery.project) remove_quietly(lock_path(recovery.autosave));
 }
 
 Autosave::Autosave(AutosaveOptions options)

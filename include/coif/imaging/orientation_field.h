@@ -76,6 +76,10 @@ inline constexpr int kAnalysisSize = 1024;
 /// side over kAnalysisSize.
 double analysis_scale(int width, int height);
 
+/// The photo reduced to its analysis size (area averaging); the photo itself when it is no
+/// larger than kAnalysisSize.
+Image reduce_to_analysis_size(const Image& photo);
+
 /// The field of a reference photo: computed on the photo reduced to its analysis size (area
 /// averaging) when it is larger, then resampled to the photo's own pixels with sample(), so
 /// callers index it like the photo. Equal to compute_orientation_field() up to kAnalysisSize.
