@@ -60,7 +60,14 @@ enum CellMark : std::uint8_t {
   kSelected = 1 << 0,
   kHidden = 1 << 1,
   kDeleted = 1 << 2,
+  /// Outside the photo hull (volume/photo_hull.h): some aligned view sees the cell's centre
+  /// outside its hair region. Set by the hull carve before the artist's pruning edits, never by
+  /// them, so Reset and Undo of pruning edits leave it alone.
+  kCarved = 1 << 3,
 };
+/// The marks that take a cell out of the hair: a deleted or carved cell is a wall the field
+/// does not cross (no flux) and growing strands slide along instead of ending at.
+inline constexpr std::uint8_t kWallMarks = kDeleted | kCarved;
 
 struct Volume {
   Grid grid;
@@ -71,14 +78,16 @@ struct Volume {
                                           ///< given), zero elsewhere
 
   bool removed(std::int64_t i) const {
-    return kind[i] == CellKind::Body || (marks[i] & kDeleted) != 0;
+    return kind[i] == CellKind::Body || (marks[i] & kWallMarks) != 0;
   }
+  /// Deleted or carved (not the body): hair must stay out, but flows along it.
+  bool wall(std::int64_t i) const { return (marks[i] & kWallMarks) != 0; }
   bool constrained(std::int64_t i) const {
     return !removed(i) && kind[i] != CellKind::Free;
   }
-  /// Free and not deleted: an unknown of the field solve.
+  /// Free and not deleted or carved: an unknown of the field solve.
   bool unknown(std::int64_t i) const {
-    return kind[i] == CellKind::Free && (marks[i] & kDeleted) == 0;
+    return kind[i] == CellKind::Free && (marks[i] & kWallMarks) == 0;
   }
 };
 
