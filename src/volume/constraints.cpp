@@ -2,32 +2,43 @@
 
 #include <atomic>
 #include <cmath>
-#include <fmt/format.h>
+#include <mutex>
+#include <vector>
 
+#include <fmt/format.h>
 #include <glm/geometric.hpp>
 
 #include "coif/core/parallel.h"
+#include "face_clearance_seeds.h"
 
 namespace coif::volume {
 
 glm::dvec3 skin_direction(const glm::dvec3& n_in, const BodyConstraintOptions& o,
-                          bool* r_fallback) {
+                          bool* r_fallback, const glm::dvec3& p) {
   const glm::dvec3 n = glm::normalize(n_in);
   const glm::dvec3 g = glm::normalize(o.gravity);
-  const glm::dvec3 t = glm::cross(g, n);
+  // Downhill: gravity less its component into (or out of) the skin. |t| = sin(angle(g, n)).
+  const glm::dvec3 t = g - glm::dot(g, n) * n;
   const double len = glm::length(t);
   const double min_len = std::sin(o.parallel_degrees * M_PI / 180.0);
   if (r_fallback != nullptr) *r_fallback = false;
   if (len > min_len && len > 0) return t / len;
   if (r_fallback != nullptr) *r_fallback = true;
   if (o.fallback == SkinFallback::Free) return glm::dvec3(0.0);
-  // The world axis least aligned with n gives the best-conditioned cross product.
-  const glm::dvec3 an = glm::abs(n);
-  glm::dvec3 e(0.0);
-  if (an.x <= an.y && an.x <= an.z) e.x = 1;
-  else if (an.y <= an.z) e.y = 1;
-  else e.z = 1;
-  return glm::normalize(glm::cross(e, n));
+  // Outward: away from the vertical axis through axis_point, in the plane perpendicular to
+  // gravity, then made tangent (n is within parallel_degrees of g, so little is lost).
+  glm::dvec3 r = p - o.axis_point;
+  r -= glm::dot(r, g) * g;
+  if (glm::length(r) < 1e-9) {
+    // On the axis itself: any level direction; the world axis least aligned with g.
+    const glm::dvec3 ag = glm::abs(g);
+    r = ag.x <= ag.y && ag.x <= ag.z ? glm::dvec3(1, 0, 0)
+        : ag.y <= ag.z               ? glm::dvec3(0, 1, 0)
+                                     : glm::dvec3(0, 0, 1);
+    r -= glm::dot(r, g) * g;
+  }
+  r -= glm::dot(r, n) * n;
+  return glm::normalize(r);
 }
 
 Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQuery& body,
@@ -40,14 +51,21 @@ Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQue
   if (!(options.parallel_degrees >= 0 && options.parallel_degrees < 90))
     return bad_input(fmt::format("body constraints: parallel_degrees {} is outside [0, 90); use "
                                  "a small angle such as 5", options.parallel_degrees));
+  if (auto s = check_face_clearance(options.face); !s) {
+    s.error().prepend("body constraints");
+    return s.error();
+  }
   ProgressStage stage(progress, "volume: scalp and skin constraints");
   const Grid& grid = volume.grid;
   std::atomic<std::int64_t> scalp{0}, skin{0}, fallback{0};
+  std::mutex seeds_mutex;
+  std::vector<std::int64_t> face_seeds;
   const glm::ivec3 offsets[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
                                  {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   parallel_for_dynamic(0, grid.dims.z, [&](std::int64_t kk) {
     const int k = int(kk);
     std::int64_t n_scalp = 0, n_skin = 0, n_fallback = 0;
+    std::vector<std::int64_t> seeds;
     for (int j = 0; j < grid.dims.y; ++j)
       for (int i = 0; i < grid.dims.x; ++i) {
         const std::int64_t idx = grid.index(i, j, k);
@@ -62,15 +80,17 @@ Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQue
           }
         }
         if (!touches) continue;
-        const BodyPoint p = body.closest(grid.center({i, j, k}));
+        const glm::dvec3 centre = grid.center({i, j, k});
+        const BodyPoint p = body.closest(centre);
         if (p.part == BodyPart::Scalp) {
           volume.kind[idx] = CellKind::Scalp;
           volume.direction[idx] = glm::vec3(glm::normalize(p.normal));
           ++n_scalp;
           continue;
         }
+        if (options.face.enabled && in_front_of_face(p, options.face)) seeds.push_back(idx);
         bool fell_back = false;
-        const glm::dvec3 t = skin_direction(p.normal, options, &fell_back);
+        const glm::dvec3 t = skin_direction(p.normal, options, &fell_back, centre);
         if (fell_back) ++n_fallback;
         if (glm::length(t) == 0) {
           volume.kind[idx] = CellKind::Free;
@@ -84,8 +104,16 @@ Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQue
     scalp += n_scalp;
     skin += n_skin;
     fallback += n_fallback;
+    if (!seeds.empty()) {
+      std::lock_guard lock(seeds_mutex);
+      face_seeds.insert(face_seeds.end(), seeds.begin(), seeds.end());
+    }
   }, 1);
-  return BodyConstraintStats{scalp.load(), skin.load(), fallback.load()};
+  BodyConstraintStats st{scalp.load(), skin.load(), fallback.load(), 0};
+  // Every first-layer cell is set above, so the face rule sees the final scalp layer (which it
+  // leaves alone). Seed order does not change the result: each cell's outcome depends only on it.
+  st.face = apply_face_clearance_seeded(volume, body, g, options.face, face_seeds);
+  return st;
 }
 
 }  // namespace coif::volume

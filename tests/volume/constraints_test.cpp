@@ -16,17 +16,20 @@ bool touches_body(const Volume& v, glm::ivec3 c) {
   return false;
 }
 
-TEST(Constraints, ScalpCellsPointAlongTheNormalSkinCellsAreLevelTangents) {
+TEST(Constraints, ScalpCellsPointAlongTheNormalSkinCellsRunDownhill) {
   test::AnalyticBody body;
   body.head_radius = 5.0;
   body.scalp_y = -1.0;
   auto made = make_volume({{-8, -8, -8}, {8, 8, 8}, 0.5}, &body);
   ASSERT_TRUE(made.has_value());
   Volume v = std::move(*made);
-  auto stats = apply_body_constraints(v, body);
+  BodyConstraintOptions options;
+  options.face.enabled = false;  // the pure skin rule (face_clearance_test.cpp has the rest)
+  auto stats = apply_body_constraints(v, body, options);
   ASSERT_TRUE(stats.has_value()) << stats.error().message;
   EXPECT_GT(stats->scalp, 100);
   EXPECT_GT(stats->skin, 50);
+  EXPECT_EQ(stats->face, 0);
   const glm::dvec3 g(0, -1, 0);
   std::int64_t scalp = 0, skin = 0, fallback = 0;
   for (std::int64_t i = 0; i < v.grid.count(); ++i) {
@@ -43,10 +46,12 @@ TEST(Constraints, ScalpCellsPointAlongTheNormalSkinCellsAreLevelTangents) {
       ++skin;
       ASSERT_TRUE(touches_body(v, c));
       EXPECT_NEAR(glm::length(d), 1.0, 1e-6);
-      EXPECT_NEAR(glm::dot(d, g), 0.0, 1e-6) << "skin cell " << i << " not level";
       EXPECT_NEAR(glm::dot(d, n), 0.0, 1e-6) << "skin cell " << i << " not tangent";
-      // Same sense as g x n (not its opposite).
-      EXPECT_GT(glm::dot(d, glm::cross(g, n)), 0.0);
+      // Downhill: in the plane of g and n (no level component across the slope), pointing
+      // down, and as steep as a tangent can be: d.g = |g - (g.n) n| = sqrt(1 - (g.n)^2).
+      EXPECT_NEAR(glm::dot(d, glm::cross(g, n)), 0.0, 1e-6) << "skin cell " << i;
+      EXPECT_LT(d.y, 0.0) << "skin cell " << i << " runs uphill";
+      EXPECT_NEAR(glm::dot(d, g), std::sqrt(1.0 - glm::dot(g, n) * glm::dot(g, n)), 1e-6);
     } else if (v.kind[i] == CellKind::Free && touches_body(v, c)) {
       // Only the fallback leaves a first-layer cell free: the bottom of the head, n ~ gravity.
       EXPECT_LT(glm::length(glm::cross(g, n)), std::sin(5.0 * M_PI / 180)) << "cell " << i;
@@ -63,29 +68,44 @@ TEST(Constraints, GravityParallelToTheNormalFallsBack) {
   bool fell_back = false;
   EXPECT_EQ(skin_direction({0, 1, 0}, o, &fell_back), glm::dvec3(0.0));
   EXPECT_TRUE(fell_back);
+  EXPECT_EQ(skin_direction({0, -1, 0}, o, &fell_back), glm::dvec3(0.0));
+  EXPECT_TRUE(fell_back);
   // 3 degrees off vertical is still within the default 5 degrees.
   const double a = 3.0 * M_PI / 180;
   EXPECT_EQ(skin_direction({std::sin(a), std::cos(a), 0}, o, &fell_back), glm::dvec3(0.0));
   EXPECT_TRUE(fell_back);
-  // 10 degrees is not.
+  // 10 degrees is not: downhill along the slope, in the x-y plane, 80 degrees from gravity.
   const double b = 10.0 * M_PI / 180;
   const glm::dvec3 n(std::sin(b), std::cos(b), 0);
   const glm::dvec3 t = skin_direction(n, o, &fell_back);
   EXPECT_FALSE(fell_back);
   EXPECT_NEAR(glm::length(t), 1.0, 1e-12);
   EXPECT_NEAR(glm::dot(t, n), 0.0, 1e-12);
-  EXPECT_NEAR(t.y, 0.0, 1e-12);
-  // WorldAxis: still level and tangent where g x n vanishes.
-  o.fallback = SkinFallback::WorldAxis;
+  EXPECT_NEAR(t.z, 0.0, 1e-12);
+  EXPECT_GT(t.x, 0.0);   // off the +x side of the bump
+  EXPECT_NEAR(-t.y, std::sin(b), 1e-12);
+  // A vertical wall (normal +z, the chest): straight down.
+  const glm::dvec3 wall = skin_direction({0, 0, 1}, o, &fell_back);
+  EXPECT_NEAR(glm::length(wall - glm::dvec3(0, -1, 0)), 0.0, 1e-12);
+  // Any gravity: the result is g's tangent part, whatever its length.
+  o.gravity = {0, 0, -3};
+  EXPECT_NEAR(glm::length(skin_direction({0, 1, 0}, o, &fell_back) - glm::dvec3(0, 0, -1)), 0.0,
+              1e-12);
+  // Outward: level, tangent and away from the vertical axis through axis_point.
+  o.gravity = {0, -1, 0};
+  o.fallback = SkinFallback::Outward;
+  o.axis_point = {1, 0, 2};
   for (glm::dvec3 up : {glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0)}) {
-    const glm::dvec3 w = skin_direction(up, o, &fell_back);
+    const glm::dvec3 w = skin_direction(up, o, &fell_back, {4, 7, 2});
     EXPECT_TRUE(fell_back);
-    EXPECT_NEAR(glm::length(w), 1.0, 1e-12);
-    EXPECT_NEAR(glm::dot(w, up), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(w - glm::dvec3(1, 0, 0)), 0.0, 1e-12);
   }
+  const glm::dvec3 on_axis = skin_direction({0, 1, 0}, o, &fell_back, {1, 5, 2});
+  EXPECT_NEAR(glm::length(on_axis), 1.0, 1e-12);
+  EXPECT_NEAR(on_axis.y, 0.0, 1e-12);
 }
 
-TEST(Constraints, TopOfTheShouldersIsLeftFreeOrUsesTheWorldAxis) {
+TEST(Constraints, TopOfTheShouldersIsLeftFreeOrSlidesOutward) {
   test::AnalyticBody body;           // torso sphere only: its top has n = +y = -gravity
   body.head_radius = 0.0;
   body.head_center = {100, 100, 100};
@@ -101,11 +121,15 @@ TEST(Constraints, TopOfTheShouldersIsLeftFreeOrUsesTheWorldAxis) {
   const std::int64_t top = v.grid.index(v.grid.cell_of({0.5, 5.5, 0.5}));
   ASSERT_TRUE(touches_body(v, v.grid.coords(top)));
   EXPECT_EQ(v.kind[top], CellKind::Free);
+  // Every other first-layer cell on the sphere's upper half runs down its slope.
+  for (std::int64_t i = 0; i < v.grid.count(); ++i)
+    if (v.kind[i] == CellKind::Skin) ASSERT_LT(v.direction[i].y, 0.0f) << i;
 
   BodyConstraintOptions o;
-  o.fallback = SkinFallback::WorldAxis;
+  o.fallback = SkinFallback::Outward;
+  o.axis_point = {0.5, 0, 0.5};
   ASSERT_TRUE(apply_body_constraints(v, body, o).has_value());
-  EXPECT_EQ(v.kind[top], CellKind::Skin);
+  EXPECT_EQ(v.kind[top], CellKind::Skin);  // on the axis: some level direction
   EXPECT_NEAR(v.direction[top].y, 0.0f, 1e-6f);
 }
 
@@ -138,6 +162,11 @@ TEST(Constraints, RefusesBadOptions) {
   o.gravity = {0, -1, 0};
   o.parallel_degrees = 90;
   EXPECT_FALSE(apply_body_constraints(*v, body, o).has_value());
+  o.parallel_degrees = 5;
+  o.face.reach = -1;
+  r = apply_body_constraints(*v, body, o);
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().message.find("reach"), std::string::npos) << r.error().message;
 }
 
 }  // namespace

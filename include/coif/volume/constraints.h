@@ -3,10 +3,19 @@
 // are the first layer of non-body cells around the body: every cell 6-adjacent to a Body cell.
 // For each, the nearest body surface point decides:
 //  - on the scalp: the scalp's outward normal n (hair leaves the scalp along it);
-//  - on the face, neck or torso ("skin"): t = g x n / |g x n|, tangent to the skin and level
-//    (perpendicular to gravity g), as the paper writes it.
-// Where g is (nearly) parallel to n, e.g. the top of the shoulders, g x n is undefined: see
-// SkinFallback. Cells that are already Surface keep their flow (surfaces win); deleted cells are
+//  - on the face, neck or torso ("skin"): gravity projected onto the skin's tangent plane,
+//    t = (g - (g.n) n) / |g - (g.n) n|: hair lying on skin runs downhill along it.
+// The paper writes t = g x n instead, which is level: it lays hair horizontally across the
+// shoulders and around the neck (the smudge of flat strands on the chest Coif used to grow).
+// Hair resting on skin is pulled down the slope by gravity and held only by friction, so the
+// downhill tangent is the direction real hair takes there, and it has a consistent sign (always
+// down), so neighbouring constraints never cancel in the field solve as g x n's did on either
+// side of the body.
+// Where g is (nearly) parallel to n (the flat top of the shoulders, the underside of the chin)
+// the projection vanishes: see SkinFallback.
+// Then, in front of the face, the face clearance rule (face_clearance.h) overrides the skin rule
+// so hair parts around the face instead of lying on it.
+// Cells that are already Surface keep their flow (surfaces win); deleted and carved cells are
 // given a constraint too, which takes effect only if a Reset or Undo brings them back.
 #include <cstdint>
 
@@ -14,37 +23,48 @@
 
 #include "coif/core/progress.h"
 #include "coif/core/result.h"
+#include "coif/volume/face_clearance.h"
 #include "coif/volume/volume.h"
 
 namespace coif::volume {
 
 enum class SkinFallback : std::uint8_t {
-  /// Leave the cell free: the smoothness solve fills it from its neighbours (default).
+  /// Leave the cell free: the smoothness solve fills it from its neighbours, whose downhill
+  /// directions lead off the flat top in front and behind (default).
   Free,
-  /// Use e x n, where e is the world axis least aligned with n: level and tangent, but an
-  /// arbitrary in-plane choice.
-  WorldAxis,
+  /// Horizontal, away from the vertical body axis through BodyConstraintOptions::axis_point
+  /// (on a flat top n is vertical, so this is tangent): hair slides outward off the top.
+  Outward,
 };
 
 struct BodyConstraintOptions {
   glm::dvec3 gravity{0.0, -1.0, 0.0};   ///< direction of gravity (length ignored)
-  /// g x n counts as undefined when |g x n| < sin(parallel_degrees) (unit g, n).
+  /// The projection counts as undefined when |g - (g.n) n| = sin(angle(g, n)) is below
+  /// sin(parallel_degrees) (unit g, n).
   double parallel_degrees = 5.0;
   SkinFallback fallback = SkinFallback::Free;
+  /// A point on the body's vertical axis (cm), for SkinFallback::Outward.
+  glm::dvec3 axis_point{0.0};
+  /// Hair parts around the face (face_clearance.h); enabled by default.
+  FaceClearanceOptions face{};
 };
 
 struct BodyConstraintStats {
   std::int64_t scalp = 0, skin = 0, fallback = 0;   ///< cells set (fallback: by the fallback rule
                                                     ///< or left free by it)
+  std::int64_t face = 0;   ///< cells set by the face clearance rule (counted as skin cells too
+                           ///< when they are in the first layer)
 };
 
-/// The skin direction for normal n and gravity g (both need not be unit), or a zero vector when
-/// they are within parallel_degrees and the fallback is Free.
+/// The skin direction for normal n and gravity g (neither need be unit): the downhill tangent,
+/// or, within parallel_degrees of (anti)parallel, the fallback's direction at `p` (a zero
+/// vector for SkinFallback::Free).
 glm::dvec3 skin_direction(const glm::dvec3& n, const BodyConstraintOptions& options,
-                          bool* r_fallback = nullptr);
+                          bool* r_fallback = nullptr, const glm::dvec3& p = glm::dvec3(0.0));
 
-/// Sets CellKind::Scalp / CellKind::Skin and the directions of the cells around the body.
-/// Refuses a zero or non-finite gravity and a parallel_degrees outside [0, 90).
+/// Sets CellKind::Scalp / CellKind::Skin and the directions of the cells around the body, then
+/// applies the face clearance rule (options.face). Refuses a zero or non-finite gravity, a
+/// parallel_degrees outside [0, 90) and bad face clearance options.
 Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQuery& body,
                                                    const BodyConstraintOptions& options = {},
                                                    Progress& progress = null_progress());
