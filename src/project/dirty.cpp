@@ -39,7 +39,12 @@ std::optional<Stage> first_dirty_stage(const Command& command) {
                          std::is_same_v<T, SetTemplateParams> ||
                          std::is_same_v<T, RemoveTemplate>) {
       return Stage::Surfaces;
-    } else if constexpr (std::is_same_v<T, SetVolumeSettings> || std::is_same_v<T, AddVolumeEdit>) {
+    } else if constexpr (std::is_same_v<T, SetVolumeSettings> || std::is_same_v<T, AddVolumeEdit> ||
+                         std::is_same_v<T, SetHull>) {
+      return Stage::Volume;
+    } else if constexpr (std::is_same_v<T, SetViewMask>) {
+      // The mask is computed from the photo in the volume stage (cached per photo there); its
+      // edits change only the carve, never the orientation fields or the sketch.
       return Stage::Volume;
     } else if constexpr (std::is_same_v<T, SetParameters>) {
       return std::visit([](const auto& p) -> Stage {

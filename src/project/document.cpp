@@ -55,6 +55,11 @@ constexpr EnumNames<SelectionKind, kSelectionKindCount> kSelectionKind{{{
     {SelectionKind::UvCircle, "uv_circle"}}}};
 constexpr EnumNames<SelectionTest, 2> kSelectionTest{
     {{{SelectionTest::Root, "root"}, {SelectionTest::Any, "any"}}}};
+constexpr EnumNames<MaskSource, 4> kMaskSource{
+    {{{MaskSource::Auto, "auto"}, {MaskSource::Alpha, "alpha"}, {MaskSource::Segment, "segment"},
+      {MaskSource::None, "none"}}}};
+constexpr EnumNames<MaskEditMode, 2> kMaskEditMode{
+    {{{MaskEditMode::Add, "add"}, {MaskEditMode::Remove, "remove"}}}};
 
 glm::dvec2 rotate(glm::dvec2 p, double degrees) {
   const double a = degrees * std::numbers::pi / 180.0;
@@ -75,6 +80,8 @@ std::string_view to_string(SolverKind v) { return kSolverKind.get(v); }
 std::string_view to_string(Sampling v) { return kSampling.get(v); }
 std::string_view to_string(SelectionKind v) { return kSelectionKind.get(v); }
 std::string_view to_string(SelectionTest v) { return kSelectionTest.get(v); }
+std::string_view to_string(MaskSource v) { return kMaskSource.get(v); }
+std::string_view to_string(MaskEditMode v) { return kMaskEditMode.get(v); }
 bool parse_enum(std::string_view t, ViewSide& r) { return kViewSide.parse(t, r); }
 bool parse_enum(std::string_view t, SplineKind& r) { return kSplineKind.parse(t, r); }
 bool parse_enum(std::string_view t, HeadKind& r) { return kHeadKind.parse(t, r); }
@@ -86,6 +93,8 @@ bool parse_enum(std::string_view t, SolverKind& r) { return kSolverKind.parse(t,
 bool parse_enum(std::string_view t, Sampling& r) { return kSampling.parse(t, r); }
 bool parse_enum(std::string_view t, SelectionKind& r) { return kSelectionKind.parse(t, r); }
 bool parse_enum(std::string_view t, SelectionTest& r) { return kSelectionTest.parse(t, r); }
+bool parse_enum(std::string_view t, MaskSource& r) { return kMaskSource.parse(t, r); }
+bool parse_enum(std::string_view t, MaskEditMode& r) { return kMaskEditMode.parse(t, r); }
 
 SelectionTest effective_test(const Selection& sel) {
   if (sel.kind == SelectionKind::UvRect || sel.kind == SelectionKind::UvCircle)

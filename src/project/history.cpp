@@ -54,6 +54,7 @@ Touch touched(const Command& command) {
       [](const SetViewPhoto&) { return Touch{kViews}; },
       [](const SetViewSide&) { return Touch{kViews}; },
       [](const SetAlignment&) { return Touch{kViews}; },
+      [](const SetViewMask&) { return Touch{kViews}; },
       [](const AddSurface&) { return Touch{kSurfaces}; },
       [](const RemoveSurface&) { return Touch{kSurfaces}; },
       [](const SetSurface&) { return Touch{kSurfaces}; },
@@ -64,6 +65,7 @@ Touch touched(const Command& command) {
       [](const SetHead&) { return Touch{kHead}; },
       [](const SetVolumeSettings&) { return Touch{kVolume}; },
       [](const AddVolumeEdit&) { return Touch{kVolume}; },
+      [](const SetHull&) { return Touch{kVolume}; },
       [](const AddStylingStep&) { return Touch{kStyling}; },
       [](const RemoveStylingStep&) { return Touch{kStyling}; },
       [](const SetStylingStep&) { return Touch{kStyling}; },
@@ -133,6 +135,7 @@ Status check(const Document& d, const Command& command) {
       [&](const SetViewPhoto& c) { return check_view(d, c.view); },
       [&](const SetViewSide& c) { return check_view(d, c.view); },
       [&](const SetAlignment& c) { return check_view(d, c.view); },
+      [&](const SetViewMask& c) { return check_view(d, c.view); },
       [&](const AddStroke& c) -> Status {
         COIF_TRY(check_view(d, c.view));
         return check_insert(c.index, d.views[c.view].strokes.size(), "a stroke");
@@ -186,6 +189,7 @@ Status check(const Document& d, const Command& command) {
       [&](const SetHead&) -> Status { return {}; },
       [&](const SetVolumeSettings&) -> Status { return {}; },
       [&](const AddVolumeEdit&) -> Status { return {}; },
+      [&](const SetHull&) -> Status { return {}; },
       [&](const AddStylingStep& c) { return check_insert(c.index, d.styling.size(), "a styling step"); },
       [&](const RemoveStylingStep& c) { return check_index(c.step, d.styling.size(), "styling step"); },
       [&](const SetStylingStep& c) { return check_index(c.step, d.styling.size(), "styling step"); },
@@ -233,6 +237,7 @@ void mutate(Document& d, const Command& command) {
         d.views[c.view].yaw = c.yaw;
       },
       [&](const SetAlignment& c) { d.views[c.view].alignment = c.alignment; },
+      [&](const SetViewMask& c) { d.views[c.view].mask = c.mask; },
       [&](const AddStroke& c) {
         auto& strokes = d.views[c.view].strokes;
         const int at = c.index < 0 ? static_cast<int>(strokes.size()) : c.index;
@@ -297,6 +302,7 @@ void mutate(Document& d, const Command& command) {
         d.volume.bounds = c.bounds;
       },
       [&](const AddVolumeEdit& c) { d.volume.edits.push_back(c.edit); },
+      [&](const SetHull& c) { d.volume.hull = c.hull; },
       [&](const AddStylingStep& c) {
         const int at = c.index < 0 ? static_cast<int>(d.styling.size()) : c.index;
         d.styling.insert(d.styling.begin() + at, c.step);
@@ -388,6 +394,7 @@ std::string describe(const Command& command, const Document& d) {
         return fmt::format("Make {} a {} view", view_name(d, c.view), to_string(c.side));
       },
       [&](const SetAlignment& c) { return "Align " + view_name(d, c.view); },
+      [&](const SetViewMask& c) { return "Edit the hair mask of " + view_name(d, c.view); },
       [&](const AddStroke& c) { return "Add a stroke to " + view_name(d, c.view); },
       [&](const RemoveStroke& c) { return "Remove " + stroke_name(d, c.view, c.stroke); },
       [&](const SetStrokePoints& c) {
@@ -421,6 +428,9 @@ std::string describe(const Command& command, const Document& d) {
       [&](const SetHead&) { return std::string("Change the head"); },
       [&](const SetVolumeSettings&) { return std::string("Change the volume settings"); },
       [&](const AddVolumeEdit& c) { return "Volume: " + words(to_string(c.edit.op)); },
+      [&](const SetHull& c) {
+        return std::string(c.hull.enabled ? "Change the visual hull" : "Turn the visual hull off");
+      },
       [&](const AddStylingStep& c) { return fmt::format("Add a {} step", c.step.tool); },
       [&](const RemoveStylingStep& c) { return "Remove " + step_name(d, c.step); },
       [&](const SetStylingStep& c) { return "Edit " + step_name(d, c.step); },
@@ -443,6 +453,8 @@ std::string merge_key(const Command& command) {
                    : std::string();
       },
       [](const SetAlignment& c) { return fmt::format("alignment/{}", c.view); },
+      // A brush stroke grows while dragged; the app seals on release, so one stroke = one step.
+      [](const SetViewMask& c) { return fmt::format("mask/{}", c.view); },
       [](const SetPointDepth& c) {
         return c.depth ? fmt::format("depth/{}/{}/{}", c.view, c.stroke, c.point) : std::string();
       },
@@ -451,6 +463,7 @@ std::string merge_key(const Command& command) {
       [](const SetSurface& c) { return fmt::format("surface/{}", c.surface); },
       [](const SetStylingStep& c) { return fmt::format("styling-step/{}", c.step); },
       [](const SetVolumeSettings&) { return std::string("volume-settings"); },
+      [](const SetHull&) { return std::string("hull"); },
       [](const SetParameters& c) { return "parameters/" + stage_params_name(c.params); },
       [](const SetName&) { return std::string("name"); },
       [](const auto&) { return std::string(); },

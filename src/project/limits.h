@@ -38,6 +38,7 @@ inline constexpr RealRange kImageScale{0.0, 64.0, true, false, "a scale", " px"}
 inline constexpr RealRange kTolerance{0.0, 1.0, true, true, "a tolerance", ""};
 inline constexpr RealRange kLength{0.0, 500.0, true, false, "a length", " cm"};
 inline constexpr RealRange kStrandRadius{0.0, 1.0, true, false, "a radius", " cm"};
+inline constexpr RealRange kLengthJitter{0.0, 1.0, false, true, "a length jitter fraction", ""};
 inline constexpr RealRange kColor{0.0, 1.0, false, false, "a colour component", ""};
 inline constexpr RealRange kIntensity{0.0, 1000.0, false, false, "an intensity", ""};
 inline constexpr RealRange kViewport{0.0, 1e5, true, false, "a viewport size", " px"};
@@ -45,9 +46,12 @@ inline constexpr RealRange kPixelRadius{0.0, 1e6, true, false, "a radius", " px"
 inline constexpr RealRange kUv{0.0, 1.0, false, false, "a scalp uv coordinate", ""};
 // The uv square's diagonal is sqrt(2); a larger disc adds nothing.
 inline constexpr RealRange kUvRadius{0.0, 2.0, true, false, "a uv radius", ""};
+inline constexpr RealRange kBrushRadius{0.0, 2000.0, true, false, "a brush radius", " px"};
+inline constexpr RealRange kHullMargin{0.0, 50.0, false, false, "a hull margin", " cm"};
 inline constexpr RealRange kYaw{-360.0, 360.0, false, false, "a yaw angle", " degrees"};
 
 inline constexpr int kMaxStrokePoints = 10000;
+inline constexpr int kMaxMaskEditPoints = 100000;
 inline constexpr int kMaxImageScales = 8;
 inline constexpr std::uint64_t kMaxCells = std::uint64_t{1} << 27;  // 512^3
 

@@ -478,6 +478,25 @@ void read_stroke(Reader& r, const Json& j, const std::string& path, Stroke& out)
   out.extras = o.finish();
 }
 
+void read_mask_edit(Reader& r, const Json& j, const std::string& path, MaskEdit& out) {
+  Obj o(r, j, path);
+  if (!o) return;
+  o.enumeration("mode", out.mode, 2);
+  o.number("radius", out.radius);
+  o.array("points", out.points, read_point, Required,
+          "an array of [x, y] brush positions in photo pixels");
+  out.extras = o.finish();
+}
+
+void read_mask(Reader& r, const Json& j, const std::string& path, HairMask& out) {
+  Obj o(r, j, path);
+  if (!o) return;
+  o.enumeration("source", out.source, 4);
+  o.array("edits", out.edits, read_mask_edit, Optional,
+          "an array of {\"mode\", \"radius\", \"points\"} brush strokes");
+  out.extras = o.finish();
+}
+
 void read_view(Reader& r, const Json& j, const std::string& path, View& out) {
   Obj o(r, j, path);
   if (!o) return;
@@ -487,6 +506,7 @@ void read_view(Reader& r, const Json& j, const std::string& path, View& out) {
   if (out.side == ViewSide::Other) o.number("yaw", out.yaw);
   o.object("alignment", out.alignment, read_alignment);
   o.array("strokes", out.strokes, read_stroke);
+  o.object("mask", out.mask, read_mask);
   out.extras = o.finish();
 }
 
@@ -584,11 +604,20 @@ void read_volume_edit(Reader& r, const Json& j, const std::string& path, VolumeE
   out.extras = o.finish();
 }
 
+void read_hull(Reader& r, const Json& j, const std::string& path, Hull& out) {
+  Obj o(r, j, path);
+  if (!o) return;
+  o.boolean("enabled", out.enabled);
+  o.number("margin", out.margin);
+  out.extras = o.finish();
+}
+
 void read_volume(Reader& r, const Json& j, const std::string& path, Volume& out) {
   Obj o(r, j, path);
   if (!o) return;
   o.number("cell_size", out.cell_size);
   o.object("bounds", out.bounds, read_bounds);
+  o.object("hull", out.hull, read_hull);
   o.array("edits", out.edits, read_volume_edit, Optional, "an array of volume edits");
   out.extras = o.finish();
 }
@@ -621,6 +650,7 @@ void read_growth(Reader& r, const Json& j, const std::string& path, GrowthParams
   o.integer("points_per_strand", out.points_per_strand, limits::kPointsPerStrand);
   o.number("root_radius", out.root_radius);
   o.number("tip_radius", out.tip_radius);
+  o.number("length_jitter", out.length_jitter);
   out.extras = o.finish();
 }
 

@@ -110,6 +110,22 @@ Json write(const View& v) {
   Json strokes = Json::array();
   for (const Stroke& s : v.strokes) strokes.push_back(write(s));
   j["strokes"] = std::move(strokes);
+  Json mask = Json::object();
+  mask["source"] = name(v.mask.source);
+  Json edits = Json::array();
+  for (const MaskEdit& e : v.mask.edits) {
+    Json m = Json::object();
+    m["mode"] = name(e.mode);
+    m["radius"] = e.radius;
+    Json pts = Json::array();
+    for (const glm::dvec2& p : e.points) pts.push_back(vec(p));
+    m["points"] = std::move(pts);
+    put_extras(m, e.extras);
+    edits.push_back(std::move(m));
+  }
+  mask["edits"] = std::move(edits);
+  put_extras(mask, v.mask.extras);
+  j["mask"] = std::move(mask);
   put_extras(j, v.extras);
   return j;
 }
@@ -188,6 +204,11 @@ Json write(const Volume& v) {
   }
   put_extras(b, v.bounds.extras);
   j["bounds"] = std::move(b);
+  Json hull = Json::object();
+  hull["enabled"] = v.hull.enabled;
+  hull["margin"] = v.hull.margin;
+  put_extras(hull, v.hull.extras);
+  j["hull"] = std::move(hull);
   Json edits = Json::array();
   for (const VolumeEdit& e : v.edits) edits.push_back(write(e));
   j["edits"] = std::move(edits);
@@ -229,6 +250,7 @@ Json write(const Parameters& p) {
   gr["points_per_strand"] = g.points_per_strand;
   gr["root_radius"] = g.root_radius;
   gr["tip_radius"] = g.tip_radius;
+  gr["length_jitter"] = g.length_jitter;
   put_extras(gr, g.extras);
   j["growth"] = std::move(gr);
 

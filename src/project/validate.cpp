@@ -200,6 +200,18 @@ void check_views(Checker& c, const Document& d) {
         c.real(key(dp, "depth"), o.depth, limits::kDepth);
       }
     }
+    for (std::size_t ei = 0; ei < v.mask.edits.size(); ++ei) {
+      const MaskEdit& e = v.mask.edits[ei];
+      const std::string ep = idx(key(key(vp, "mask"), "edits"), ei);
+      c.real(key(ep, "radius"), e.radius, limits::kBrushRadius);
+      const std::string pp = key(ep, "points");
+      if (e.points.empty() || e.points.size() > limits::kMaxMaskEditPoints)
+        c.fail(pp, fmt::format("expected 1 to {} brush positions [x, y] in photo pixels, found "
+                               "{}; remove the empty stroke", limits::kMaxMaskEditPoints,
+                               e.points.size()));
+      for (std::size_t pi = 0; pi < e.points.size(); ++pi)
+        if (!c.vec(idx(pp, pi), e.points[pi], limits::kPixel, "[x, y]")) break;
+    }
   }
 }
 
@@ -267,6 +279,7 @@ void check_volume(Checker& c, const Volume& v) {
                            v.cell_size, n.x, n.y, n.z, cells, limits::kMaxCells));
     }
   }
+  c.real("volume.hull.margin", v.hull.margin, limits::kHullMargin);
   for (std::size_t i = 0; i < v.edits.size(); ++i) {
     const VolumeEdit& e = v.edits[i];
     const std::string ep = idx("volume.edits", i);
@@ -302,6 +315,7 @@ void check_parameters(Checker& c, const Parameters& p) {
             limits::kPointsPerStrand);
   c.real("parameters.growth.root_radius", g.root_radius, limits::kStrandRadius);
   c.real("parameters.growth.tip_radius", g.tip_radius, limits::kStrandRadius);
+  c.real("parameters.growth.length_jitter", g.length_jitter, limits::kLengthJitter);
 
   auto light = [&](const std::string& lp, const Light& l) {
     c.vec(key(lp, "position"), l.position, limits::kWorld, "[x, y, z]");

@@ -78,6 +78,13 @@ TEST(History, InvalidCommandsLeaveEverythingUnchanged) {
        }()}, "Change the growth parameters: parameters.growth.strand_count: expected a strand "
              "count, a whole number from 1 to 2000000, found 0"},
       {AddSurface{Surface{{{0, 0, {}}}, 16, {}}}, ""},
+      {SetViewMask{4, HairMask{}}, "Edit the hair mask of view 5: view 4 does not exist: "
+                                   "expected 0 to 1"},
+      {SetViewMask{0, HairMask{MaskSource::Auto, {{MaskEditMode::Add, -3.0, {{1, 2}}, {}}}, {}}},
+       "Edit the hair mask of the front view: views[0].mask.edits[0].radius: expected a brush "
+       "radius greater than 0 and at most 2000 px, found -3"},
+      {SetHull{Hull{true, 80.0, {}}}, "Change the visual hull: volume.hull.margin: expected a "
+                                      "hull margin from 0 to 50 cm, found 80"},
       {AddVolumeEdit{VolumeEdit{VolumeOp::SelectSphere, SelectMode::Add, RegionShape::Sphere,
                                 {}, {}, {}, 0.0, {}}}, ""},
   };
@@ -260,6 +267,27 @@ TEST(History, SetPointDepthSetsReplacesAndClears) {
   EXPECT_EQ(h.undo_label(), "Clear the depth of point 2 of stroke 1 of the front view");
 }
 
+TEST(History, MaskBrushStrokesAreUndoneOneByOne) {
+  Document doc = test::sample_document();
+  const HairMask before = doc.views[1].mask;
+  History h;
+  HairMask m = before;
+  m.edits.push_back({MaskEditMode::Remove, 8.0, {{10.0, 10.0}}, {}});
+  ASSERT_TRUE(h.apply(doc, SetViewMask{1, m}));
+  m.edits.back().points.push_back({20.0, 15.0});  // the same stroke, dragged on: merges
+  ASSERT_TRUE(h.apply(doc, SetViewMask{1, m}));
+  h.seal();  // mouse released
+  m.edits.push_back({MaskEditMode::Add, 3.0, {{50.0, 50.0}}, {}});
+  ASSERT_TRUE(h.apply(doc, SetViewMask{1, m}));
+  EXPECT_EQ(doc.views[1].mask, m);
+  EXPECT_EQ(h.undo(doc), from_stage(Stage::Volume));
+  ASSERT_EQ(doc.views[1].mask.edits.size(), before.edits.size() + 1);
+  EXPECT_EQ(doc.views[1].mask.edits.back().points.size(), 2u);
+  h.undo(doc);
+  EXPECT_EQ(doc.views[1].mask, before);
+  EXPECT_FALSE(h.can_undo());
+}
+
 TEST(History, StylingStepsMove) {
   Document doc = test::sample_document();
   History h;
@@ -362,6 +390,9 @@ TEST(Dirty, EditsDirtyTheirStageAndEverythingBelow) {
   EXPECT_EQ(dirty_stages(SetHead{}), sketch);
   EXPECT_EQ(dirty_stages(AddTemplate{}), from_stage(Stage::Surfaces));
   EXPECT_EQ(dirty_stages(AddVolumeEdit{}), from_stage(Stage::Volume));
+  // The mask brush and the hull settings change the carve only: imaging and sketch stay clean.
+  EXPECT_EQ(dirty_stages(SetViewMask{}), from_stage(Stage::Volume));
+  EXPECT_EQ(dirty_stages(SetHull{}), from_stage(Stage::Volume));
   EXPECT_EQ(dirty_stages(SetParameters{FieldParams{}}), from_stage(Stage::Field));
   EXPECT_EQ(dirty_stages(SetParameters{GrowthParams{}}), from_stage(Stage::Growth));
   EXPECT_EQ(dirty_stages(SetSeeds{}), from_stage(Stage::Growth));

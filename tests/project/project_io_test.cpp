@@ -95,6 +95,9 @@ TEST(ProjectIo, UnknownKeysSurviveAtEveryLevel) {
   j["volume"]["edits"][0]["author"] = "me";
   j["styling"][1]["selection"]["falloff"] = 2;
   j["seeds"]["render"] = 99;
+  j["views"][0]["mask"]["preview"] = true;
+  j["views"][0]["mask"]["edits"][1]["pressure"] = 0.5;
+  j["volume"]["hull"]["soft"] = "yes";
 
   auto d = parse_project(j.dump());
   ASSERT_TRUE(d) << d.error().message;
@@ -118,6 +121,9 @@ TEST(ProjectIo, UnknownKeysSurviveAtEveryLevel) {
   EXPECT_EQ(out["parameters"]["field"]["omega"], 1.2);
   EXPECT_EQ(out["volume"]["edits"][0]["author"], "me");
   EXPECT_EQ(out["seeds"]["render"], 99);
+  EXPECT_EQ(out["views"][0]["mask"]["preview"], true);
+  EXPECT_EQ(out["views"][0]["mask"]["edits"][1]["pressure"], 0.5);
+  EXPECT_EQ(out["volume"]["hull"]["soft"], "yes");
 }
 
 TEST(ProjectIo, ParamsKeepTheirTypes) {
@@ -300,6 +306,12 @@ TEST(ProjectIo, WrongTypesNameThePathAndWhatWasFound) {
        "surfaces[0].strokes[0].view: expected an index, a whole number from 0 to 1000000000, "
        "found 0.5"},
       {[](Json& j) { j["name"] = nullptr; }, "name: expected a string, found null"},
+      {[](Json& j) { j["views"][0]["mask"] = "auto"; },
+       "views[0].mask: expected an object, found the string \"auto\""},
+      {[](Json& j) { j["views"][0]["mask"]["edits"][0]["points"][0] = 5; },
+       "views[0].mask.edits[0].points[0]: expected [x, y] (numbers), found 5"},
+      {[](Json& j) { j["volume"]["hull"]["enabled"] = "yes"; },
+       "volume.hull.enabled: expected true or false, found the string \"yes\""},
   };
   for (const Case& c : cases) {
     Json j = sample_json();
@@ -327,6 +339,38 @@ TEST(ProjectIo, MissingRequiredKeys) {
   j = sample_json();
   j["volume"]["bounds"].erase("max");
   EXPECT_EQ(error_of(j), "bad.coif: volume.bounds.max: required key missing: expected [x, y, z]");
+}
+
+TEST(ProjectIo, MaskAndHullKeys) {
+  // Files written before masks existed get the defaults: auto masks, the hull on.
+  auto d = parse_project(R"({"format": "coif-project", "version": "1.0",
+      "views": [{"photo": "f.png", "side": "front"}], "volume": {"cell_size": 1.0}})");
+  ASSERT_TRUE(d) << d.error().message;
+  EXPECT_EQ(d->views[0].mask.source, MaskSource::Auto);
+  EXPECT_TRUE(d->views[0].mask.edits.empty());
+  EXPECT_TRUE(d->volume.hull.enabled);
+  EXPECT_EQ(d->volume.hull.margin, 1.0);
+  // A stroke's mode and radius default; its points are required.
+  auto e = parse_project(R"({"format": "coif-project", "version": "1.0",
+      "views": [{"photo": "f.png", "side": "front",
+                 "mask": {"source": "alpha", "edits": [{"points": [[1, 2]]}]}}]})");
+  ASSERT_TRUE(e) << e.error().message;
+  EXPECT_EQ(e->views[0].mask.source, MaskSource::Alpha);
+  ASSERT_EQ(e->views[0].mask.edits.size(), 1u);
+  EXPECT_EQ(e->views[0].mask.edits[0].mode, MaskEditMode::Add);
+  EXPECT_EQ(e->views[0].mask.edits[0].radius, 10.0);
+  Json j = sample_json();
+  j["views"][0]["mask"]["edits"][0].erase("points");
+  EXPECT_EQ(error_of(j), "bad.coif: views[0].mask.edits[0].points: required key missing: "
+                         "expected an array of [x, y] brush positions in photo pixels");
+  j = sample_json();
+  j["views"][0]["mask"]["source"] = "grabcut";
+  EXPECT_EQ(error_of(j), "bad.coif: views[0].mask.source: expected \"auto\", \"alpha\", "
+                         "\"segment\" or \"none\", found the string \"grabcut\"");
+  j = sample_json();
+  j["views"][0]["mask"]["edits"][1]["mode"] = "erase";
+  EXPECT_EQ(error_of(j), "bad.coif: views[0].mask.edits[1].mode: expected \"add\" or "
+                         "\"remove\", found the string \"erase\"");
 }
 
 TEST(ProjectIo, UnknownEnumValues) {
@@ -422,6 +466,20 @@ TEST(ProjectIo, OutOfRangeValues) {
        "head.scalp: expected either \"vertices\" or \"uv_range\", found both: keep one"},
       {[](Json& j) { j["parameters"]["imaging"]["scales"] = Json::array(); },
        "parameters.imaging.scales: expected 1 to 8 scales, found 0"},
+      {[](Json& j) { j["views"][0]["mask"]["edits"][1]["radius"] = 0; },
+       "views[0].mask.edits[1].radius: expected a brush radius greater than 0 and at most 2000 "
+       "px, found 0"},
+      {[](Json& j) { j["views"][0]["mask"]["edits"][0]["radius"] = 2500; },
+       "views[0].mask.edits[0].radius: expected a brush radius greater than 0 and at most 2000 "
+       "px, found 2500"},
+      {[](Json& j) { j["views"][0]["mask"]["edits"][0]["points"] = Json::array(); },
+       "views[0].mask.edits[0].points: expected 1 to 100000 brush positions [x, y] in photo "
+       "pixels, found 0; remove the empty stroke"},
+      {[](Json& j) { j["views"][0]["mask"]["edits"][0]["points"][1] = {1e9, 0}; },
+       "views[0].mask.edits[0].points[1]: expected [x, y] with every element from -1000000 to "
+       "1000000 px, found [1000000000, 0]"},
+      {[](Json& j) { j["volume"]["hull"]["margin"] = -1; },
+       "volume.hull.margin: expected a hull margin from 0 to 50 cm, found -1"},
   };
   for (const Case& c : cases) {
     Json j = sample_json();

@@ -33,6 +33,9 @@ Document sample_document() {
   s1.kind = SplineKind::CatmullRom;
   s1.snap = false;
   front.strokes = {s0, s1};
+  front.mask.source = MaskSource::Segment;
+  front.mask.edits = {{MaskEditMode::Add, 12.5, {{100.0, 120.0}, {140.0, 180.5}}, {}},
+                      {MaskEditMode::Remove, 4.0, {{300.0, 310.0}}, {}}};
 
   View other;
   other.photo = "photos/left.png";
@@ -43,6 +46,7 @@ Document sample_document() {
   s2.points = {{10.0, 20.0}, {30.0, 40.0}, {50.0, 60.0}};
   s2.depths = {{0, 0, 1.0, {{"why", R"("ear")"}}}};
   other.strokes = {s2};
+  other.mask.source = MaskSource::None;
   d.views = {front, other};
 
   Surface surf;
@@ -65,6 +69,8 @@ Document sample_document() {
   d.volume.bounds.mode = BoundsMode::Explicit;
   d.volume.bounds.min = {-15.0, -30.0, -15.0};
   d.volume.bounds.max = {15.0, 15.0, 15.0};
+  d.volume.hull.enabled = false;
+  d.volume.hull.margin = 2.5;
   VolumeEdit box{VolumeOp::SelectBox, SelectMode::Add, RegionShape::Box, {-1, -2, -3}, {1, 2, 3},
                  {}, 0.0, {}};
   VolumeEdit sphere{VolumeOp::SelectSphere, SelectMode::Remove, RegionShape::Sphere, {}, {},

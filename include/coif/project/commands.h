@@ -21,6 +21,10 @@ struct RemoveView { int view = 0; };
 struct SetViewPhoto { int view = 0; std::string photo; };
 struct SetViewSide { int view = 0; ViewSide side = ViewSide::Front; double yaw = 0.0; };
 struct SetAlignment { int view = 0; Alignment alignment; };
+/// Sets a view's hair mask (its source and the brush edits replayed over it). The mask only
+/// carves the volume, so it dirties the volume stage, not imaging: the app's add/remove brush
+/// sends the whole edit list after each stroke.
+struct SetViewMask { int view = 0; HairMask mask; };
 
 /// Inserts a stroke at `index` (-1 = append); surface references to later strokes shift up.
 struct AddStroke { int view = 0; Stroke stroke; int index = -1; };
@@ -68,6 +72,8 @@ struct RemoveTemplate { int template_index = 0; };
 struct SetHead { Head head; };
 struct SetVolumeSettings { double cell_size = 1.0; Bounds bounds; };
 struct AddVolumeEdit { VolumeEdit edit; };
+/// Turns the visual hull on or off and sets its margin.
+struct SetHull { Hull hull; };
 
 /// Inserts a styling step at `index` (-1 = append).
 struct AddStylingStep { StylingStep step; int index = -1; };
@@ -83,10 +89,10 @@ struct SetSeeds { Seeds seeds; };
 struct SetName { std::string name; };
 
 using Command = std::variant<AddView, RemoveView, SetViewPhoto, SetViewSide, SetAlignment,
-                             AddStroke, RemoveStroke, SetStrokePoints, SetStrokeKind,
+                             SetViewMask, AddStroke, RemoveStroke, SetStrokePoints, SetStrokeKind,
                              SetStrokeSnap, SetPointDepth, AddSurface, RemoveSurface, SetSurface,
                              AddTemplate, SetTemplateTransform, SetTemplateParams, RemoveTemplate,
-                             SetHead, SetVolumeSettings, AddVolumeEdit, AddStylingStep,
+                             SetHead, SetVolumeSettings, AddVolumeEdit, SetHull, AddStylingStep,
                              RemoveStylingStep, SetStylingStep, MoveStylingStep, SetParameters,
                              SetSeeds, SetName>;
 

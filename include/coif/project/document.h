@@ -27,12 +27,15 @@
 //                               "landmarks": [{"photo": [x, y], "head": [u, v]}, ...]},
 //                 "strokes": [ {"points": [[x, y], ...] (req), "kind": "hermite",
 //                               "snap": true,
-//                               "depths": [{"point": i, "view": j, "depth": d}, ...]} ]} ],
+//                               "depths": [{"point": i, "view": j, "depth": d}, ...]} ],
+//                 "mask": {"source": "auto", "edits": [{"mode": "add", "radius": 10,
+//                                                       "points": [[x, y], ...] (req)}]}} ],
 //     "surfaces": [ {"strokes": [{"view": i, "stroke": j}, ...] (req), "samples": 16} ],
 //     "templates": [ {"name": "bun" (req), "transform": {"translate": [0,0,0],
 //                     "rotate": [0,0,0], "scale": [1,1,1]}, "params": {}} ],
 //     "volume": {"cell_size": 1.0, "bounds": {"mode": "auto", "margin": 2.0} |
-//                {"mode": "explicit", "min": [x,y,z], "max": [x,y,z]}, "edits": [...]},
+//                {"mode": "explicit", "min": [x,y,z], "max": [x,y,z]},
+//                "hull": {"enabled": true, "margin": 1.0}, "edits": [...]},
 //     "parameters": {"imaging": {...}, "field": {...}, "growth": {...}, "render": {...}},
 //     "seeds": {"project": 1, "growth": n (optional)},
 //     "styling": [ {"tool": "cut" (req), "params": {}, "seed": n (optional),
@@ -134,12 +137,39 @@ struct Stroke {
   bool operator==(const Stroke&) const = default;
 };
 
+/// Where a view's hair mask (the photo's hair region, which carves the volume) comes from.
+enum class MaskSource {
+  Auto,     ///< "auto": the photo's alpha channel when it has a non-trivial one, else "segment"
+  Alpha,    ///< "alpha": the alpha channel (alpha >= 0.5 is hair); a warning if there is none
+  Segment,  ///< "segment": grabCut seeded by strokes, orientation confidence and the head
+  None,     ///< "none": no mask; the view carves nothing
+};
+enum class MaskEditMode { Add, Remove };  ///< "add" (paint hair), "remove" (erase hair)
+
+/// One brush stroke over the computed mask: a disc of `radius` swept along the polyline.
+struct MaskEdit {
+  MaskEditMode mode = MaskEditMode::Add;  ///< "mode"
+  double radius = 10.0;                   ///< "radius": photo pixels, (0, 2000]
+  std::vector<glm::dvec2> points;         ///< "points" (req): >= 1 [x, y] photo pixels
+  Extras extras;
+  bool operator==(const MaskEdit&) const = default;
+};
+
+/// The view's hair mask: its source, then the artist's brush edits replayed in order.
+struct HairMask {
+  MaskSource source = MaskSource::Auto;  ///< "source"
+  std::vector<MaskEdit> edits;           ///< "edits"
+  Extras extras;
+  bool operator==(const HairMask&) const = default;
+};
+
 struct View {
   std::string photo;                   ///< "photo": image path, relative to the project file
   ViewSide side = ViewSide::Front;     ///< "side"
   double yaw = 0.0;                    ///< "yaw": degrees about +y, used by side `other` only
   Alignment alignment;                 ///< "alignment"
   std::vector<Stroke> strokes;         ///< "strokes"
+  HairMask mask;                       ///< "mask"
   Extras extras;
   bool operator==(const View&) const = default;
 };
@@ -244,9 +274,19 @@ struct VolumeEdit {
   bool operator==(const VolumeEdit&) const = default;
 };
 
+/// The visual hull: cells whose centre projects outside the (dilated) hair mask of any aligned
+/// view with a usable mask are walls (volume::kCarved), before the pruning edits.
+struct Hull {
+  bool enabled = true;   ///< "enabled"
+  double margin = 1.0;   ///< "margin": cm the masks are dilated by before carving, [0, 50]
+  Extras extras;
+  bool operator==(const Hull&) const = default;
+};
+
 struct Volume {
   double cell_size = 1.0;          ///< "cell_size": voxel edge, cm, [0.05, 50]
   Bounds bounds;                   ///< "bounds"
+  Hull hull;                       ///< "hull"
   std::vector<VolumeEdit> edits;   ///< "edits"
   Extras extras;
   bool operator==(const Volume&) const = default;
@@ -291,6 +331,9 @@ struct GrowthParams {
   int points_per_strand = 32;           ///< "points_per_strand": 2..1000
   double root_radius = 0.006;           ///< "root_radius": cm, (0, 1]
   double tip_radius = 0.002;            ///< "tip_radius": cm, (0, 1]
+  double length_jitter = 0.12;          ///< "length_jitter": fraction [0, 1) each strand's
+                                        ///< length is shortened by at most (seeded per
+                                        ///< follicle), so ends are feathered, not a plane
   Extras extras;
   bool operator==(const GrowthParams&) const = default;
 };
@@ -452,6 +495,8 @@ std::string_view to_string(SolverKind v);
 std::string_view to_string(Sampling v);
 std::string_view to_string(SelectionKind v);
 std::string_view to_string(SelectionTest v);
+std::string_view to_string(MaskSource v);
+std::string_view to_string(MaskEditMode v);
 bool parse_enum(std::string_view text, ViewSide& r);
 bool parse_enum(std::string_view text, SplineKind& r);
 bool parse_enum(std::string_view text, HeadKind& r);
@@ -463,6 +508,8 @@ bool parse_enum(std::string_view text, SolverKind& r);
 bool parse_enum(std::string_view text, Sampling& r);
 bool parse_enum(std::string_view text, SelectionKind& r);
 bool parse_enum(std::string_view text, SelectionTest& r);
+bool parse_enum(std::string_view text, MaskSource& r);
+bool parse_enum(std::string_view text, MaskEditMode& r);
 
 /// A path from the document (photo, mesh, map) resolved against doc.base_dir; absolute paths
 /// are returned as they are.
