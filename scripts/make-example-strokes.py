@@ -152,8 +152,10 @@ def main():
         },
         "seeds": {"project": 20240611},
         "styling": [
+            # Bangs point-cut at the brow: each strand ends up to 1.5 cm above the plane
+            # (cut.h, feather), a soft edge rather than a blunt line.
             {"tool": "cut", "params": {"mode": "plane", "plane_point": [0, 2.5, 0],
-                                       "plane_normal": [0, 1, 0]},
+                                       "plane_normal": [0, 1, 0], "feather": 1.5}, "seed": 17,
              "selection": {"kind": "box", "min": [-7.5, 0, 2], "max": [7.5, 14, 14]}},
             {"tool": "wisps", "params": {"k": 300, "strength": 0.35}, "seed": 11},
             {"tool": "perturb", "params": {"force": "noise", "amplitude": 0.02}, "seed": 5},

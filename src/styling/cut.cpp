@@ -1,5 +1,6 @@
 #include "coif/styling/cut.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -7,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "coif/core/parallel.h"
+#include "coif/styling/random.h"
 #include "coif/styling/strand_ops.h"
 
 namespace coif::styling {
@@ -16,6 +18,8 @@ bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.
 }  // namespace
 
 Status check(const CutParams& p) {
+  if (!(p.feather >= 0.0) || !std::isfinite(p.feather))
+    return bad_input(fmt::format("cut: feather must be a finite number >= 0 cm (0 cuts exactly), found {}", p.feather));
   switch (p.mode) {
     case CutMode::Length:
       if (!(p.length > 0.0) || !std::isfinite(p.length))
@@ -31,6 +35,14 @@ Status check(const CutParams& p) {
       break;
   }
   return {};
+}
+
+double feather_offset(double feather, std::uint64_t seed, std::size_t index) {
+  if (!(feather > 0.0)) return 0.0;
+  // The median of three independent uniforms is Beta(2, 2): smooth, zero density at 0 and 1.
+  const double a = uniform01(seed, index, 0), b = uniform01(seed, index, 1), c = uniform01(seed, index, 2);
+  const double median = std::max(std::min(a, b), std::min(std::max(a, b), c));
+  return feather * median;
 }
 
 namespace {
@@ -98,7 +110,17 @@ Status cut(Strands& strands, const Mask& mask, const CutParams& params) {
     const auto pts = strands.strand_positions(std::size_t(i));
     std::vector<double> s;
     arc_lengths(pts, s);
-    const std::optional<double> at = cut_at(pts, s, params);
+    std::optional<double> at;
+    if (params.feather > 0.0 && params.mode == CutMode::Length) {
+      // Each strand has its own length (header): the unfeathered length need not be reached.
+      const double mine = params.length - std::min(feather_offset(params.feather, params.seed, std::size_t(i)),
+                                                   0.5 * params.length);
+      if (mine < s.back()) at = mine;
+    } else {
+      at = cut_at(pts, s, params);
+      if (at && params.feather > 0.0)
+        *at -= std::min(feather_offset(params.feather, params.seed, std::size_t(i)), 0.5 * *at);
+    }
     if (!at) return;
     // Keep points strictly before the cut (the root always), then the cut point as the tip.
     // A cut at the root itself (a plane through it) keeps a tiny first segment: the strand

@@ -139,6 +139,8 @@ Result<PreparedStep> prepare_step(const project::StylingStep& step, std::size_t 
     r.vec<3>("plane_normal", p.plane_normal);
     r.vec<3>("center", p.center);
     r.number("radius", p.radius, 0.0, kInf, true);
+    r.number("feather", p.feather, 0.0, kInf);
+    p.seed = seed;
     COIF_TRY(r.finish());
     if (auto s = check(p); !s) return tool_error(s.error());
     out.call = p;

@@ -7,7 +7,7 @@
 // Tools and their params (JSON numbers, booleans, strings, arrays of numbers; defaults are the
 // parameter structs' in the tool headers):
 //   "cut"      mode: "length" | "plane" | "sphere"; length; plane_point [x,y,z];
-//              plane_normal [x,y,z]; center [x,y,z]; radius
+//              plane_normal [x,y,z]; center [x,y,z]; radius; feather (cm >= 0, seeded)
 //   "extend"   length; follow_field (bool); max_step
 //   "density"  region: "rect" | "circle"; uv_min [u,v]; uv_max [u,v]; uv_center [u,v];
 //              uv_radius; density; length; points; root_radius; tip_radius
