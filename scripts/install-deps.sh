@@ -19,6 +19,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # headless display, GUI automation, screenshots
   xvfb xdotool imagemagick x11-utils python3
+  # the Blender add-on (src/blender) and its tests: Blender 3.4 runs them in batch mode
+  blender python3-numpy
 )
 
 missing=()

@@ -9,6 +9,7 @@
 
 #include "coif/core/parallel.h"
 #include "coif/io/atomic_file.h"
+#include "coif/io/hair_sidecar.h"
 #include "coif/io/strands_io.h"
 #include "coif/project/project_io.h"
 
@@ -84,7 +85,12 @@ Result<BuildSummary> run_build(const BuildArgs& args, Progress& progress) {
   const std::string ext = lower(args.out.extension().string());
   std::vector<glm::vec3> head_points, head_normals;
   std::vector<std::uint32_t> head_triangles;
-  if (ext == ".glb" || ext == ".gltf") {
+  // .hair carries only strands: its sidecar (coif/io/hair_sidecar.h) adds the head with the
+  // scalp uv and the hair colour, for the Blender add-on.
+  const bool sidecar = ext == ".hair";
+  std::vector<glm::vec2> head_uv;
+  std::vector<std::uint8_t> scalp_face;
+  if (ext == ".glb" || ext == ".gltf" || sidecar) {
     const head::TriMesh& mesh = pipeline.head().mesh();
     head_points.reserve(mesh.n_vertices());
     head_normals.reserve(mesh.n_vertices());
@@ -96,11 +102,30 @@ Result<BuildSummary> run_build(const BuildArgs& args, Progress& progress) {
     }
     for (auto f : mesh.faces())
       for (auto v : f.vertices()) head_triangles.push_back(std::uint32_t(v.idx()));
-    eo.head = io::MeshView{head_points, head_triangles, head_normals};
+    if (sidecar) {
+      head_uv.reserve(head_points.size());
+      for (const glm::vec3& p : head_points)
+        head_uv.emplace_back(head::direction_uv(pipeline.head().scalp(), glm::dvec3(p)));
+      scalp_face.reserve(mesh.n_faces());
+      for (auto f : mesh.faces()) scalp_face.push_back(pipeline.head().is_scalp_face(f.idx()) ? 1 : 0);
+    } else {
+      eo.head = io::MeshView{head_points, head_triangles, head_normals};
+    }
   }
   {
     ProgressStage stage(progress, "export");
     COIF_TRY(io::write_strands(strands, args.out, eo));
+    if (sidecar) {
+      io::HairSidecar side;
+      side.hair = args.out;
+      side.strand_count = strands.strand_count();
+      side.point_count = strands.point_count();
+      side.hair_color = pipeline.document().parameters.render.hair_color;
+      side.project = args.project;
+      side.head = io::SidecarHead{io::MeshView{head_points, head_triangles, head_normals}, head_uv,
+                                  scalp_face};
+      COIF_TRY(io::write_hair_sidecar(side));
+    }
   }
   BuildSummary summary;
   summary.stages = pipeline.reports();

@@ -1,5 +1,6 @@
 coif_add_test(io_tests
   SOURCES cy_hair_test.cpp usc_data_test.cpp usd_curves_test.cpp gltf_test.cpp strands_io_test.cpp
+          hair_sidecar_test.cpp
   LIBS coif::io nlohmann_json::nlohmann_json)
 
 # The Khronos glTF validator over files written by coif::io: three ctest tests chained by

@@ -2,6 +2,7 @@
 // every stage, bad input is refused before any work.
 #include "coif/pipeline/build_command.h"
 
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -109,6 +110,64 @@ TEST(RunBuild, RefusesABadStylingStepBeforeAnyStage) {
   ASSERT_FALSE(p.update());
   for (const StageReport& rep : p.reports()) EXPECT_FALSE(rep.ran_last_update) << to_string(rep.stage);
   EXPECT_EQ(p.dirty(), project::kAllStages);
+}
+
+// A .hair build gets its sidecar: the project's colour, the head it grew on, and a scalp uv whose
+// v stays within [0, 1] on every scalp face (the hairline is v = 1) and passes 1 off the scalp.
+TEST(RunBuild, HairOutputGetsASidecarWithTheHeadAndItsScalpUv) {
+  test::TempDir dir("build_sidecar");
+  auto doc = test::small_project(dir.path);
+  doc.parameters.render.hair_color = {0.3, 0.2, 0.1};
+  ASSERT_TRUE(project::save_project(doc, dir.path / "hair.coif"));
+  BuildArgs args;
+  args.project = dir.path / "hair.coif";
+  args.out = dir.path / "hair.hair";
+  args.strands = 300;
+  auto summary = run_build(args);
+  ASSERT_TRUE(summary) << summary.error().message;
+
+  std::ifstream in(dir.path / "hair.hair.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto j = nlohmann::json::parse(text.str());
+  EXPECT_EQ(j.at("hair"), "hair.hair");
+  EXPECT_EQ(j.at("strand_count"), 300);
+  EXPECT_EQ(j.at("point_count"), summary->points);
+  EXPECT_FLOAT_EQ(j.at("hair_color")[0].get<float>(), 0.3f);
+  const auto head = head::HeadModel::canonical();
+  ASSERT_TRUE(head) << head.error().message;
+  const std::size_t V = head->mesh().n_vertices(), T = head->mesh().n_faces();
+  EXPECT_EQ(j.at("head").at("vertex_count"), V);
+  EXPECT_EQ(j.at("head").at("triangle_count"), T);
+
+  std::ifstream ply_in(dir.path / j.at("head").at("file").get<std::string>(), std::ios::binary);
+  const std::string ply((std::istreambuf_iterator<char>(ply_in)), std::istreambuf_iterator<char>());
+  const std::size_t at = ply.find("end_header\n") + 11;
+  ASSERT_EQ(ply.size() - at, 32 * V + 14 * T);
+  auto f32 = [&](std::size_t o) {
+    float f;
+    std::memcpy(&f, ply.data() + o, 4);  // little-endian host (x86-64, arm64)
+    return f;
+  };
+  std::size_t scalp_faces = 0, off_scalp = 0;
+  for (std::size_t f = 0; f < T; ++f) {
+    const std::size_t o = at + 32 * V + 14 * f;
+    const bool scalp = ply[o + 13] == 1;
+    EXPECT_EQ(scalp, head->is_scalp_face(int(f)));
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t v;
+      std::memcpy(&v, ply.data() + o + 1 + 4 * k, 4);
+      ASSERT_LT(v, V);
+      const float u = f32(at + 32 * v + 24), t = f32(at + 32 * v + 28);
+      EXPECT_GE(u, 0.0f);
+      EXPECT_LE(u, 1.0f);
+      if (scalp) EXPECT_LE(t, 1.0f + 1e-4f) << "scalp face " << f;
+      off_scalp += !scalp && t > 1.0f;
+    }
+    scalp_faces += scalp;
+  }
+  EXPECT_GT(scalp_faces, 0u);
+  EXPECT_GT(off_scalp, 0u);
 }
 
 }  // namespace

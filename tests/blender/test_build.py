@@ -1,0 +1,92 @@
+"""Build from Blender: the Build operator runs `coif build` (the binary from the add-on's
+preferences) and imports the result; building again replaces that hair (same names, no orphan
+datablocks); a project coif refuses gives coif's own message and changes nothing. Then the hair
+goes back out as .hair and Coif reads it (`coif render`), with the build's strands unchanged.
+
+blender -b --factory-startup --python-exit-code 1 --python tests/blender/test_build.py --
+    --addon-dir src/blender --coif build/bin/coif --project P.coif --work DIR
+"""
+
+import os
+import shutil
+import subprocess
+import sys
+
+import addon_utils
+import bpy
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(__file__))
+from blender_test import args, check, clear_scene, id_counts, read_hair_arrays, run  # noqa: E402
+
+A = args({"--coif": {"required": True}, "--project": {"required": True}, "--work": {"required": True}})
+
+
+def main():
+    sys.path.insert(0, os.path.abspath(A.addon_dir))
+    addon_utils.enable("coif_hair", default_set=True)
+    prefs = bpy.context.preferences.addons["coif_hair"].preferences
+    prefs.coif_binary = os.path.abspath(A.coif)
+    clear_scene()
+    os.makedirs(A.work, exist_ok=True)
+    # The project is copied so the build's outputs stay in the work folder.
+    src_dir = os.path.dirname(os.path.abspath(A.project))
+    proj_dir = os.path.join(A.work, "project")
+    shutil.rmtree(proj_dir, ignore_errors=True)
+    shutil.copytree(src_dir, proj_dir, ignore=shutil.ignore_patterns("reference", "*.hair*", "*.ply"))
+    project = os.path.join(proj_dir, os.path.basename(A.project))
+    name = os.path.splitext(os.path.basename(project))[0]
+
+    result = bpy.ops.coif.build(filepath=project, strands=300)
+    check(result == {"FINISHED"}, "first build finished", result)
+    hair = [o for o in bpy.data.objects if o.type == "CURVES"]
+    check(len(hair) == 1 and hair[0].name == name, "one hair object named after the project",
+          [o.name for o in bpy.data.objects])
+    check(len(hair[0].data.curves) == 300, "300 strands", len(hair[0].data.curves))
+    check(hair[0].data.surface is not None, "built hair has its head as surface")
+    counts = id_counts()
+
+    result = bpy.ops.coif.build(filepath=project, strands=500)
+    check(result == {"FINISHED"}, "second build finished", result)
+    hair = [o for o in bpy.data.objects if o.type == "CURVES"]
+    check(len(hair) == 1 and hair[0].name == name, "the rebuild replaced the hair (same name)",
+          [o.name for o in bpy.data.objects])
+    check(len(hair[0].data.curves) == 500, "the rebuild has the new strand count", len(hair[0].data.curves))
+    check(id_counts() == counts, "no datablock left behind by the rebuild", counts, id_counts())
+    hair = hair[0]
+
+    # A project coif refuses: its message comes back, the scene keeps the hair it had.
+    bad = os.path.join(proj_dir, "broken.coif")
+    with open(bad, "w") as f:
+        f.write('{"format": "coif", "version": "1.0", "views": 7}')
+    before = id_counts()
+    try:
+        bpy.ops.coif.build(filepath=bad, strands=300)
+        check(False, "a broken project is refused")
+    except RuntimeError as e:
+        check("coif build failed" in str(e) and "broken.coif" in str(e),
+              "coif's error names the project", str(e))
+    check(id_counts() == before, "a failed build changes nothing", before, id_counts())
+
+    # Export back and let Coif read it.
+    out = os.path.join(A.work, "exported.hair")
+    bpy.context.view_layer.objects.active = hair
+    result = bpy.ops.export_scene.coif_hair(filepath=out)
+    check(result == {"FINISHED"}, "export finished", result)
+    built = os.path.join(proj_dir, name + ".blender.hair")
+    S0, P0, _, c0, p0, t0 = read_hair_arrays(built)
+    S1, P1, _, c1, p1, t1 = read_hair_arrays(out)
+    check((S0, P0) == (S1, P1) and np.array_equal(c0, c1), "export keeps strands and points",
+          (S0, P0), (S1, P1))
+    if (S0, P0) == (S1, P1):
+        err = float(np.abs(p0 - p1).max())
+        check(err < 1e-4, "exported positions equal the build's within 1e-4 cm", err)
+        check(np.allclose(t0, t1, rtol=1e-5), "exported thickness equals the build's")
+    png = os.path.join(A.work, "exported.png")
+    r = subprocess.run([A.coif, "render", out, "--out", png, "--width", "96", "--height", "96",
+                        "--no-shadows"], capture_output=True, text=True)
+    check(r.returncode == 0 and os.path.exists(png), "coif render reads the exported .hair",
+          r.returncode, r.stderr[-400:])
+
+
+run(main)
