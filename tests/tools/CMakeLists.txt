@@ -2,6 +2,7 @@ coif_add_test(tools_tests
   SOURCES
     align_tool_test.cpp
     depth_drag_test.cpp
+    mask_brush_test.cpp
     navigation_test.cpp
     orbit_camera_test.cpp
     stroke_tool_test.cpp
