@@ -27,6 +27,7 @@ void add_surfaces_command(CLI::App& app, Action& r_action);
 void add_splines_command(CLI::App& app, Action& r_action);
 void add_build_command(CLI::App& app, Action& r_action);
 void add_score_command(CLI::App& app, Action& r_action);
+void add_fidelity_command(CLI::App& app, Action& r_action);
 void add_open_command(CLI::App& app, Action& r_action);
 /// `coif` with no subcommand: the app on an untitled document.
 int run_default_app();

@@ -39,6 +39,7 @@ int run(int argc, char** argv) {
   add_surfaces_command(app, action);
   add_splines_command(app, action);
   add_score_command(app, action);
+  add_fidelity_command(app, action);
   add_open_command(app, action);
 
   try {

@@ -48,6 +48,14 @@ dvec3 apply_shield(const FaceShield& s, dvec3 p) {
 
 namespace {
 
+// Horizontal, away from the vertical axis through the scalp centre, in the tangent plane.
+dvec3 tangential_outward(const dvec3& p, const dvec3& n) {
+  dvec3 out(p.x, 0.0, p.z + 0.75);
+  if (glm::length(out) < 1e-6) out = dvec3(0, 0, -1);
+  out -= glm::dot(out, n) * n;
+  return glm::length(out) > 1e-9 ? glm::normalize(out) : dvec3(0, 0, -1);
+}
+
 double clearance_at(const DrapePlan& plan, double s) {
   return std::min(plan.clearance_max, plan.clearance_root + plan.clearance_gain * s);
 }
@@ -71,8 +79,10 @@ void drape_from(const DrapePlan& plan, dvec3 p, dvec3 dir, double s,
       const double into = glm::dot(want, n);
       if (into < 0) {
         dvec3 t = want - into * n;
-        // Straight onto a horizontal surface: keep going the way the strand was moving.
+        // Straight onto a horizontal surface (the crown): keep going the way the strand was
+        // moving, or, with no such way, outward from the head's vertical axis (a whorl).
         if (glm::length(t) < 0.05) t = dir - glm::dot(dir, n) * n;
+        if (glm::length(t) < 0.05) t = tangential_outward(p, n);
         if (glm::length(t) > 1e-9) want = glm::normalize(t);
       }
     }
@@ -100,7 +110,13 @@ std::vector<dvec3> drape(const DrapePlan& plan) {
   const dvec3 n = glm::normalize(plan.normal);
   const dvec3 start = plan.root + 0.05 * n;
   points.push_back(start);
-  drape_from(plan, start, n, 0.0, points);
+  // The strand leaves the follicle along the scalp in the way it is combed (a follicle is
+  // inclined, not perpendicular to the skin), lifted a little off it.
+  dvec3 dir = plan.steer ? plan.steer(start, 0.0, n) : dvec3(0, -1, 0);
+  dir -= glm::dot(dir, n) * n;
+  if (glm::length(dir) < 0.05) dir = tangential_outward(start, n);
+  dir = glm::normalize(glm::normalize(dir) + 0.3 * n);
+  drape_from(plan, start, dir, 0.0, points);
   return points;
 }
 

@@ -42,7 +42,6 @@ struct GroomInfo {
   std::string_view name;         ///< registry name, e.g. "chin_bob" (also the folder name)
   std::string_view description;  ///< one line for docs/fidelity.md
   GroomLook look;
-  int points_per_strand = 48;
   /// Builds the strands on `head` (the canonical head). BadInput for options out of range.
   Result<Strands> (*generate)(const head::HeadModel& head, const GroomOptions& options);
 };

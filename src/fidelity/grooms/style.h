@@ -71,3 +71,20 @@ glm::dvec3 parted_comb(const glm::dvec3& p, double part_x, double lateral, doubl
 glm::dvec3 any_perpendicular(const glm::dvec3& axis);
 
 }  // namespace coif::fidelity::style
+
+namespace coif::fidelity::style {
+
+/// First phase of gathered styles (ponytail, bun): the strand combs tightly over the scalp
+/// toward the tie point and stops within `reach` cm of it.
+DrapePlan gather_plan(const Root& root, const glm::dvec3& tie, double reach);
+
+/// Every groom's generate function (one file each under src/fidelity/grooms/).
+Result<Strands> chin_bob(const head::HeadModel& head, const GroomOptions& options);
+Result<Strands> long_layered(const head::HeadModel& head, const GroomOptions& options);
+Result<Strands> ponytail(const head::HeadModel& head, const GroomOptions& options);
+Result<Strands> shoulder_curly(const head::HeadModel& head, const GroomOptions& options);
+Result<Strands> short_crop(const head::HeadModel& head, const GroomOptions& options);
+Result<Strands> side_swept(const head::HeadModel& head, const GroomOptions& options);
+Result<Strands> bun(const head::HeadModel& head, const GroomOptions& options);
+
+}  // namespace coif::fidelity::style

@@ -1,0 +1,186 @@
+#include "coif/fidelity/suite.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <OpenImageIO/imageio.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "coif/core/atomic_write.h"
+#include "coif/core/log.h"
+#include "coif/io/cy_hair.h"
+#include "coif/pipeline/pipeline.h"
+#include "coif/project/project_io.h"
+
+namespace coif::fidelity {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Photos above, rebuilt hair below, each view reduced to `thumb` px (area averaging).
+Status write_side_by_side(const std::array<render::Image, 3>& photos,
+                          const std::array<render::Image, 3>& rebuilt, int thumb,
+                          const fs::path& path) {
+  const int cols = static_cast<int>(photos.size());
+  cv::Mat sheet(2 * thumb, cols * thumb, CV_8UC3, cv::Scalar(0, 0, 0));
+  for (int row = 0; row < 2; ++row)
+    for (int c = 0; c < cols; ++c) {
+      const render::Image& img = row == 0 ? photos[c] : rebuilt[c];
+      cv::Mat rgba(static_cast<int>(img.height), static_cast<int>(img.width), CV_8UC4,
+                   const_cast<std::uint8_t*>(img.rgba.data()));
+      cv::Mat rgb, small;
+      cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
+      cv::resize(rgb, small, cv::Size(thumb, thumb), 0, 0, cv::INTER_AREA);
+      small.copyTo(sheet(cv::Rect(c * thumb, row * thumb, thumb, thumb)));
+    }
+  OIIO::ImageSpec spec(sheet.cols, sheet.rows, 3, OIIO::TypeDesc::UINT8);
+  auto out = OIIO::ImageOutput::create(path.string());
+  if (!out) return io_error(fmt::format("{}: cannot write a PNG here", path.string()));
+  return write_file_atomically(path, [&](const fs::path& tmp) -> Status {
+    if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, sheet.data) ||
+        !out->close())
+      return io_error(fmt::format("{}: writing failed: {}", path.string(), out->geterror()));
+    return {};
+  });
+}
+
+struct Truth {
+  Strands strands;
+  std::array<render::Image, 3> photos;
+};
+
+// Everything for one groom; an error here is the groom's, not the run's.
+Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRenderer& renderer,
+                 const SuiteOptions& o, GroomResult& r) {
+  const fs::path dir = o.out_dir / std::string(groom.name);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return io_error(fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
+
+  auto t0 = std::chrono::steady_clock::now();
+  auto strands = generate_groom(groom, head, GroomOptions{o.strands, o.seed});
+  if (!strands) return strands.error();
+  r.truth_strands = static_cast<int>(strands->strand_count());
+  r.truth_length_cm = median_strand_length(*strands);
+  COIF_TRY(io::write_cy_hair(*strands, dir / "truth.hair"));
+  log::info("fidelity: {}: {} truth strands, median length {:.1f} cm ({:.1f} s)", groom.name,
+            r.truth_strands, r.truth_length_cm, seconds_since(t0));
+
+  std::array<render::Image, 3> photos;
+  std::vector<std::string> names;
+  for (std::size_t v = 0; v < kSuiteSides.size(); ++v) {
+    auto image = renderer.render(*strands, kSuiteSides[v], groom.look, o.framing);
+    if (!image) return image.error();
+    const std::string name = std::string(project::to_string(kSuiteSides[v])) + ".png";
+    COIF_TRY(write_photo(*image, dir / name));
+    names.push_back(name);
+    photos[v] = std::move(*image);
+  }
+
+  ProjectSetup setup;
+  setup.name = std::string(groom.name);
+  setup.photos = names;
+  setup.look = groom.look;
+  setup.strand_count = o.strands;
+  setup.strand_length = r.truth_length_cm;
+  setup.seed = o.seed;
+  auto doc = trace_project(*strands, head, o.framing, setup, o.trace);
+  if (!doc) return doc.error();
+  const fs::path project_path = dir / (std::string(groom.name) + ".coif");
+  COIF_TRY(project::save_project(*doc, project_path));
+  fs::remove(fs::path(project_path.string() + ".bak"), ec);
+  r.surfaces = static_cast<int>(doc->surfaces.size());
+  for (const auto& view : doc->views) r.strokes += static_cast<int>(view.strokes.size());
+
+  // The project as a user would have it: loaded from the file, built by the pipeline.
+  auto loaded = project::load_project(project_path);
+  if (!loaded) return loaded.error();
+  t0 = std::chrono::steady_clock::now();
+  pipeline::Pipeline pipe(std::move(*loaded));
+  if (Status ok = pipe.update(); !ok) return ok.error();
+  r.build_seconds = seconds_since(t0);
+  const Strands& rebuilt = pipe.strands();
+  r.rebuilt_strands = static_cast<int>(rebuilt.strand_count());
+  log::info("fidelity: {}: {} strokes, {} surfaces; built {} strands in {:.1f} s", groom.name,
+            r.strokes, r.surfaces, r.rebuilt_strands, r.build_seconds);
+  if (rebuilt.strand_count() == 0) return bad_input(project_path.string() + ": the build grew no hair");
+
+  std::array<render::Image, 3> rebuilt_images;
+  for (std::size_t v = 0; v < kSuiteSides.size(); ++v) {
+    auto image = renderer.render(rebuilt, kSuiteSides[v], groom.look, o.framing);
+    if (!image) return image.error();
+    auto m = compare_views(photos[v].orientation, image->orientation, o.framing.size,
+                           o.framing.size, o.view_compare);
+    if (!m) return m.error();
+    r.views[v] = *m;
+    rebuilt_images[v] = std::move(*image);
+  }
+  auto volume = compare_strands(*strands, rebuilt, o.volume_compare);
+  if (!volume) return volume.error();
+  r.volume = *volume;
+
+  if (!o.images_dir.empty()) {
+    fs::create_directories(o.images_dir, ec);
+    r.picture = o.images_dir / (std::string(groom.name) + ".png");
+    COIF_TRY(write_side_by_side(photos, rebuilt_images, o.thumb, r.picture));
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<SuiteRun> run_suite(const SuiteOptions& o, Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<const GroomInfo*> chosen;
+  if (o.grooms.empty()) {
+    for (const GroomInfo& g : grooms()) chosen.push_back(&g);
+  } else {
+    for (const std::string& name : o.grooms) {
+      auto g = find_groom(name);
+      if (!g) return g.error();
+      chosen.push_back(*g);
+    }
+  }
+  if (o.framing.size < 16 || o.framing.size > 4096)
+    return bad_input(fmt::format("fidelity: photo size {} px is outside 16..4096", o.framing.size));
+  if (o.thumb < 8 || o.thumb > 2048)
+    return bad_input(fmt::format("fidelity: picture size {} px is outside 8..2048", o.thumb));
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec || !fs::is_directory(o.out_dir))
+    return io_error(fmt::format("{}: cannot create the output folder{}", o.out_dir.string(),
+                                ec ? ": " + ec.message() : std::string()));
+
+  auto head = head::HeadModel::canonical();
+  if (!head) return head.error();
+  auto renderer = SuiteRenderer::create(*head, o.render_context);
+  if (!renderer) return renderer.error();
+
+  SuiteRun run;
+  run.device = std::string(renderer->context().device_name());
+  ProgressStage stage(progress, "fidelity");
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    if (stage.cancelled()) return cancelled();
+    GroomResult r;
+    r.name = std::string(chosen[i]->name);
+    r.description = std::string(chosen[i]->description);
+    if (Status ok = run_groom(*chosen[i], *head, *renderer, o, r); !ok) {
+      r.error = ok.error().message;
+      log::warning("fidelity: {}: {}", r.name, r.error);
+      if (ok.error().kind == ErrorKind::Internal && r.truth_strands == 0) return ok.error();
+    }
+    run.grooms.push_back(std::move(r));
+    stage.update(double(i + 1) / double(chosen.size()));
+  }
+  run.seconds = seconds_since(start);
+  return run;
+}
+
+}  // namespace coif::fidelity
