@@ -1,5 +1,7 @@
 #include "score.h"
 
+#include "coif/imaging/hair_mask.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -14,16 +16,6 @@ namespace coif::cli {
 
 namespace {
 
-// A photo's alpha is a matte only when it says something: an all-opaque alpha (what renders
-// over a background and most camera files have) carries no region.
-bool has_informative_alpha(const imaging::Image& photo) {
-  if (photo.channels != 2 && photo.channels != 4) return false;
-  const std::size_t n = static_cast<std::size_t>(photo.width) * photo.height;
-  for (std::size_t i = 0; i < n; ++i)
-    if (photo.pixels[i * photo.channels + (photo.channels - 1)] < 0.999f) return true;
-  return false;
-}
-
 void morph(cv::Mat& mask, int op, int radius) {
   if (radius <= 0) return;
   const cv::Mat disc =
@@ -36,54 +28,24 @@ void morph(cv::Mat& mask, int op, int radius) {
 Result<std::vector<std::uint8_t>> photo_hair_region(const imaging::Image& photo,
                                                     const imaging::OrientationField& field,
                                                     const ScoreParams& params) {
-  if (photo.empty() || field.width != photo.width || field.height != photo.height)
-    return bad_input(fmt::format("the orientation field ({}x{}) is not the photo's size ({}x{})",
-                                 field.width, field.height, photo.width, photo.height));
-  const int w = photo.width, h = photo.height;
-  std::vector<std::uint8_t> region(static_cast<std::size_t>(w) * h, 0);
-  if (has_informative_alpha(photo)) {
-    for (std::size_t i = 0; i < region.size(); ++i)
-      region[i] = photo.pixels[i * photo.channels + (photo.channels - 1)] >= 0.5f ? 1 : 0;
-    return region;
-  }
-
-  // Local RMS of the luminance's high-pass: strands are many fine edges, skin and backdrops
-  // are smooth (see the header for why confidence alone is not enough).
-  const imaging::Image gray = imaging::luminance(photo);
-  cv::Mat lum(h, w, CV_32F, const_cast<float*>(gray.pixels.data()));
-  cv::Mat blurred, high, energy;
-  cv::GaussianBlur(lum, blurred, cv::Size(), params.texture_sigma);
-  cv::subtract(lum, blurred, high);
-  cv::multiply(high, high, high);
-  cv::GaussianBlur(high, energy, cv::Size(), params.energy_sigma);
-
-  cv::Mat mask(h, w, CV_8U, region.data());  // wraps `region`: morphology writes into it
-  const float texture2 = params.texture * params.texture;
-  for (int y = 0; y < h; ++y) {
-    const float* e = energy.ptr<float>(y);
-    for (int x = 0; x < w; ++x) {
-      const std::size_t i = field.index(x, y);
-      mask.at<std::uint8_t>(y, x) =
-          field.confidence[i] >= params.confidence && e[x] >= texture2 ? 1 : 0;
-    }
-  }
-  morph(mask, cv::MORPH_CLOSE, params.close_radius);
-  morph(mask, cv::MORPH_OPEN, params.open_radius);
-  if (params.min_part_fraction > 0) {
-    cv::Mat labels, stats, centroids;
-    const int parts = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-    int largest = 0;
-    for (int c = 1; c < parts; ++c) largest = std::max(largest, stats.at<int>(c, cv::CC_STAT_AREA));
-    std::vector<std::uint8_t> keep(static_cast<std::size_t>(parts), 0);
-    for (int c = 1; c < parts; ++c)
-      keep[c] = stats.at<int>(c, cv::CC_STAT_AREA) >= params.min_part_fraction * largest;
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        if (!keep[labels.at<int>(y, x)]) mask.at<std::uint8_t>(y, x) = 0;
-  }
-  // morphologyEx may reallocate only if the size changed; it does not, but be safe.
-  if (mask.data != region.data()) std::memcpy(region.data(), mask.data, region.size());
-  return region;
+  // One hair-mask module for the score and the volume's photo hull (imaging/hair_mask.h).
+  Result<imaging::HairMask> mask = [&]() -> Result<imaging::HairMask> {
+    if (photo.empty() || field.width != photo.width || field.height != photo.height)
+      return bad_input(fmt::format("the orientation field ({}x{}) is not the photo's size ({}x{})",
+                                   field.width, field.height, photo.width, photo.height));
+    if (imaging::has_informative_alpha(photo)) return imaging::alpha_hair_mask(photo);
+    imaging::TextureRegionParams t;
+    t.confidence = params.confidence;
+    t.texture = params.texture;
+    t.texture_sigma = params.texture_sigma;
+    t.energy_sigma = params.energy_sigma;
+    t.close_radius = params.close_radius;
+    t.open_radius = params.open_radius;
+    t.min_part_fraction = params.min_part_fraction;
+    return imaging::texture_hair_region(photo, field, t);
+  }();
+  if (!mask) return mask.error();
+  return std::move(mask->pixels);
 }
 
 Result<std::vector<std::uint8_t>> rendered_silhouette(const std::vector<float>& aov, int width,

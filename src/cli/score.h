@@ -15,8 +15,9 @@
 //                 otherwise the IoU would measure strand density, not shape. The head is drawn,
 //                 so hair behind it is occluded, but only hair counts (the AOV's coverage).
 //
-// The photo's hair region (photo_hair_region()). A general photo does not say where its hair
-// is, so it is estimated, and this is the weakest part of the score:
+// The photo's hair region (photo_hair_region(), computed by imaging/hair_mask.h, the module the
+// volume's photo hull uses too). A general photo does not say where its hair is, so it is
+// estimated, and this is the weakest part of the score:
 //   - a photo with a non-trivial alpha channel (some pixel below 1) is taken as a hair matte:
 //     the region is alpha >= 0.5;
 //   - otherwise hair is where the photo has an oriented fine texture: the field's confidence is

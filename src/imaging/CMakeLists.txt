@@ -3,6 +3,7 @@ coif_add_stage(imaging
     image.cpp
     oiio_write.cpp
     orientation_field.cpp
+    hair_mask.cpp
     orientation_field_io.cpp
     synthetic_hair.cpp
     orient_command.cpp

@@ -5,4 +5,5 @@ coif_add_test(imaging_tests
     orientation_field_io_test.cpp
     synthetic_hair_test.cpp
     orient_command_test.cpp
+    hair_mask_test.cpp
   LIBS coif::imaging OpenImageIO::OpenImageIO ${OpenCV_LIBS})

@@ -1,0 +1,89 @@
+#include "coif/volume/photo_hull.h"
+
+#include <atomic>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "coif/core/parallel.h"
+
+namespace coif::volume {
+
+namespace {
+
+// What one view says about a world point: outside its hull (true) or no objection.
+bool outside(const HullView& v, const glm::dvec3& p, double margin_px) {
+  const double x = glm::dot(v.to_x, p) + v.offset.x;
+  const double y = glm::dot(v.to_y, p) + v.offset.y;
+  if (!(x >= 0.0 && y >= 0.0 && x < double(v.width) && y < double(v.height))) return false;
+  const std::size_t i = std::size_t(int(y)) * std::size_t(v.width) + std::size_t(int(x));
+  return double(v.distance_px[i]) > margin_px;
+}
+
+bool usable(const HullView& v) {
+  return v.width > 0 && v.height > 0 && v.cm_per_pixel > 0 &&
+         v.distance_px.size() == std::size_t(v.width) * std::size_t(v.height);
+}
+
+}  // namespace
+
+void clear_carve(Volume& volume) {
+  for (std::uint8_t& m : volume.marks) m = std::uint8_t(m & ~kCarved);
+}
+
+HullResult carve_photo_hull(Volume& volume, std::span<const HullView> views, double margin_cm) {
+  clear_carve(volume);
+  HullResult r;
+  r.per_view.assign(views.size(), 0);
+  const Grid& g = volume.grid;
+  const std::int64_t n = g.count();
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(n), 0);
+  std::vector<double> margin_px(views.size());
+  for (std::size_t k = 0; k < views.size(); ++k)
+    margin_px[k] = views[k].cm_per_pixel > 0 ? std::max(0.0, margin_cm) / views[k].cm_per_pixel : 0;
+
+  std::vector<std::atomic<std::int64_t>> per_view(views.size());
+  std::atomic<std::int64_t> candidates{0}, spared{0}, carved{0};
+  parallel_for(0, g.dims.z, [&](std::int64_t kz) {
+    std::int64_t local_candidates = 0, local_spared = 0, local_carved = 0;
+    std::vector<std::int64_t> local_view(views.size(), 0);
+    for (int j = 0; j < g.dims.y; ++j)
+      for (int i = 0; i < g.dims.x; ++i) {
+        const std::int64_t c = g.index(i, j, int(kz));
+        if (volume.kind[c] == CellKind::Body || (volume.marks[c] & kDeleted)) continue;
+        const glm::dvec3 p = g.center({i, j, int(kz)});
+        bool any = false;
+        for (std::size_t k = 0; k < views.size(); ++k) {
+          if (!usable(views[k]) || !outside(views[k], p, margin_px[k])) continue;
+          any = true;
+          ++local_view[k];
+        }
+        if (volume.kind[c] == CellKind::Surface) {
+          local_spared += any;
+          continue;
+        }
+        ++local_candidates;
+        if (any) {
+          out[std::size_t(c)] = 1;
+          ++local_carved;
+        }
+      }
+    candidates += local_candidates;
+    spared += local_spared;
+    carved += local_carved;
+    for (std::size_t k = 0; k < views.size(); ++k) per_view[k] += local_view[k];
+  });
+  r.candidates = candidates.load();
+  r.spared_surface = spared.load();
+  for (std::size_t k = 0; k < views.size(); ++k) r.per_view[k] = per_view[k].load();
+  // Surface cells stay, but hair needs room to grow between them: a carve that takes every
+  // other cell is a wrong mask or alignment, not a hairstyle.
+  if (r.candidates > 0 && carved.load() >= r.candidates) return r;  // not applied
+  r.applied = true;
+  r.carved = carved.load();
+  for (std::int64_t c = 0; c < n; ++c)
+    if (out[std::size_t(c)]) volume.marks[c] |= kCarved;
+  return r;
+}
+
+}  // namespace coif::volume
