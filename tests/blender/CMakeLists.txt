@@ -13,7 +13,7 @@ set(COIF_BLENDER_ENV "${COIF_TEST_ENV};OMP_WAIT_POLICY=passive;BLENDER_USER_SCRI
 find_program(COIF_PYTHON3 NAMES python3 HINTS /usr/bin)
 add_test(NAME blender.file_layer
   COMMAND ${COIF_PYTHON3} ${COIF_BLENDER_SRC}/test_hair_file.py)
-set_tests_properties(blender.file_layer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+set_tests_properties(blender.file_layer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS blender)
 
 find_program(COIF_BLENDER blender)
 
@@ -35,7 +35,7 @@ endfunction()
 add_test(NAME blender.build_example
   COMMAND ${CMAKE_COMMAND} -E env OMP_WAIT_POLICY=passive
           sh -c "mkdir -p '${COIF_BLENDER_WORK}/example' && '$<TARGET_FILE:coif>' build '${COIF_BLENDER_EXAMPLE}' --strands 2000 --out '${COIF_BLENDER_HAIR}'")
-set_tests_properties(blender.build_example PROPERTIES FIXTURES_SETUP blender_example TIMEOUT 300)
+set_tests_properties(blender.build_example PROPERTIES FIXTURES_SETUP blender_example TIMEOUT 300 LABELS blender)
 
 coif_blender_test(import test_import.py
   --addon-dir ${PROJECT_SOURCE_DIR}/src/blender --hair ${COIF_BLENDER_HAIR}
@@ -54,6 +54,23 @@ coif_blender_test(build_operator test_build.py
 # The zip the script makes installs and enables in a scratch user folder.
 add_test(NAME blender.make_addon_zip
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/make-blender-addon.sh ${COIF_BLENDER_WORK}/coif_hair.zip)
-set_tests_properties(blender.make_addon_zip PROPERTIES FIXTURES_SETUP blender_zip TIMEOUT 60)
+set_tests_properties(blender.make_addon_zip PROPERTIES FIXTURES_SETUP blender_zip TIMEOUT 60 LABELS blender)
 coif_blender_test(addon_zip test_addon_zip.py --zip ${COIF_BLENDER_WORK}/coif_hair.zip)
 set_tests_properties(blender.addon_zip PROPERTIES FIXTURES_REQUIRED blender_zip)
+
+# Build from Blender as an artist runs it: a Blender window (Xvfb), the operator modal until coif
+# finishes. Skipped without xvfb-run or Blender.
+find_program(COIF_XVFB_RUN xvfb-run)
+if(COIF_BLENDER AND COIF_XVFB_RUN)
+  add_test(NAME blender.build_modal
+    COMMAND ${COIF_XVFB_RUN} -a -s "-screen 0 1280x800x24"
+            ${COIF_BLENDER} --factory-startup --python-exit-code 1
+            --python ${COIF_BLENDER_SRC}/test_build_modal.py --
+            --addon-dir ${PROJECT_SOURCE_DIR}/src/blender --coif $<TARGET_FILE:coif>
+            --project ${COIF_BLENDER_EXAMPLE} --work ${COIF_BLENDER_WORK}/build_modal)
+else()
+  add_test(NAME blender.build_modal
+    COMMAND sh -c "echo 'blender or xvfb-run not found: the windowed Build test is skipped'; exit 77")
+endif()
+set_tests_properties(blender.build_modal PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${COIF_BLENDER_ENV}" LABELS blender)

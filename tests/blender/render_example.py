@@ -19,10 +19,11 @@ sys.path.insert(0, os.path.dirname(__file__))
 from blender_test import args, clear_scene, register_addon  # noqa: E402
 
 A = args({"--hair": {"required": True}, "--out": {"required": True},
-          "--size": {"type": int, "default": 720}, "--samples": {"type": int, "default": 64}})
+          "--size": {"type": int, "default": 720}, "--samples": {"type": int, "default": 64},
+          "--radius-scale": {"type": float, "default": 1.0}})
 register_addon(A.addon_dir)
 clear_scene()
-bpy.ops.import_scene.coif_hair(filepath=A.hair)
+bpy.ops.import_scene.coif_hair(filepath=A.hair, radius_scale=A.radius_scale)
 hair = next(o for o in bpy.data.objects if o.type == "CURVES")
 head = hair.data.surface
 
@@ -65,9 +66,9 @@ def light(name, kind, energy, location, size=0.3, color=(1, 1, 1)):
     sc.collection.objects.link(ob)
 
 
-light("key", "AREA", 120, centre + Vector((0.7, -0.8, 0.7)), 0.5, (1.0, 0.96, 0.9))
-light("fill", "AREA", 35, centre + Vector((-0.9, -0.6, 0.1)), 0.8, (0.7, 0.8, 1.0))
-light("rim", "AREA", 90, centre + Vector((-0.3, 0.9, 0.6)), 0.4)
+light("key", "AREA", 30, centre + Vector((0.7, -0.8, 0.7)), 0.5, (1.0, 0.96, 0.9))
+light("fill", "AREA", 8, centre + Vector((-0.9, -0.6, 0.1)), 0.8, (0.7, 0.8, 1.0))
+light("rim", "AREA", 40, centre + Vector((-0.3, 0.9, 0.6)), 0.4)
 sc.render.filepath = os.path.abspath(A.out)
 bpy.ops.render.render(write_still=True)
 print(f"wrote {A.out}: {len(hair.data.curves)} strands, head {head.name if head else None}")

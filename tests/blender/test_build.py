@@ -82,6 +82,16 @@ def main():
         err = float(np.abs(p0 - p1).max())
         check(err < 1e-4, "exported positions equal the build's within 1e-4 cm", err)
         check(np.allclose(t0, t1, rtol=1e-5), "exported thickness equals the build's")
+    # Thickened on import, the widths export as they were built.
+    result = bpy.ops.import_scene.coif_hair(filepath=built, radius_scale=3.0)
+    thick = bpy.context.view_layer.objects.active
+    r = np.empty(len(thick.data.points), np.float32)
+    thick.data.attributes["radius"].data.foreach_get("value", r)
+    check(np.allclose(r, t0 * 0.5 * 0.01 * 3.0, rtol=1e-5), "radius scale 3 triples every radius")
+    out3 = os.path.join(A.work, "exported_thick.hair")
+    bpy.ops.export_scene.coif_hair(filepath=out3)
+    check(np.allclose(read_hair_arrays(out3)[5], t0, rtol=1e-5), "export divides the radius scale out")
+
     png = os.path.join(A.work, "exported.png")
     r = subprocess.run([A.coif, "render", out, "--out", png, "--width", "96", "--height", "96",
                         "--no-shadows"], capture_output=True, text=True)

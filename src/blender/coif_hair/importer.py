@@ -41,9 +41,10 @@ def load(path, cm_per_unit=1.0, up="Y"):
     return Loaded(path, hair, side, head)
 
 
-def create(loaded, context, name=None, tag=None):
+def create(loaded, context, name=None, tag=None, radius_scale=1.0):
     """Creates the hair (and head) objects; returns (hair object, head object or None, seconds).
-    `tag` (key, value) is stored on both objects so a rebuild can find and replace them."""
+    `tag` (key, value) is stored on both objects so a rebuild can find and replace them.
+    `radius_scale` thickens the strands (export divides it back out)."""
     t0 = time.perf_counter()
     name = name or os.path.splitext(os.path.basename(loaded.path))[0]
     bu_per_m = scene.blender_units_per_metre(context.scene)
@@ -61,7 +62,8 @@ def create(loaded, context, name=None, tag=None):
             context.collection.objects.link(head_ob)
             made.append(head_ob)
             corner_uv = scene.seam_corner_uv(loaded.head.uv, loaded.head.triangles)
-        hair_ob = scene.create_hair_object(name, loaded.hair, context, bu_per_m, head_ob, corner_uv)
+        hair_ob = scene.create_hair_object(name, loaded.hair, context, bu_per_m, head_ob, corner_uv,
+                                           radius_scale)
         made.append(hair_ob)
         hair_ob.data.materials.append(scene.hair_material(name + " hair", color))
         for ob in made:
@@ -82,9 +84,9 @@ def create(loaded, context, name=None, tag=None):
     return hair_ob, head_ob, time.perf_counter() - t0
 
 
-def import_file(path, context, cm_per_unit=1.0, up="Y", name=None, tag=None):
+def import_file(path, context, cm_per_unit=1.0, up="Y", name=None, tag=None, radius_scale=1.0):
     """load() then create(); returns (hair object, head object, loaded, seconds)."""
     t0 = time.perf_counter()
     loaded = load(path, cm_per_unit, up)
-    hair_ob, head_ob, _ = create(loaded, context, name, tag)
+    hair_ob, head_ob, _ = create(loaded, context, name, tag, radius_scale)
     return hair_ob, head_ob, loaded, time.perf_counter() - t0

@@ -45,11 +45,17 @@ class COIF_OT_import_hair(bpy.types.Operator, ImportHelper):
         name="Up axis", default="Y",
         items=[("Y", "+Y up", "Coif's frame"), ("Z", "+Z up", "Cem Yuksel's published models")],
         description="Up axis of .hair files not written by Coif")
+    radius_scale: FloatProperty(
+        name="Radius scale", default=1.0, min=0.01, soft_max=10.0,
+        description="Thicken the strands: Cycles draws fibres at their true width, so a build with "
+        "fewer strands than a real head (100k) looks thinner than in Coif's renderer. Export divides "
+        "it back out")
 
     def execute(self, context):
         try:
             hair_ob, head_ob, loaded, seconds = importer.import_file(
-                self.filepath, context, self.cm_per_unit, self.up_axis)
+                self.filepath, context, self.cm_per_unit, self.up_axis,
+                radius_scale=self.radius_scale)
         except HairFileError as e:
             self.report({"ERROR"}, str(e))
             return {"CANCELLED"}
@@ -103,6 +109,7 @@ def curves_arrays(ob, context, default_radius_cm=0.0035):
     world = (pos @ m[:3, :3].T + m[:3, 3]).astype(np.float32)
     bu_per_m = scene.blender_units_per_metre(context.scene)
     scale = float(np.cbrt(abs(np.linalg.det(m[:3, :3])))) or 1.0
+    scale /= float(ob.get(scene.RADIUS_SCALE_KEY, 1.0)) or 1.0
     r = curves.attributes.get("radius")
     if r is not None and r.domain == "POINT" and r.data_type == "FLOAT":
         radius = np.empty(P, dtype=np.float32)

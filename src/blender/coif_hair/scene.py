@@ -156,10 +156,13 @@ def root_surface_uv(head_ob, roots_bu, corner_uv):
     return (wa[:, None] * cu[:, 0] + wb[:, None] * cu[:, 1] + wc[:, None] * cu[:, 2]).astype(np.float32)
 
 
-def create_hair_object(name, hair, context, bu_per_m, surface=None, corner_uv=None):
-    """The hair Curves object: every strand, radius per point (metres), positions in Blender's
-    frame; with a surface, its uv map and each curve's surface_uv_coordinate, so the sculpt-mode
-    hair brushes can work on it."""
+RADIUS_SCALE_KEY = "coif_radius_scale"  # custom property: the import's radius scale (export undoes it)
+
+
+def create_hair_object(name, hair, context, bu_per_m, surface=None, corner_uv=None, radius_scale=1.0):
+    """The hair Curves object: every strand, radius per point (metres, times radius_scale),
+    positions in Blender's frame; with a surface, its uv map and each curve's
+    surface_uv_coordinate, so the sculpt-mode hair brushes can work on it."""
     sizes = hair.sizes()
     make = _new_curves_35 if hasattr(bpy.types.Curves, "add_curves") else _new_curves_34
     ob = make(name, sizes, context)
@@ -174,7 +177,8 @@ def create_hair_object(name, hair, context, bu_per_m, surface=None, corner_uv=No
     positions = coif_to_blender(hair.positions, bu_per_m)
     curves.position_data.foreach_set("vector", positions.ravel())
     radius = _attribute(curves, "radius", "FLOAT", "POINT")
-    radius.data.foreach_set("value", (hair.radius * np.float32(0.01 * bu_per_m)).ravel())
+    radius.data.foreach_set("value", (hair.radius * np.float32(0.01 * bu_per_m * radius_scale)).ravel())
+    ob[RADIUS_SCALE_KEY] = float(radius_scale)
     if hair.color is not None:
         color = _attribute(curves, "color", "FLOAT_COLOR", "POINT")
         rgba = np.ones((hair.point_count, 4), dtype=np.float32)
