@@ -24,6 +24,7 @@
 #include "coif/session/pipeline_worker.h"
 #include "coif/tools/align_tool.h"
 #include "coif/tools/depth_drag.h"
+#include "coif/tools/mask_brush.h"
 #include "coif/tools/navigation.h"
 #include "coif/tools/orbit_camera.h"
 #include "coif/tools/stroke_tool.h"
@@ -42,7 +43,7 @@ inline constexpr int kSlotCount = 4;
 const char* slot_name(Slot s);
 
 /// What the left mouse button does in the views.
-enum class ToolMode { Sketch, Align, Volume, Template };
+enum class ToolMode { Sketch, Align, Volume, Template, Mask };
 
 /// A rectangle in ImGui (window) coordinates.
 struct Rect {
@@ -61,6 +62,13 @@ struct PhotoLayer {
   std::vector<std::uint8_t> field_rgba;  ///< orientation overlay in photo space, or empty
   const void* field_source = nullptr;    ///< the ViewField it was made from
   std::string error;                 ///< why the photo could not be shown
+  // The hair-mask overlay in photo space (photo_size, RGBA8, straight alpha): the view's brush
+  // edits (add green, remove red, later edits win) with the stroke being painted on top; made
+  // from the copies below and rebuilt only when they change.
+  std::vector<std::uint8_t> mask_rgba;
+  std::vector<project::MaskEdit> mask_edits;    ///< the document's edits the overlay shows
+  std::optional<project::MaskEdit> mask_active; ///< the brush stroke it shows, if any
+  std::uint64_t mask_version = 0;               ///< raised on every rebuild (the compose key)
 };
 
 struct ComposedView {
@@ -139,6 +147,10 @@ class App {
   /// The Template tool's handles of the selected template in a view (axes red, green, blue).
   void draw_template_handles(const tools::ScreenProjection& projection, const Rect& r, ImDrawList* dl);
   void photo_view_input(Slot slot, const Rect& r);
+  /// Rebuilds the slot's hair-mask overlay when its view's edits or the brush stroke changed.
+  void update_mask_overlay(Slot slot);
+  /// The Mask tool's brush circle under the cursor (radius in photo pixels, drawn at the view's zoom).
+  void draw_mask_brush(Slot slot, const Rect& r, ImDrawList* dl);
   void fit_photo_view(Slot slot, const Rect& r);
   tools::PhotoViewContext photo_context(Slot slot, const Rect& r) const;
   const std::vector<std::vector<glm::dvec2>>& silhouette(project::ViewSide side, double yaw);
@@ -187,6 +199,7 @@ class App {
   tools::AlignTool align;
   tools::VolumeTool volume_tool;
   tools::TemplateTool template_tool;
+  tools::MaskBrushTool mask_brush;
   tools::NavigationController navigation;
   std::array<tools::View2DController, 3> view2d_controls;
   std::array<tools::View2D, 3> view2d;
@@ -203,6 +216,7 @@ class App {
   bool show_surfaces_3d = false;
   bool show_free_cells = false;  ///< voxels: also the free (unknown) and removed cells  ///< guide surfaces over the shaded hair (off: they hide it)
   bool show_silhouette = true;
+  bool show_mask = true;  ///< the hair-mask overlay over the photos while the Mask tool is active
 
   // 3D view rendering
   std::shared_ptr<const head::MeshArrays> head_mesh;
@@ -247,6 +261,7 @@ class App {
   bool show_quit_prompt = false;
   std::optional<std::pair<Slot, std::filesystem::path>> screenshot_request;
   std::vector<std::pair<ImVec2, std::string>> drops;
+  std::string last_tool_buttons;  ///< the tool radio buttons' rectangles as last logged
   std::vector<RawEvent> raw_events;  ///< this frame's input, in order  ///< dropped files at window coordinates
   Browser browser;
 };

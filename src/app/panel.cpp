@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app_state.h"
+#include "coif/core/log.h"
 #include "coif/session/file_dialog.h"
 
 namespace coif::app {
@@ -108,10 +109,23 @@ void App::draw_panel(const Rect& area) {
 
   ImGui::TextUnformatted("Tool (left mouse button)");
   int t = int(tool);
-  ImGui::RadioButton("Sketch", &t, 0); ImGui::SameLine();
-  ImGui::RadioButton("Align", &t, 1); ImGui::SameLine();
-  ImGui::RadioButton("Volume", &t, 2); ImGui::SameLine();
-  ImGui::RadioButton("Template", &t, 3);
+  // Logged when they move, like the views' layout: the end-to-end tests aim their clicks by it.
+  std::string buttons;
+  const char* kToolNames[] = {"Sketch", "Align", "Volume", "Template", "Mask"};
+  for (int i = 0; i < int(std::size(kToolNames)); ++i) {
+    // On one row while they fit the panel, else wrapped.
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float w = ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize(kToolNames[i]).x;
+    if (i > 0 && ImGui::GetItemRectMax().x + st.ItemSpacing.x + w <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
+      ImGui::SameLine();
+    ImGui::RadioButton(kToolNames[i], &t, i);
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    buttons += fmt::format(" {} {:.0f} {:.0f} {:.0f} {:.0f}", kToolNames[i], a.x, a.y, b.x - a.x, b.y - a.y);
+  }
+  if (buttons != last_tool_buttons) {
+    log::info("tool buttons:{}", buttons);
+    last_tool_buttons = buttons;
+  }
   tool = ToolMode(t);
 
   if (ImGui::CollapsingHeader("Photos", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -163,6 +177,45 @@ void App::draw_panel(const Rect& area) {
       ImGui::Text("surface %zu: %zu strokes", i + 1, doc.surfaces[i].strokes.size());
       ImGui::SameLine();
       if (ImGui::SmallButton("remove")) apply(project::RemoveSurface{int(i)}, true);
+      ImGui::PopID();
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Hair mask", tool == ToolMode::Mask ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+    // Each photo's hair region carves the volume (the visual hull); the brush corrects it.
+    int mode = int(mask_brush.mode());
+    ImGui::RadioButton("add hair", &mode, 0); ImGui::SameLine();
+    ImGui::RadioButton("remove hair", &mode, 1);
+    mask_brush.set_mode(project::MaskEditMode(mode));
+    double radius = mask_brush.radius_px();
+    const double lo = mask_brush.options().min_radius_px, hi = 400.0;
+    if (ImGui::SliderScalar("brush radius (photo px)", ImGuiDataType_Double, &radius, &lo, &hi, "%.0f",
+                            ImGuiSliderFlags_Logarithmic))
+      mask_brush.set_radius_px(radius);
+    ImGui::Checkbox("show the mask over the photos", &show_mask);
+    ImGui::TextWrapped("Mask tool: drag over a photo to paint hair (green); Shift or Alt+drag, or X, removes (red); "
+                       "[ and ] change the radius. Each stroke is one undo step.");
+    static const char* kSources[] = {"auto", "alpha", "segment", "none"};
+    for (int s = 0; s < 3; ++s) {
+      const int v = doc_view(Slot(s));
+      if (v < 0) continue;
+      ImGui::PushID(s + 300);
+      project::HairMask hm = doc.views[std::size_t(v)].mask;
+      int src = int(hm.source);
+      ImGui::SetNextItemWidth(90);
+      if (ImGui::Combo(slot_name(Slot(s)), &src, kSources, int(std::size(kSources)))) {
+        hm.source = project::MaskSource(src);
+        apply(project::SetViewMask{v, hm}, true);
+      }
+      ImGui::SameLine();
+      ImGui::Text("%zu strokes", hm.edits.size());
+      if (!hm.edits.empty()) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("clear")) {
+          hm.edits.clear();
+          apply(project::SetViewMask{v, hm}, true);
+        }
+      }
       ImGui::PopID();
     }
   }

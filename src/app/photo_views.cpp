@@ -62,7 +62,8 @@ std::vector<tools::InputEvent> view_events(const Rect& r, const std::vector<RawE
       {GLFW_KEY_KP_3, tools::Key::Numpad3},  {GLFW_KEY_KP_4, tools::Key::Numpad4},
       {GLFW_KEY_KP_5, tools::Key::Numpad5},  {GLFW_KEY_KP_6, tools::Key::Numpad6},
       {GLFW_KEY_KP_7, tools::Key::Numpad7},  {GLFW_KEY_KP_8, tools::Key::Numpad8},
-      {GLFW_KEY_KP_9, tools::Key::Numpad9}};
+      {GLFW_KEY_KP_9, tools::Key::Numpad9},  {GLFW_KEY_LEFT_BRACKET, tools::Key::LeftBracket},
+      {GLFW_KEY_RIGHT_BRACKET, tools::Key::RightBracket}};
   for (const RawEvent& e : raw) {
     const tools::Modifiers m = mods_of(e.mods);
     if (e.kind == RawEvent::Button) {
@@ -183,11 +184,14 @@ const ComposedView& App::compose_photo_view(Slot slot, const Rect& r, ImVec2 fb)
   const int v = doc_view(slot);
   const tools::View2D& v2 = view2d[int(slot)];
   const project::Alignment* a = v >= 0 ? &session.document().views[std::size_t(v)].alignment : nullptr;
-  const std::string key = fmt::format("{}|{}x{}|{},{},{}|{}|{}|{}|{}|{}", layer.photo, w, h, v2.center.x, v2.center.y,
+  const bool mask_shown = tool == ToolMode::Mask && show_mask;
+  if (mask_shown) update_mask_overlay(slot);
+  const std::string key = fmt::format("{}|{}x{}|{},{},{}|{}|{}|{}|{}|{}|{}|{}", layer.photo, w, h, v2.center.x, v2.center.y,
                                       v2.pixels_per_cm, a ? fmt::format("{},{},{},{}", a->scale, a->rotation,
                                       a->translation.x, a->translation.y) : "", show_field,
                                       static_cast<const void*>(layer.field_source), layer.rgba.size(),
-                                      show_photo_hair ? photo_hair[int(slot)].image_id : 0, photo_hair_opacity);
+                                      show_photo_hair ? photo_hair[int(slot)].image_id : 0, photo_hair_opacity,
+                                      mask_shown ? layer.mask_version : 0);
   if (key == out.key) return out;
   out.key = key;
   out.width = w;
@@ -221,7 +225,83 @@ const ComposedView& App::compose_photo_view(Slot slot, const Rect& r, ImVec2 fb)
     }
   }
   blend_photo_hair(slot, out);
+  // The hair mask last, over the hair too: while painting it the artist compares it with the photo.
+  if (mask_shown && !layer.mask_rgba.empty()) {
+    cv::Mat over(h, w, CV_8UC4, cv::Scalar(0, 0, 0, 0));
+    const cv::Mat msrc(layer.photo_size.y, layer.photo_size.x, CV_8UC4,
+                       const_cast<std::uint8_t*>(layer.mask_rgba.data()));
+    cv::warpAffine(msrc, over, m, over.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+    for (std::size_t i = 0; i < out.rgba.size(); i += 4) {
+      const float al = over.data[i + 3] / 255.0f;
+      if (al == 0.0f) continue;
+      for (int c = 0; c < 3; ++c)
+        out.rgba[i + std::size_t(c)] = std::uint8_t(out.rgba[i + std::size_t(c)] * (1 - al) + over.data[i + std::size_t(c)] * al);
+    }
+  }
   return out;
+}
+
+namespace {
+
+// Paints one brush edit into a label image (photo pixels): a disc of the edit's radius swept
+// along its points, as the pipeline replays it over the computed mask.
+void paint_edit(cv::Mat& labels, const project::MaskEdit& e, std::uint8_t value) {
+  const int rad = std::max(1, int(std::lround(e.radius)));
+  auto pt = [](glm::dvec2 p) { return cv::Point(int(std::lround(p.x)), int(std::lround(p.y))); };
+  for (std::size_t k = 0; k < e.points.size(); ++k) {
+    cv::circle(labels, pt(e.points[k]), rad, cv::Scalar(value), cv::FILLED, cv::LINE_8);
+    if (k > 0) cv::line(labels, pt(e.points[k - 1]), pt(e.points[k]), cv::Scalar(value), 2 * rad, cv::LINE_8);
+  }
+}
+
+}  // namespace
+
+void App::update_mask_overlay(Slot slot) {
+  PhotoLayer& layer = photos[int(slot)];
+  const int v = doc_view(slot);
+  if (v < 0 || layer.rgba.empty()) {
+    if (!layer.mask_rgba.empty()) layer.mask_rgba.clear(), ++layer.mask_version;
+    return;
+  }
+  const auto& edits = session.document().views[std::size_t(v)].mask.edits;
+  std::optional<project::MaskEdit> active;
+  if (mask_brush.dragging() && mask_brush.active_view() == v) active = mask_brush.active_edit();
+  if (!layer.mask_rgba.empty() && edits == layer.mask_edits && active == layer.mask_active) return;
+  layer.mask_edits = edits;
+  layer.mask_active = active;
+  ++layer.mask_version;
+  cv::Mat labels(layer.photo_size.y, layer.photo_size.x, CV_8U, cv::Scalar(0));
+  auto label = [](const project::MaskEdit& e) { return std::uint8_t(e.mode == project::MaskEditMode::Add ? 1 : 2); };
+  for (const auto& e : edits) paint_edit(labels, e, label(e));
+  if (active) paint_edit(labels, *active, label(*active));
+  layer.mask_rgba.assign(labels.total() * 4, 0);
+  for (std::size_t i = 0; i < labels.total(); ++i) {
+    std::uint8_t* d = &layer.mask_rgba[i * 4];
+    if (labels.data[i] == 1) d[0] = 70, d[1] = 220, d[2] = 110, d[3] = 115;
+    else if (labels.data[i] == 2) d[0] = 235, d[1] = 70, d[2] = 60, d[3] = 115;
+  }
+}
+
+void App::draw_mask_brush(Slot slot, const Rect& r, ImDrawList* dl) {
+  const int v = doc_view(slot);
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool here = mouse_owner ? *mouse_owner == slot : r.contains(io.MousePos);
+  if (v < 0 || !here) return;
+  const tools::PhotoViewContext ctx = photo_context(slot, r);
+  const auto& al = session.document().views[std::size_t(v)].alignment;
+  const glm::dvec2 cursor(io.MousePos.x - r.min.x, io.MousePos.y - r.min.y);
+  const glm::dvec2 at = tools::screen_to_photo(ctx.view2d, ctx.viewport, al, cursor);
+  const float radius = float(mask_brush.radius_px() * tools::screen_pixels_per_photo_pixel(ctx, al, at));
+  // The mode the next press paints (Shift/Alt held invert it), so the circle says what will happen.
+  const project::MaskEditMode mode = mask_brush.dragging() && mask_brush.active_edit()
+                                         ? mask_brush.active_edit()->mode
+                                         : mask_brush.mode_for({io.KeyShift, io.KeyCtrl, io.KeyAlt});
+  const bool add = mode == project::MaskEditMode::Add;
+  const ImU32 col = add ? IM_COL32(90, 240, 130, 255) : IM_COL32(255, 90, 80, 255);
+  dl->AddCircle(io.MousePos, std::max(radius, 1.0f), IM_COL32(0, 0, 0, 160), 64, 3.0f);
+  dl->AddCircle(io.MousePos, std::max(radius, 1.0f), col, 64, 1.5f);
+  const std::string label = fmt::format("{} {:.0f} px", add ? "add" : "remove", mask_brush.radius_px());
+  dl->AddText(ImVec2(io.MousePos.x + radius * 0.72f + 4, io.MousePos.y + radius * 0.72f + 2), col, label.c_str());
 }
 
 const std::vector<std::vector<glm::dvec2>>& App::silhouette(project::ViewSide side, double yaw) {
@@ -327,6 +407,7 @@ void App::draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl) {
       dl->AddCircleFilled(ImVec2(r.min.x + float(sp.x), r.min.y + float(sp.y)), 4, IM_COL32(255, 230, 80, 255));
     }
   }
+  if (tool == ToolMode::Mask) draw_mask_brush(slot, r, dl);
   if (tool == ToolMode::Template) {
     draw_template_handles(tools::screen_projection(v2, viewport, slot_view(slot)), r, dl);
   }
@@ -391,6 +472,16 @@ void App::photo_view_input(Slot slot, const Rect& r) {
         break;
       case ToolMode::Template:
         res = template_tool.handle(e, doc, projection());
+        break;
+      case ToolMode::Mask:
+        res = mask_brush.handle(e, doc, photo_context(slot, r));
+        if (!mask_brush.message().empty() && mask_brush.message() != status_text) status(mask_brush.message(), v < 0);
+        if (!res.commands.empty()) {
+          const auto& edits = std::get<project::SetViewMask>(res.commands.back()).mask.edits;
+          status(fmt::format("{} the hair mask of the {} view ({} brush strokes): the volume is carved again",
+                             edits.back().mode == project::MaskEditMode::Add ? "painted hair into" : "erased hair from",
+                             slot_name(slot), edits.size()));
+        }
         break;
     }
     const bool released = e.type == tools::EventType::Release;

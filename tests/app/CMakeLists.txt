@@ -4,3 +4,7 @@ add_test(NAME app.e2e_sketch_grow_save
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_sketch_grow_save.sh $<TARGET_FILE:coif>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 set_tests_properties(app.e2e_sketch_grow_save PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+add_test(NAME app.e2e_mask_brush
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_mask_brush.sh $<TARGET_FILE:coif>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_mask)
+set_tests_properties(app.e2e_mask_brush PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
