@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "coif/core/parallel.h"
+#include "coif/growth/follicles.h"
 #include "coif/growth/resample.h"
 
 namespace coif::growth {
@@ -30,6 +31,12 @@ Status check_options(const GrowOptions& o) {
                                  o.tip_radius));
   if (!positive(o.root_offset))
     return bad_input(fmt::format("root offset {} must be a positive number of cm", o.root_offset));
+  if (!positive(o.slide_offset))
+    return bad_input(fmt::format("slide offset {} must be a positive number of cm",
+                                 o.slide_offset));
+  if (!(o.length_jitter >= 0 && o.length_jitter < 1))
+    return bad_input(fmt::format("length jitter {} must be a fraction in [0, 1) (0.12 = strands "
+                                 "up to 12% shorter)", o.length_jitter));
   return {};
 }
 
@@ -93,7 +100,90 @@ double distance_bound(const volume::Grid& g, const std::vector<float>& dist, con
   return best;
 }
 
+// Gravity, by the project's convention (+y up).
+constexpr glm::dvec3 kGravity{0.0, -1.0, 0.0};
+
+// Tries per step: the first direction and up to three deflections of it.
+constexpr int kStepTries = 4;
+// Stuck: after a deflection, less than kStuckFraction of the last kStuckSteps steps' path away
+// from where the strand was kStuckSteps steps ago.
+constexpr int kStuckSteps = 8;
+constexpr double kStuckFraction = 0.25;
+
+glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
+  const double len = glm::length(v);
+  return len > 1e-12 ? v / len : fallback;
+}
+
+// The step from p along dir (length h) crosses the body: the direction of a step from p that
+// slides along the surface instead, ending at least `offset` above it.
+glm::dvec3 body_slide(const head::HeadModel& head, const glm::dvec3& p, const glm::dvec3& dir,
+                      double h, double offset) {
+  const auto hit = head.ray_cast(p, dir, h);
+  const glm::dvec3 n = hit ? hit->normal : head.closest(p).normal;
+  glm::dvec3 t = dir - glm::dot(dir, n) * n;
+  if (glm::length(t) < 0.1) {
+    // Nearly head-on: downhill on the skin, as hair falling onto it would go; on a level
+    // patch (top of the shoulders, crown), outward from the vertical axis through the scalp.
+    t = kGravity - glm::dot(kGravity, n) * n;
+    if (glm::length(t) < 0.1) {
+      glm::dvec3 r = p - head.scalp_center();
+      r.y = 0;
+      t = r - glm::dot(r, n) * n;
+    }
+  }
+  glm::dvec3 q = p + h * unit_or(t, dir);
+  // The tangent step rises off a convex surface but may sink into a concave one: lift its end
+  // to the offset along the normal there.
+  const head::SurfacePoint sp = head.closest(q);
+  if (glm::dot(q - sp.point, sp.normal) < offset) q = sp.point + offset * sp.normal;
+  return unit_or(q - p, dir);
+}
+
+// The step from p (cell cp) along dir would end in wall cell cq: a direction that runs along the
+// wall, or nullopt when none is left. `attempt` 0 uses the wall's normal from the wall cells
+// around cp; later attempts remove, in turn, each axis whose crossed cell face leads into a
+// wall (corners, and where the neighbourhood normal cancels).
+std::optional<glm::dvec3> wall_slide(const volume::Volume& v, const glm::ivec3& cp,
+                                     const glm::ivec3& cq, const glm::dvec3& dir, int attempt) {
+  const volume::Grid& g = v.grid;
+  auto is_wall = [&](const glm::ivec3& c) { return g.contains(c) && v.wall(g.index(c)); };
+  glm::dvec3 t = dir;
+  if (attempt == 0) {
+    glm::dvec3 n(0.0);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const glm::ivec3 o(dx, dy, dz);
+          if (o != glm::ivec3(0) && is_wall(cp + o)) n -= glm::dvec3(o) / glm::length(glm::dvec3(o));
+        }
+    if (glm::length(n) > 1e-9) {
+      n = glm::normalize(n);
+      t -= std::min(glm::dot(t, n), 0.0) * n;
+    }
+  }
+  if (attempt > 0 || t == dir) {
+    for (int a = 0; a < 3; ++a) {
+      if (cq[a] == cp[a]) continue;
+      glm::ivec3 across = cp;
+      across[a] = cq[a];
+      if (is_wall(across)) t[a] = 0;
+    }
+  }
+  if (glm::length(t) < 0.1) return std::nullopt;
+  return glm::normalize(t);
+}
+
 }  // namespace
+
+double length_jitter_factor(const GrowOptions& o, std::uint64_t index) {
+  if (!(o.length_jitter > 0)) return 1.0;
+  // A stream of its own ("length" in ASCII added to the seed): the follicle sampler draws
+  // RandomStream(seed, index) for the same index, and sharing it would tie each strand's length
+  // to its root's place in its stratum.
+  RandomStream rng(o.seed + 0x6c656e677468ull, index);
+  return 1.0 - o.length_jitter * rng.uniform();
+}
 
 // field::sample_neighbourhood's rule (Gaussian weights exp(-|p - c|^2 / h^2) over the 3x3x3
 // cells around p's cell, cells with their own direction only, normalised; trilinear where the
@@ -150,6 +240,7 @@ Result<StrandGrower> StrandGrower::create(const head::HeadModel& head,
     return internal_error("growth: the orientation field was not solved on this volume's grid");
   StrandGrower grower(head, volume, field, options);
   grower.step_ = options.step > 0 ? options.step : 0.5 * g.cell;
+  grower.slide_offset_ = std::min(options.slide_offset, 0.25 * grower.step_);
   const int reach = std::max(1, int(std::ceil(grower.step_ / g.cell)));
   grower.near_ = near_body_cells(head, g, reach);
   grower.centre_dist_ = centre_distances(head, g, grower.near_);
@@ -161,8 +252,7 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
   const volume::Grid& g = volume_->grid;
   const glm::dvec3 root = f.point + options_.root_offset * f.normal;
   const glm::ivec3 root_cell = g.cell_of(root);
-  if (!g.contains(root_cell) || (volume_->marks[g.index(root_cell)] & volume::kDeleted) ||
-      head_->inside(root))
+  if (!g.contains(root_cell) || volume_->wall(g.index(root_cell)) || head_->inside(root))
     return std::nullopt;
   const double step = step_;
   std::vector<glm::dvec3> poly;
@@ -171,22 +261,57 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
   glm::dvec3 p = root, d = f.normal;
   GrownStrand out;
   double travelled = 0;
-  while (travelled < target * (1 - 1e-12)) {
+  bool stopped = false;
+  while (!stopped && travelled < target * (1 - 1e-12)) {
     const double h = std::min(step, target - travelled);
-    const glm::dvec3 q = p + h * d;
-    const glm::ivec3 cq = g.cell_of(q);
-    if (!g.contains(cq)) { out.stop = GrowStop::Edge; break; }
-    const std::int64_t iq = g.index(cq);
-    if (volume_->marks[iq] & volume::kDeleted) { out.stop = GrowStop::Deleted; break; }
     const glm::ivec3 cp = g.cell_of(p);  // inside the grid: p was accepted
-    if ((near_[g.index(cp)] || near_[iq]) &&
-        distance_bound(g, centre_dist_, p) <= h * (1 + 1e-9)) {
-      ++out.body_tests;
-      if (head_->segment_hits(p, q)) { out.stop = GrowStop::Body; break; }
+    glm::dvec3 dir = d, q(0.0);
+    bool free = false, deflected = false;
+    GrowStop blocked = GrowStop::Body;
+    for (int attempt = 0, wall_attempt = 0; attempt < kStepTries && !stopped; ++attempt) {
+      q = p + h * dir;
+      const glm::ivec3 cq = g.cell_of(q);
+      if (!g.contains(cq)) {
+        out.stop = GrowStop::Edge;
+        stopped = true;
+        break;
+      }
+      const std::int64_t iq = g.index(cq);
+      if (volume_->wall(iq)) {
+        blocked = GrowStop::Wall;
+        if (!options_.deflect) break;
+        const auto t = wall_slide(*volume_, cp, cq, dir, wall_attempt++);
+        if (!t) break;
+        dir = *t;
+        deflected = out.slid_wall = true;
+        continue;
+      }
+      if ((near_[g.index(cp)] || near_[iq]) &&
+          distance_bound(g, centre_dist_, p) <= h * (1 + 1e-9)) {
+        ++out.body_tests;
+        if (head_->segment_hits(p, q)) {
+          blocked = GrowStop::Body;
+          if (!options_.deflect) break;
+          dir = body_slide(*head_, p, dir, h, slide_offset_);
+          deflected = out.slid_body = true;
+          continue;
+        }
+      }
+      free = true;
+      break;
     }
+    if (stopped) break;
+    if (!free || (deflected && poly.size() > std::size_t(kStuckSteps) &&
+                  glm::length(q - poly[poly.size() - kStuckSteps]) <
+                      kStuckFraction * kStuckSteps * step)) {
+      out.stop = blocked;
+      break;
+    }
+    if (deflected) ++out.slide_steps;
     poly.push_back(q);
     travelled += h;
     p = q;
+    d = dir;
     glm::dvec3 next = sample_direction(*field_, p, options_.sampling);
     if (glm::dot(next, d) < 0) next = -next;
     const double len = glm::length(next);
@@ -234,7 +359,8 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
   parallel_for_dynamic(0, n, [&](std::int64_t s) {
     if (progress.cancelled()) return;
     const Follicle& f = follicles[s];
-    const double target = options.length * double(length_map.sample(f.uv));
+    const double target = options.length * double(length_map.sample(f.uv)) *
+                          length_jitter_factor(options, std::uint64_t(s));
     if (!(target > 0)) bald.fetch_add(1, std::memory_order_relaxed);
     else grown[std::size_t(s)] = grower.grow(f, target);
     const std::int64_t k = done.fetch_add(1, std::memory_order_relaxed) + 1;
@@ -256,6 +382,9 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
     length_sum += g->length;
     st.steps += g->steps;
     st.body_tests += g->body_tests;
+    st.slide_steps += g->slide_steps;
+    st.slid_body += g->slid_body ? 1 : 0;
+    st.slid_wall += g->slid_wall ? 1 : 0;
     ++stops[int(g->stop)];
     ++st.strands;
   }
@@ -279,7 +408,7 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
   st.points = total;
   st.stopped_length = stops[int(GrowStop::Length)];
   st.stopped_edge = stops[int(GrowStop::Edge)];
-  st.stopped_deleted = stops[int(GrowStop::Deleted)];
+  st.stopped_wall = stops[int(GrowStop::Wall)];
   st.stopped_body = stops[int(GrowStop::Body)];
   st.bald = bald.load();
   st.dropped = n - st.bald - st.strands;
@@ -288,7 +417,7 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
   if (st.strands == 0)
     return bad_input(fmt::format(
         "no strand could grow from {} follicles: every one was bald (length map 0), outside the "
-        "volume, in deleted cells or blocked by the body at its first step",
+        "volume, in deleted or carved cells or blocked at its first step",
         n));
   return strands;
 }

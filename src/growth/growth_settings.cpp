@@ -19,6 +19,8 @@ Result<GrowthSettings> growth_settings(const project::Document& doc,
   s.grow.points_per_strand = p.points_per_strand;
   s.grow.root_radius = p.root_radius;
   s.grow.tip_radius = p.tip_radius;
+  s.grow.length_jitter = p.length_jitter;
+  s.grow.seed = s.follicles.seed;
   if (!p.length_map.empty()) {
     auto m = load_scalar_map(project::resolve_path(doc, p.length_map),
                              "parameters.growth.length_map");

@@ -1,7 +1,10 @@
-// Growing strands: start on the scalp along the normal, never inside the body, stop conditions,
-// maps, resampling, taper, determinism.
+// Growing strands: start on the scalp along the normal, never inside the body, deflection by the
+// body and by walls, stop conditions, maps, length jitter, resampling, taper, determinism.
+// (drape_test.cpp: long hair on the body and around the face.)
 #include "coif/growth/grow.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <glm/geometric.hpp>
@@ -98,23 +101,40 @@ TEST(GrowStrands, NoPointInsideTheBody) {
     o.points_per_strand = 0;
     EXPECT_EQ(points_inside(grow(f, o)), 0);
   }
-  // A field that drives strands into the head: they stop at the surface.
+  // A field that drives strands into the head: they slide along the surface, never through
+  // it (every raw segment is tested), or with the paper's rule stop at it.
   const auto swirl = swirl_field();
-  for (int points : {0, 32}) {
-    GrowOptions o;
-    o.length = 60.0;
-    o.points_per_strand = points;
-    GrowStats st;
-    const Strands s = grow(f, o, &st, constant_map(1.0f), nullptr, &swirl);
-    EXPECT_GT(st.stopped_body, std::int64_t(f.size()) / 10);
-    EXPECT_EQ(points_inside(s), 0);
-  }
+  for (bool deflect : {true, false})
+    for (int points : {0, 32}) {
+      GrowOptions o;
+      o.length = 60.0;
+      o.points_per_strand = points;
+      o.deflect = deflect;
+      GrowStats st;
+      const Strands s = grow(f, o, &st, constant_map(1.0f), nullptr, &swirl);
+      if (deflect) {
+        EXPECT_GT(st.slid_body, std::int64_t(f.size()) / 10);
+        EXPECT_LT(st.stopped_body, st.slid_body / 4);
+      } else {
+        EXPECT_GT(st.stopped_body, std::int64_t(f.size()) / 10);
+        EXPECT_EQ(st.slid_body, 0);
+      }
+      EXPECT_EQ(points_inside(s), 0);
+      if (points == 0)
+        for (std::size_t i = 0; i < s.strand_count(); ++i) {
+          const auto p = s.strand_positions(i);
+          for (std::size_t k = 1; k < p.size(); ++k)
+            ASSERT_FALSE(scene().head.segment_hits(glm::dvec3(p[k - 1]), glm::dvec3(p[k])))
+                << "strand " << i << " segment " << k << " crosses the body";
+        }
+    }
 }
 
 TEST(GrowStrands, StopsAtLength) {
   const auto f = follicles(1000);
   GrowOptions o;
   o.length = 5.0;
+  o.length_jitter = 0;
   o.points_per_strand = 0;
   GrowStats st;
   const Strands s = grow(f, o, &st);
@@ -141,22 +161,31 @@ TEST(GrowStrands, StopsAtTheVolumeEdge) {
   for (const glm::vec3& p : s.positions) ASSERT_TRUE(g.contains(g.cell_of(glm::dvec3(p))));
 }
 
-TEST(GrowStrands, StopsBeforeDeletedCells) {
-  // Delete every cell more than 3 cm above the head's top (a haircut by pruning).
-  volume::Volume vol = scene().volume;
+TEST(GrowStrands, SlideAlongWallCellsInsteadOfEnteringThem) {
+  // Delete (or carve) every cell more than 3 cm above the head's top: a ceiling the field was
+  // not solved for, so the strands growing up meet it head-on or at a slant.
   const double top = scene().head.bounds_max().y + 3.0;
-  for (std::int64_t i = 0; i < vol.grid.count(); ++i)
-    if (vol.grid.center(vol.grid.coords(i)).y > top) vol.marks[i] |= volume::kDeleted;
   const auto f = follicles(1000);
-  GrowOptions o;
-  o.length = 30.0;
-  o.points_per_strand = 0;
-  GrowStats st;
-  const Strands s = grow(f, o, &st, constant_map(1.0f), &vol);
-  EXPECT_GT(st.stopped_deleted, 0);
-  for (const glm::vec3& p : s.positions) {
-    const std::int64_t c = vol.grid.index(vol.grid.cell_of(glm::dvec3(p)));
-    ASSERT_FALSE(vol.marks[c] & volume::kDeleted);
+  for (std::uint8_t mark : {std::uint8_t(volume::kDeleted), std::uint8_t(volume::kCarved)}) {
+    volume::Volume vol = scene().volume;
+    for (std::int64_t i = 0; i < vol.grid.count(); ++i)
+      if (vol.grid.center(vol.grid.coords(i)).y > top) vol.marks[i] |= mark;
+    GrowOptions o;
+    o.length = 30.0;
+    o.points_per_strand = 0;
+    GrowStats st, paper;
+    const Strands s = grow(f, o, &st, constant_map(1.0f), &vol);
+    o.deflect = false;
+    const Strands stopped = grow(f, o, &paper, constant_map(1.0f), &vol);
+    // The paper's rule ends strands at the ceiling; deflected, most of those run on along it.
+    ASSERT_GT(paper.stopped_wall, 20);
+    EXPECT_GT(st.slid_wall, paper.stopped_wall / 2);
+    EXPECT_LT(st.stopped_wall, paper.stopped_wall / 2);
+    EXPECT_GT(st.mean_length, paper.mean_length);
+    for (const glm::vec3& p : s.positions) {
+      const std::int64_t c = vol.grid.index(vol.grid.cell_of(glm::dvec3(p)));
+      ASSERT_FALSE(vol.wall(c));
+    }
   }
 }
 
@@ -175,6 +204,7 @@ TEST(GrowStrands, LengthMapHalvesLengthWhereDark) {
   }
   GrowOptions o;
   o.length = 6.0;
+  o.length_jitter = 0;
   o.points_per_strand = 0;
   GrowStats st;
   const Strands s = grow(f, o, &st, map);
@@ -253,15 +283,22 @@ TEST(GrowStrands, DeterministicAndThreadIndependent) {
 
 TEST(GrowStrands, FollowsTheFieldWithContinuity) {
   // With the downward field, each step after the first goes straight down (never up, though
-  // the sampled vector's sign is flipped to match the previous step).
+  // the sampled vector's sign is flipped to match the previous step), except where a strand
+  // slid along the body (above the ears).
   const auto down = downward_field();
   const auto f = follicles(300);
   GrowOptions o;
   o.points_per_strand = 0;
   o.length = 8.0;
-  const Strands s = grow(f, o, nullptr, constant_map(1.0f), nullptr, &down);
-  for (std::size_t i = 0; i < s.strand_count(); ++i) {
-    const auto p = s.strand_positions(i);
+  auto grower = StrandGrower::create(scene().head, scene().volume, down, o);
+  ASSERT_TRUE(grower) << grower.error().message;
+  int straight = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const auto grown = grower->grow(f[i], o.length);
+    ASSERT_TRUE(grown);
+    if (grown->slid_body || grown->slid_wall) continue;
+    ++straight;
+    const std::vector<glm::vec3>& p = grown->points;
     for (std::size_t k = 2; k < p.size(); ++k) {
       const glm::dvec3 d = glm::normalize(glm::dvec3(p[k] - p[k - 1]));
       const glm::dvec3 prev = glm::normalize(glm::dvec3(p[1] - p[0]));
@@ -271,6 +308,66 @@ TEST(GrowStrands, FollowsTheFieldWithContinuity) {
       EXPECT_GE(d.y * prev.y, -1e-9);
     }
   }
+  EXPECT_GT(straight, int(f.size()) * 3 / 4);
+}
+
+TEST(GrowStrands, LengthJitterFeathersTheEndsDeterministically) {
+  const auto f = follicles(2000);
+  GrowOptions o;
+  o.length = 4.0;   // short: the scene's field and head let nearly every strand reach it
+  o.points_per_strand = 0;
+  for (double jitter : {0.0, 0.15, 0.4}) {
+    o.length_jitter = jitter;
+    o.seed = 21;
+    GrowStats st;
+    const Strands s = grow(f, o, &st);
+    ASSERT_EQ(s.strand_count(), f.size());
+    std::vector<double> len;
+    double sum = 0, sum2 = 0;
+    for (std::size_t i = 0; i < s.strand_count(); ++i) {
+      std::vector<glm::dvec3> p(s.strand_positions(i).begin(), s.strand_positions(i).end());
+      const double l = polyline_length(p);
+      // Each strand ends at its own target, the length times its per-follicle factor.
+      const double factor = length_jitter_factor(o, i);
+      ASSERT_GE(factor, 1.0 - jitter);
+      ASSERT_LE(factor, 1.0);
+      if (st.stopped_length == std::int64_t(f.size())) {
+        ASSERT_NEAR(l, o.length * factor, 1e-4) << "strand " << i;
+      }
+      len.push_back(l);
+      sum += l;
+      sum2 += l * l;
+    }
+    ASSERT_EQ(st.stopped_length, std::int64_t(f.size()));
+    const double n = double(len.size());
+    const double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+    // Uniform over [L (1 - j), L]: mean L (1 - j/2), standard deviation L j / sqrt(12).
+    EXPECT_NEAR(mean, o.length * (1 - jitter / 2), 0.02 * o.length * std::max(jitter, 0.01));
+    EXPECT_NEAR(sd, o.length * jitter / std::sqrt(12.0), 0.05 * o.length * jitter + 1e-4);  // lengths of float points
+    const auto [lo, hi] = std::minmax_element(len.begin(), len.end());
+    EXPECT_NEAR(*hi - *lo, o.length * jitter, 0.02 * o.length * jitter + 1e-4);
+    // Same seed, same lengths; another seed, other lengths (but the same spread).
+    const Strands again = grow(f, o);
+    EXPECT_EQ(again.positions, s.positions);
+    o.seed = 22;
+    const Strands other = grow(f, o);
+    if (jitter > 0) {
+      EXPECT_NE(other.positions, s.positions);
+      GrowOptions first = o;
+      first.seed = 21;
+      int differ = 0;
+      for (std::size_t i = 0; i < f.size(); ++i)
+        differ += length_jitter_factor(o, i) != length_jitter_factor(first, i);
+      EXPECT_EQ(differ, int(f.size()));
+    } else {
+      EXPECT_EQ(other.positions, s.positions);
+    }
+  }
+  GrowOptions bad;
+  bad.length_jitter = 1.0;
+  auto r = grow_strands(scene().head, scene().volume, scene().field, f, constant_map(1.0f), bad);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("length jitter"), std::string::npos);
 }
 
 TEST(SampleDirection, MatchesTheFieldSamplers) {

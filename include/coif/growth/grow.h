@@ -5,24 +5,42 @@
 // normal (a point on the surface counts as inside the head), takes its first step along the
 // scalp normal, then steps `step` cm (default half a cell) at a time along the field sampled at
 // the current point. The field is a signed root-to-tip direction field where guide surfaces
-// and the scalp constrain it, but skin constraints (gravity x normal) and the smoothing between
-// opposing constraints carry no reliable sign, so every sampled direction is flipped to agree
-// with the previous step (direction continuity: a strand never folds back on itself).
-// A strand stops, the offending step not taken, at the first of:
-//   - its target length (length * length_map(uv); the last step is shortened to end exactly);
-//   - the volume's edge (the next point would leave the grid's box);
-//   - a cell the user deleted (volume pruning edits);
-//   - the head or body: the step's segment would cross the body surface. This is exact, not
-//     the cell approximation: near the body (cells the body's triangles may touch and their
-//     neighbours) each step is checked by a ray cast along the segment, unless a lower bound
-//     on the distance to the surface (from the distances at the nearest cell centres) shows
-//     the step cannot reach it; so no point, and no point of the segments between them, is
-//     inside the head or body. Points in a Body cell (centre inside) that are themselves
-//     outside are kept.
+// and the scalp constrain it, but the smoothing between opposing constraints carries no
+// reliable sign, so every sampled direction is flipped to agree with the previous step
+// (direction continuity: a strand never folds back on itself).
+//
+// Obstacles deflect strands instead of ending them (the paper stops at them, which lays hair
+// flat where it meets the shoulders and chops it into a blunt line at a pruned region):
+//   - the head or body: when a step's segment would cross the body surface, the step is turned
+//     into the surface's tangent plane at the crossing (its component into the body removed; a
+//     step straight into the skin takes the downhill tangent, gravity projected onto the plane)
+//     and its end lifted to `slide_offset` cm off the skin where it would come closer. So hair
+//     slides over the scalp and the shoulders and falls off their edge as the field leads. The
+//     segment test is exact, not the cell approximation: near the body (cells the body's
+//     triangles may touch and their neighbours) each step is checked by a ray cast along the
+//     segment, unless a lower bound on the distance to the surface (from the distances at the
+//     nearest cell centres) shows the step cannot reach it; so no point, and no point of the
+//     segments between them, is inside the head or body.
+//   - a wall cell (volume::Volume::wall: deleted by pruning or carved by the photo hull): the
+//     step loses its component into the wall, whose outward normal is estimated from the wall
+//     cells around the current cell (then, at corners, each cell face the step would cross into
+//     a wall is removed in turn). The field solve already treats walls as no-flux, so the field
+//     runs along them; this keeps strands out of them where sampling blurs that.
+// A deflected step is tried again, up to 4 times; a strand ends at an obstacle only when it
+// cannot make progress: no deflection gives a free step (head-on into a flat wall), or after a
+// deflection it is less than a quarter of its last 8 steps' path from where it was 8 steps ago
+// (caught in a crease). Otherwise a strand ends at its target length (the last step is
+// shortened to end exactly) or the volume's edge (the next point would leave the grid's box).
+//
+// The target length is length * length_map(uv) * (1 - length_jitter * u), u uniform in [0, 1)
+// drawn per follicle from the seed (length_jitter_factor): the ends of hair grown to its length
+// are feathered over the last length_jitter fraction, not a plane; `length` is the longest.
+//
 // Then the polyline is resampled to `points_per_strand` points (resample.h) and given radii
 // tapered linearly from root_radius to tip_radius.
 //
-// Deterministic (no randomness here; follicle order is kept) and parallel over strands.
+// Deterministic (the jitter is a function of the seed and the follicle's index; follicle order
+// is kept) and parallel over strands.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -66,7 +84,23 @@ struct GrowOptions {
   double tip_radius = 0.002;     ///< cm, >= 0
   /// Height of the root above the skin along the normal, cm, > 0 (see above).
   double root_offset = 0.005;
+  /// Height above the skin a point that slid along the body is kept at, cm, > 0 (a strand
+  /// lying on skin, with room for its ribbon's shading); at most a quarter step is used.
+  double slide_offset = 0.1;
+  /// Per-strand length jitter, a fraction in [0, 1): each target length is shortened by up to
+  /// this much (uniformly), so ends grown to length are feathered. 0 = every strand exactly
+  /// `length` (times the map).
+  double length_jitter = 0.12;
+  /// Seed of the length jitter (the project's growth seed).
+  std::uint64_t seed = 1;
+  /// Obstacles deflect strands (above). false: the paper's rule, a strand ends at the first
+  /// step that would enter a wall cell or cross the body (the baseline of tests and benchmarks).
+  bool deflect = true;
 };
+
+/// The factor in [1 - length_jitter, 1] that follicle `index`'s target length is multiplied by
+/// (its own random stream of `seed`, independent of the follicle sampling's).
+double length_jitter_factor(const GrowOptions& options, std::uint64_t index);
 
 /// Why strands stopped, and sizes, for reports and tests.
 struct GrowStats {
@@ -75,8 +109,11 @@ struct GrowStats {
   std::int64_t steps = 0;           ///< growth steps taken, all strands
   std::int64_t stopped_length = 0;  ///< reached the target length
   std::int64_t stopped_edge = 0;    ///< would have left the volume
-  std::int64_t stopped_deleted = 0; ///< would have entered a deleted cell
-  std::int64_t stopped_body = 0;    ///< would have crossed into the head or body
+  std::int64_t stopped_wall = 0;    ///< stuck at a wall (deleted or carved cells)
+  std::int64_t stopped_body = 0;    ///< stuck against the head or body
+  std::int64_t slid_body = 0;       ///< strands deflected by the body at least once
+  std::int64_t slid_wall = 0;       ///< strands deflected by a wall at least once
+  std::int64_t slide_steps = 0;     ///< steps taken after a deflection, all strands
   std::int64_t dropped = 0;         ///< follicles that gave no strand: blocked at the first step,
                                     ///< root outside the volume or inside the body
   std::int64_t bald = 0;            ///< follicles where the length map is 0 (no strand)
@@ -92,8 +129,8 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
                              const GrowOptions& options, GrowStats* r_stats = nullptr,
                              Progress& progress = null_progress());
 
-/// Why one strand stopped growing.
-enum class GrowStop : std::uint8_t { Length, Edge, Deleted, Body };
+/// Why one strand stopped growing (Wall and Body: stuck there, see above).
+enum class GrowStop : std::uint8_t { Length, Edge, Wall, Body };
 
 /// One strand as the growth rule traced it: points resampled to points_per_strand (or every
 /// step when that is 0) and their radii tapered root to tip.
@@ -104,6 +141,8 @@ struct GrownStrand {
   GrowStop stop = GrowStop::Length;
   std::int64_t steps = 0;       ///< steps taken
   std::int64_t body_tests = 0;  ///< segment ray casts against the body
+  std::int64_t slide_steps = 0; ///< steps taken after a deflection
+  bool slid_body = false, slid_wall = false;   ///< deflected at least once by each
 };
 
 /// The growth rule above for one follicle at a time, with the tables of cells near the body
@@ -119,7 +158,7 @@ class StrandGrower {
 
   /// Grows the strand of `follicle` to `target_length` cm (the length map already applied).
   /// nullopt when it cannot grow at all: a target of 0 (bald), a root outside the volume, in
-  /// a deleted cell or inside the body, or blocked at its first step.
+  /// a wall cell or inside the body, or blocked at its first step.
   std::optional<GrownStrand> grow(const Follicle& follicle, double target_length) const;
 
   const GrowOptions& options() const { return options_; }
@@ -132,6 +171,7 @@ class StrandGrower {
   const field::OrientationField* field_;
   GrowOptions options_;
   double step_ = 0;
+  double slide_offset_ = 0;          ///< options.slide_offset, at most a quarter step
   std::vector<std::uint8_t> near_;   ///< per cell: a step starting here may meet the body
   std::vector<float> centre_dist_;   ///< per near cell: distance of its centre to the body
 };

@@ -67,7 +67,8 @@ struct StageReport {
   /// surfaces "surfaces", "triangles"; volume "cells", "free", "surface", "scalp", "skin",
   /// "body", "deleted"; field "unknowns", "iterations" (largest of the three components),
   /// "levels", "converged", "warm"; growth "follicles", "strands", "points", "steps",
-  /// "stopped_length", "stopped_edge", "stopped_deleted", "stopped_body", "dropped",
+  /// "stopped_length", "stopped_edge", "stopped_wall", "stopped_body" (stuck at a wall or the
+  /// body), "slid_body", "slid_wall" (strands deflected by them at least once), "dropped",
   /// "body_tests", "follicle_seconds", "grow_seconds", "mean_length_cm"; styling "steps",
   /// "strands", "points".
   std::vector<std::pair<std::string, double>> sizes;
