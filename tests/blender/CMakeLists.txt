@@ -74,3 +74,19 @@ else()
 endif()
 set_tests_properties(blender.build_modal PROPERTIES
   SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${COIF_BLENDER_ENV}" LABELS blender)
+
+# Blender's Comb brush on the imported hair: a Blender window (Xvfb), Sculpt mode, one stroke made of
+# real X mouse events (xdotool). Skipped without xvfb-run, xdotool or Blender.
+find_program(COIF_XDOTOOL xdotool)
+if(COIF_BLENDER AND COIF_XVFB_RUN AND COIF_XDOTOOL)
+  add_test(NAME blender.comb
+    COMMAND ${COIF_XVFB_RUN} -a -s "-screen 0 1280x800x24"
+            ${COIF_BLENDER} --factory-startup --python-exit-code 1
+            --python ${COIF_BLENDER_SRC}/test_comb.py --
+            --addon-dir ${PROJECT_SOURCE_DIR}/src/blender --hair ${COIF_BLENDER_HAIR})
+else()
+  add_test(NAME blender.comb
+    COMMAND sh -c "echo 'blender, xvfb-run or xdotool not found: the Comb brush test is skipped'; exit 77")
+endif()
+set_tests_properties(blender.comb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+  ENVIRONMENT "${COIF_BLENDER_ENV}" FIXTURES_REQUIRED blender_example LABELS blender)
