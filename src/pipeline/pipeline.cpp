@@ -9,8 +9,10 @@
 #include "coif/core/log.h"
 #include "coif/growth/growth_settings.h"
 #include "coif/volume/head_body.h"
+#include "coif/pipeline/photo_masks.h"
 #include "coif/pipeline/project_volume.h"
 #include "coif/volume/constraints.h"
+#include "coif/volume/photo_hull.h"
 #include "coif/volume/volume_edit.h"
 #include "coif/volume/voxelize.h"
 
@@ -112,6 +114,7 @@ struct Pipeline::Impl {
   std::optional<volume::Volume> base_volume;  // after make_volume: the costly body removal
   int base_head_generation = -1;
   std::optional<volume::Volume> volume;
+  PhotoMasks masks;  // the hull's hair masks, cached per photo across updates
 
   field::FieldSolver solver;
   std::optional<project::FieldParams> solver_params;
@@ -247,6 +250,23 @@ struct Pipeline::Impl {
     }
     auto vox = volume::voxelize_surfaces(v, views, progress);
     if (!vox) return vox.error();
+    // The visual hull after the surfaces (their cells are spared) and with the pruning edits
+    // already replayed (apply_edits starts from clear marks; carving is its own mark, so the
+    // order of the two does not change which cells end up walls).
+    double hull_views = 0;
+    if (doc.volume.hull.enabled) {
+      masks.update(doc, *head, head_generation);
+      const std::vector<volume::HullView> hv = masks.hull_views();
+      hull_views = double(hv.size());
+      if (!hv.empty()) {
+        const volume::HullResult r = volume::carve_photo_hull(v, hv, doc.volume.hull.margin);
+        if (!r.applied)
+          log::warning("volume.hull: the photos' hair masks would carve away all {} hair cells; "
+                       "the hull is not applied (check the views' alignment and masks, or set "
+                       "volume.hull.enabled to false)",
+                       r.candidates);
+      }
+    }
     auto bc = volume::apply_body_constraints(v, body, {}, progress);
     if (!bc) return bc.error();
     const volume::VolumeCounts c = volume::count_cells(v);
@@ -254,7 +274,8 @@ struct Pipeline::Impl {
         {"cells", double(v.grid.count())}, {"free", double(c.free)},
         {"surface", double(c.surface)},    {"scalp", double(c.scalp)},
         {"skin", double(c.skin)},          {"body", double(c.body)},
-        {"deleted", double(c.deleted)}};
+        {"deleted", double(c.deleted)},    {"carved", double(c.carved)},
+        {"hull_views", hull_views},        {"masks_computed", double(masks.computed())}};
     volume = std::move(v);
     return {};
   }
@@ -474,6 +495,8 @@ const std::vector<imaging::OrientationField>& Pipeline::view_fields() const {
   return impl_->fields;
 }
 std::vector<volume::SurfaceView> Pipeline::surface_views() const { return impl_->surface_views(); }
+const PhotoMasks& Pipeline::photo_masks() const { return impl_->masks; }
+
 const volume::Volume& Pipeline::volume() const {
   assert(impl_->volume);
   return *impl_->volume;

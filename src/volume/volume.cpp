@@ -31,6 +31,7 @@ VolumeCounts count_cells(const Volume& v) {
     if (m & kSelected) ++c.selected;
     if (v.kind[i] == CellKind::Body) { ++c.body; continue; }
     if (m & kDeleted) { ++c.deleted; continue; }
+    if (m & kCarved) { ++c.carved; continue; }
     switch (v.kind[i]) {
       case CellKind::Free: ++c.free; break;
       case CellKind::Surface: ++c.surface; break;

@@ -34,6 +34,7 @@
 #include "coif/growth/strands.h"
 #include "coif/head/head_model.h"
 #include "coif/imaging/orientation_field.h"
+#include "coif/pipeline/photo_masks.h"
 #include "coif/project/commands.h"
 #include "coif/project/dirty.h"
 #include "coif/project/document.h"
@@ -65,7 +66,9 @@ struct StageReport {
   /// Sizes of its last output, by name, in a fixed order per stage: head "vertices",
   /// "triangles", "scalp_cm2"; imaging "views", "fields", "pixels"; sketch "strokes";
   /// surfaces "surfaces", "triangles"; volume "cells", "free", "surface", "scalp", "skin",
-  /// "body", "deleted"; field "unknowns", "iterations" (largest of the three components),
+  /// "body", "deleted", "carved" (outside the photo hull), "hull_views" (views that
+  /// carved), "masks_computed" (hair masks computed from photos so far: cache misses);
+  /// field "unknowns", "iterations" (largest of the three components),
   /// "levels", "converged", "warm"; growth "follicles", "strands", "points", "steps",
   /// "stopped_length", "stopped_edge", "stopped_wall", "stopped_body" (stuck at a wall or the
   /// body), "slid_body", "slid_wall" (strands deflected by them at least once), "dropped",
@@ -122,6 +125,9 @@ class Pipeline {
   /// point into the pipeline's cache and stay valid until the next update().
   std::vector<volume::SurfaceView> surface_views() const;
   const volume::Volume& volume() const;
+  /// The photos' hair masks of the visual hull (cached across updates; empty states before
+  /// the volume stage ran with the hull on).
+  const PhotoMasks& photo_masks() const;
   const field::OrientationField& field() const;
   /// Strands before styling.
   const Strands& grown_strands() const;

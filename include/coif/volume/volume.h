@@ -92,9 +92,11 @@ struct Volume {
 };
 
 /// Cell counts by kind, for logs, the GUI's status line and tests.
+/// Each cell is counted once: body, else deleted, else carved, else by its kind.
 struct VolumeCounts {
   std::int64_t free = 0, surface = 0, scalp = 0, skin = 0, body = 0, deleted = 0;
   std::int64_t hidden = 0, selected = 0;
+  std::int64_t carved = 0;  ///< outside the photo hull (kCarved) and not deleted
 };
 VolumeCounts count_cells(const Volume& volume);
 
