@@ -1,10 +1,12 @@
-// Occupancy by dense sampling, then one sort: every strand's samples are reduced to runs of
-// equal cells in parallel, and a single sort by key merges the runs of all strands. No grid is
-// allocated, so the strands' extent and the cell size do not bound memory.
+// Occupancy by dense sampling: every strand's samples are reduced to runs of equal cells in
+// parallel, then the runs of all strands are merged per cell, by a counting sort over the box of
+// cells when it is small (the usual case: a head at 1 cm is some 10^5 cells) or by one sort when
+// it is not, so neither the strands' extent nor the cell size bounds memory.
 #include "coif/fidelity/cell_occupancy.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <parallel/algorithm>
 
 #include <fmt/format.h>
@@ -30,6 +32,13 @@ void add_outer(std::array<float, 6>& t, const glm::dvec3& d, double w) {
   t[5] += float(w * d.y * d.z);
 }
 
+// std::floor is a library call on baseline x86-64 (no SSE4.1 round): this is the hot loop's
+// floor, for values already checked to lie well within the int64 range.
+inline std::int64_t floor_int(double v) {
+  const auto i = std::int64_t(v);
+  return double(i) > v ? i - 1 : i;
+}
+
 }  // namespace
 
 std::array<std::int64_t, 3> unpack_cell(std::uint64_t key) {
@@ -38,7 +47,8 @@ std::array<std::int64_t, 3> unpack_cell(std::uint64_t key) {
   return {s((key >> 42) & mask), s((key >> 21) & mask), s(key & mask)};
 }
 
-Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::string& what) {
+Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::string& what,
+                             std::int64_t max_dense_cells) {
   if (!(cell > 0.0) || !std::isfinite(cell))
     return bad_input(fmt::format("{}: cell size {} cm is not positive: give a cell edge > 0 cm "
                                  "(1 cm is the fidelity suite's)", what, cell));
@@ -56,13 +66,17 @@ Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::str
   const std::int64_t n = std::int64_t(strands.strand_count());
   const double step = cell / 4.0;
   const double inv = 1.0 / cell;
+  // Threads take contiguous blocks of strands (static schedule) and a run never spans two
+  // strands, so the entries, concatenated in thread order, are the same list in strand order
+  // for any thread count, and so are the float sums made from them below.
   std::vector<std::vector<Entry>> per_thread(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
   {
     std::vector<Entry>& out = per_thread[std::size_t(omp_get_thread_num())];
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(static)
     for (std::int64_t s = 0; s < n; ++s) {
       const auto pts = strands.strand_positions(std::size_t(s));
+      const std::size_t strand_first = out.size();
       for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
         const glm::dvec3 a(pts[i]), b(pts[i + 1]);
         const double len = glm::length(b - a);
@@ -73,9 +87,8 @@ Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::str
         for (int j = 0; j <= k; ++j) {
           const glm::dvec3 p = a + (b - a) * (double(j) / double(k));
           const std::uint64_t key =
-              pack_cell(std::int64_t(std::floor(p.x * inv)), std::int64_t(std::floor(p.y * inv)),
-                        std::int64_t(std::floor(p.z * inv)));
-          if (out.empty() || out.back().key != key) out.push_back({key, {}});
+              pack_cell(floor_int(p.x * inv), floor_int(p.y * inv), floor_int(p.z * inv));
+          if (out.size() == strand_first || out.back().key != key) out.push_back({key, {}});
           add_outer(out.back().t, d, w);
         }
       }
@@ -89,18 +102,56 @@ Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::str
     all.insert(all.end(), v.begin(), v.end());
     std::vector<Entry>().swap(v);
   }
-  __gnu_parallel::sort(all.begin(), all.end(),
-                       [](const Entry& x, const Entry& y) { return x.key < y.key; });
+
+  // The entries' cells, bounded (one cell of margin for rounding in the samples).
+  std::array<std::int64_t, 3> lo{kMaxCellIndex, kMaxCellIndex, kMaxCellIndex};
+  std::array<std::int64_t, 3> hi{-kMaxCellIndex, -kMaxCellIndex, -kMaxCellIndex};
+  for (const glm::vec3& v : strands.positions)
+    for (int a = 0; a < 3; ++a) {
+      const std::int64_t c = floor_int(double(v[a]) * inv);
+      lo[std::size_t(a)] = std::min(lo[std::size_t(a)], c - 1);
+      hi[std::size_t(a)] = std::max(hi[std::size_t(a)], c + 1);
+    }
+  const std::int64_t nx = hi[0] - lo[0] + 1, ny = hi[1] - lo[1] + 1, nz = hi[2] - lo[2] + 1;
+  const bool dense = double(nx) * double(ny) * double(nz) <= double(max_dense_cells);
 
   CellOccupancy occ;
   occ.cell = cell;
+  if (dense) {
+    // A counting sort over the box of cells: slot[c] numbers the occupied cells in key order
+    // (x-major, as pack_cell orders them); entries then add into their slots in list order.
+    const auto dense_index = [&](std::uint64_t key) {
+      const auto c = unpack_cell(key);
+      return std::size_t(((c[0] - lo[0]) * ny + (c[1] - lo[1])) * nz + (c[2] - lo[2]));
+    };
+    constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> slot(std::size_t(nx * ny * nz), kEmpty);
+    for (const Entry& e : all) slot[dense_index(e.key)] = 0;
+    for (std::int64_t x = 0; x < nx; ++x)
+      for (std::int64_t y = 0; y < ny; ++y)
+        for (std::int64_t z = 0; z < nz; ++z) {
+          std::uint32_t& sl = slot[std::size_t((x * ny + y) * nz + z)];
+          if (sl == kEmpty) continue;
+          sl = std::uint32_t(occ.keys.size());
+          occ.keys.push_back(pack_cell(x + lo[0], y + lo[1], z + lo[2]));
+        }
+    occ.tensor.assign(occ.keys.size(), {});
+    for (const Entry& e : all) {
+      auto& t = occ.tensor[slot[dense_index(e.key)]];
+      for (std::size_t c = 0; c < 6; ++c) t[c] += e.t[c];
+    }
+    return occ;
+  }
+  // Far-flung cells (a huge extent for the cell size): a stable sort keeps each cell's
+  // entries in list order, so the sums are the dense branch's, bit for bit.
+  __gnu_parallel::stable_sort(all.begin(), all.end(),
+                              [](const Entry& x, const Entry& y) { return x.key < y.key; });
   for (const Entry& e : all) {
     if (occ.keys.empty() || occ.keys.back() != e.key) {
       occ.keys.push_back(e.key);
-      occ.tensor.push_back(e.t);
-    } else {
-      for (int c = 0; c < 6; ++c) occ.tensor.back()[std::size_t(c)] += e.t[std::size_t(c)];
+      occ.tensor.push_back({});
     }
+    for (std::size_t c = 0; c < 6; ++c) occ.tensor.back()[c] += e.t[c];
   }
   return occ;
 }

@@ -39,7 +39,10 @@ std::array<std::int64_t, 3> unpack_cell(std::uint64_t key);
 /// Samples every segment at k+1 evenly spaced points (both ends), k = ceil(length / (cell/4)),
 /// and marks the cell of each. `strands` must be valid. Bad input when cell is not positive and
 /// finite, or a point lies farther than kMaxCellIndex cells from the origin (name `what`).
-Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::string& what);
+/// Cells are merged through a dense array when the strands' box holds at most max_dense_cells
+/// cells, else by sorting; both give the same result, bit for bit, for any thread count.
+Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::string& what,
+                             std::int64_t max_dense_cells = std::int64_t(1) << 24);
 
 /// Unit principal eigenvector (largest eigenvalue) of a tensor as stored in CellOccupancy, by
 /// Jacobi rotations; (1, 0, 0) for the zero tensor.

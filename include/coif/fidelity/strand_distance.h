@@ -11,11 +11,11 @@
 
 namespace coif::fidelity {
 
-/// Polyline segments of a strand set bucketed in a uniform grid. A segment is cut into pieces no
-/// longer than a bucket edge h and listed in the bucket of each piece's midpoint, so every point of
-/// it lies within h/2 of a listed midpoint; a query searches rings of buckets around its own until
-/// the best distance found is at most the lower bound on everything unvisited, i.e. the answer is
-/// exact, not approximate.
+/// Polyline segments of a strand set bucketed in a uniform grid: a segment is listed in every
+/// bucket it passes through. A query searches rings of blocks (4^3 buckets, so empty space is
+/// crossed in big steps) around its own, skipping blocks and buckets farther than the best so
+/// far, until the best distance found is at most the distance to every unvisited bucket: the
+/// answer is exact, not approximate.
 class SegmentIndex {
  public:
   /// `strands` must be valid (coif::validate) with at least one strand. The index copies the
@@ -29,15 +29,31 @@ class SegmentIndex {
   double bucket_size() const { return h_; }
 
  private:
-  struct Seg {
-    glm::vec3 a, b;
-  };
+  /// The bucket holding p, clamped to the grid (as doubles: a far query must not overflow the
+  /// int conversion).
+  glm::ivec3 bucket_of(const glm::dvec3& p) const {
+    glm::ivec3 c;
+    for (int a = 0; a < 3; ++a) {
+      const double f = (p[a] - origin_[a]) * inv_h_;
+      c[a] = f <= 0.0 ? 0 : f >= double(dims_[a] - 1) ? dims_[a] - 1 : int(f);
+    }
+    return c;
+  }
+  std::size_t linear(const glm::ivec3& c) const {
+    return (std::size_t(c.z) * std::size_t(dims_.y) + std::size_t(c.y)) * std::size_t(dims_.x) +
+           std::size_t(c.x);
+  }
+
   glm::dvec3 origin_{0.0};
-  double h_ = 1.0;
+  double h_ = 1.0, inv_h_ = 1.0;
   glm::ivec3 dims_{1};
   std::size_t segment_count_ = 0;
+  std::vector<glm::vec3> points_;     ///< the strands' points; segment p runs p to p + 1
   std::vector<std::uint32_t> start_;  ///< dims.x*dims.y*dims.z + 1 offsets into segs_ (CSR)
-  std::vector<Seg> segs_;             ///< segments in bucket order (repeated across buckets)
+  std::vector<std::uint32_t> segs_;   ///< first points of the segments, in bucket order
+  static constexpr int kBlock = 4;     ///< buckets per block edge (the coarse level)
+  glm::ivec3 bdims_{1};
+  std::vector<std::uint8_t> block_used_;  ///< per block: whether any of its buckets lists a segment
 };
 
 /// Distance from q to the segment [a, b] (a point when a == b).
