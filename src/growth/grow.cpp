@@ -116,11 +116,13 @@ glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
 }
 
 // The step from p along dir (length h) crosses the body: the direction of a step from p that
-// slides along the surface instead, ending at least `offset` above it.
+// slides along the surface instead, ending at least `offset` above it; r_normal is the surface
+// normal the slide followed.
 glm::dvec3 body_slide(const head::HeadModel& head, const glm::dvec3& p, const glm::dvec3& dir,
-                      double h, double offset) {
+                      double h, double offset, glm::dvec3& r_normal) {
   const auto hit = head.ray_cast(p, dir, h);
   const glm::dvec3 n = hit ? hit->normal : head.closest(p).normal;
+  r_normal = n;
   glm::dvec3 t = dir - glm::dot(dir, n) * n;
   if (glm::length(t) < 0.1) {
     // Nearly head-on: downhill on the skin, as hair falling onto it would go; on a level
@@ -259,6 +261,10 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
   poly.reserve(std::size_t(target / step) + 2);
   poly.push_back(root);
   glm::dvec3 p = root, d = f.normal;
+  // The normal of the skin the last step slid along, if it did: a strand lying on skin keeps
+  // to its tangent plane, so the next step starts there instead of striking the skin again
+  // (half the ray casts where hair rests on the shoulders).
+  std::optional<glm::dvec3> contact;
   GrownStrand out;
   double travelled = 0;
   bool stopped = false;
@@ -266,6 +272,11 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
     const double h = std::min(step, target - travelled);
     const glm::ivec3 cp = g.cell_of(p);  // inside the grid: p was accepted
     glm::dvec3 dir = d, q(0.0);
+    if (contact && glm::dot(dir, *contact) < 0) {
+      const glm::dvec3 t = dir - glm::dot(dir, *contact) * *contact;
+      if (glm::length(t) > 0.1) dir = glm::normalize(t);
+    }
+    std::optional<glm::dvec3> slid_on;
     bool free = false, deflected = false;
     GrowStop blocked = GrowStop::Body;
     for (int attempt = 0, wall_attempt = 0; attempt < kStepTries && !stopped; ++attempt) {
@@ -292,7 +303,9 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
         if (head_->segment_hits(p, q)) {
           blocked = GrowStop::Body;
           if (!options_.deflect) break;
-          dir = body_slide(*head_, p, dir, h, slide_offset_);
+          glm::dvec3 n;
+          dir = body_slide(*head_, p, dir, h, slide_offset_, n);
+          slid_on = n;
           deflected = out.slid_body = true;
           continue;
         }
@@ -312,6 +325,7 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
     travelled += h;
     p = q;
     d = dir;
+    contact = slid_on;
     glm::dvec3 next = sample_direction(*field_, p, options_.sampling);
     if (glm::dot(next, d) < 0) next = -next;
     const double len = glm::length(next);
