@@ -31,16 +31,21 @@ function(coif_blender_test name script)
     SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${COIF_BLENDER_ENV}" LABELS blender)
 endfunction()
 
-# Fixture: the bundled example built to .hair (with its sidecar and head), 2000 strands.
+# Fixture: the bundled example built to .hair (with its sidecar and head) and .glb, 2000 strands.
 add_test(NAME blender.build_example
   COMMAND ${CMAKE_COMMAND} -E env OMP_WAIT_POLICY=passive
-          sh -c "mkdir -p '${COIF_BLENDER_WORK}/example' && '$<TARGET_FILE:coif>' build '${COIF_BLENDER_EXAMPLE}' --strands 2000 --out '${COIF_BLENDER_HAIR}'")
+          sh -c "mkdir -p '${COIF_BLENDER_WORK}/example' && '$<TARGET_FILE:coif>' build '${COIF_BLENDER_EXAMPLE}' --strands 2000 --out '${COIF_BLENDER_HAIR}' && '$<TARGET_FILE:coif>' build '${COIF_BLENDER_EXAMPLE}' --strands 2000 --out '${COIF_BLENDER_WORK}/example/long_straight.glb'")
 set_tests_properties(blender.build_example PROPERTIES FIXTURES_SETUP blender_example TIMEOUT 300 LABELS blender)
 
 coif_blender_test(import test_import.py
   --addon-dir ${PROJECT_SOURCE_DIR}/src/blender --hair ${COIF_BLENDER_HAIR}
   --render ${COIF_BLENDER_WORK}/import_render.png)
 set_tests_properties(blender.import PROPERTIES FIXTURES_REQUIRED blender_example)
+
+coif_blender_test(import_glb test_import_glb.py
+  --addon-dir ${PROJECT_SOURCE_DIR}/src/blender --glb ${COIF_BLENDER_WORK}/example/long_straight.glb
+  --hair ${COIF_BLENDER_HAIR})
+set_tests_properties(blender.import_glb PROPERTIES FIXTURES_REQUIRED blender_example)
 
 coif_blender_test(errors test_errors.py
   --addon-dir ${PROJECT_SOURCE_DIR}/src/blender --hair ${COIF_BLENDER_HAIR}

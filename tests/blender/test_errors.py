@@ -72,7 +72,7 @@ def main():
     txt = os.path.join(A.work, "notes.txt")
     with open(txt, "w") as f:
         f.write("not hair")
-    expect_refused(txt, "not a .hair file")
+    expect_refused(txt, "not a .hair or .glb file")
 
     cut = copy_build("truncated")
     damage(cut + ".hair", lambda d: d[: len(d) // 2])

@@ -24,7 +24,7 @@ ADDON = os.path.join(os.path.dirname(__file__), "..", "..", "src", "blender", "c
 pkg = types.ModuleType("coif_hair")
 pkg.__path__ = [os.path.abspath(ADDON)]
 sys.modules["coif_hair"] = pkg
-from coif_hair import coif_build, hair_file, sidecar  # noqa: E402
+from coif_hair import coif_build, gltf_file, hair_file, sidecar  # noqa: E402
 from coif_hair.hair_file import HairFileError  # noqa: E402
 
 
@@ -198,6 +198,73 @@ class Sidecar(unittest.TestCase):
             sidecar.read_head_ply(ply)
         with self.assertRaisesRegex(HairFileError, "cannot open"):
             sidecar.read_head_ply(ply + ".missing")
+
+
+def make_glb(path, counts, pairs=None, extras=None, magic=b"glTF"):
+    """A glTF laid out as Coif writes it: LINES of (p, p+1) pairs strand after strand, POSITION and
+    _WIDTH in metres, extras.coif."""
+    P = int(sum(counts))
+    pos = (np.arange(3 * P, dtype="<f4") * 0.001).reshape(P, 3)
+    width = np.full(P, 0.0001, "<f4")
+    if pairs is None:
+        pairs, at = [], 0
+        for n in counts:
+            pairs += [(p, p + 1) for p in range(at, at + n - 1)]
+            at += n
+    idx = np.array(pairs, "<u4").ravel()
+    blobs = [pos.tobytes(), width.tobytes(), idx.tobytes()]
+    views, at = [], 0
+    for b in blobs:
+        views.append({"buffer": 0, "byteOffset": at, "byteLength": len(b)})
+        at += len(b)
+    doc = {"asset": {"version": "2.0"}, "buffers": [{"byteLength": at}], "bufferViews": views,
+           "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", "count": P},
+                         {"bufferView": 1, "componentType": 5126, "type": "SCALAR", "count": P},
+                         {"bufferView": 2, "componentType": 5125, "type": "SCALAR", "count": len(idx)}],
+           "meshes": [{"name": "hair", "extras": {"coif": extras or {"strand_count": len(counts),
+                                                                     "point_count": P}},
+                       "primitives": [{"mode": 1, "indices": 2,
+                                       "attributes": {"POSITION": 0, "_WIDTH": 1}}]}]}
+    js = json.dumps(doc).encode()
+    js += b" " * (-len(js) % 4)
+    binary = b"".join(blobs)
+    out = magic + struct.pack("<II", 2, 12 + 8 + len(js) + 8 + len(binary))
+    out += struct.pack("<II", len(js), 0x4E4F534A) + js + struct.pack("<II", len(binary), 0x004E4942) + binary
+    with open(path, "wb") as f:
+        f.write(out)
+    return pos
+
+
+class Gltf(unittest.TestCase):
+    def test_strands_are_rebuilt_from_the_line_pairs(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "h.glb")
+            pos = make_glb(path, [3, 5, 2])
+            hair, head = gltf_file.read_gltf(path)
+            self.assertEqual(hair.offsets.tolist(), [0, 3, 8, 10])
+            np.testing.assert_allclose(hair.positions, pos * 100, rtol=1e-6)  # metres -> cm
+            np.testing.assert_allclose(hair.radius, 0.005, rtol=1e-5)         # diameter m -> radius cm
+            self.assertIsNone(head)
+
+    def test_other_layouts_are_refused_by_name(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "h.glb")
+            cases = [({"magic": b"PK\x03\x04"}, 'does not start with "glTF"'),
+                     ({"pairs": [(0, 2), (2, 3)]}, "(p, p+1)"),
+                     ({"extras": {"strand_count": 7}}, "extras.coif says 7 strands")]
+            for kw, words in cases:
+                make_glb(path, [2, 2], **kw)
+                with self.assertRaises(HairFileError, msg=words) as e:
+                    gltf_file.read_gltf(path)
+                self.assertIn("h.glb", str(e.exception))
+                self.assertIn(words, str(e.exception))
+            make_glb(path, [2, 2])
+            with open(path, "rb") as f:
+                data = f.read()
+            with open(path, "wb") as f:
+                f.write(data[:-9])
+            with self.assertRaisesRegex(HairFileError, "truncated|complete"):
+                gltf_file.read_gltf(path)
 
 
 class BuildProgress(unittest.TestCase):

@@ -7,16 +7,16 @@ bl_info = {
     "version": (0, 1, 0),
     "blender": (3, 4, 0),
     "location": "File > Import > Coif hair; File > Export > Coif hair; View3D > Sidebar > Coif",
-    "description": "Import Coif builds (.hair) as hair curves on the head, build Coif projects",
+    "description": "Import Coif builds (.hair, .glb) as hair curves on the head, build Coif projects",
     "category": "Import-Export",
 }
 
 if "bpy" in locals():  # reloading the add-on (F3 > Reload Scripts)
     import importlib
 
-    from . import coif_build, hair_file, importer, operators, scene, sidecar
+    from . import coif_build, gltf_file, hair_file, importer, operators, scene, sidecar
 
-    for m in (hair_file, sidecar, coif_build, scene, importer, operators):
+    for m in (hair_file, sidecar, gltf_file, coif_build, scene, importer, operators):
         importlib.reload(m)
 
 import bpy

@@ -8,6 +8,7 @@ import time
 import bpy
 
 from . import scene
+from .gltf_file import read_gltf
 from .hair_file import HairFileError, read_hair
 from .sidecar import read_head_ply, read_sidecar
 
@@ -22,9 +23,14 @@ class Loaded:
 def load(path, cm_per_unit=1.0, up="Y"):
     """Reads a .hair file and its sidecar; raises HairFileError naming the file and the fix."""
     path = os.path.abspath(bpy.path.abspath(path))
-    if not path.lower().endswith(".hair"):
-        raise HairFileError(f"{os.path.basename(path)}: not a .hair file: Coif hair is imported from "
-                            "the .hair file `coif build PROJECT --out NAME.hair` writes")
+    lower = path.lower()
+    if lower.endswith((".glb", ".gltf")):
+        # glTF carries the hair and the head but no scalp uv or hair colour.
+        hair, head = read_gltf(path)
+        return Loaded(path, hair, None, head)
+    if not lower.endswith(".hair"):
+        raise HairFileError(f"{os.path.basename(path)}: not a .hair or .glb file: Coif hair is "
+                            "imported from what `coif build PROJECT --out NAME.hair` writes")
     hair = read_hair(path, cm_per_unit, up)
     if hair.strand_count == 0:
         raise HairFileError(f"{os.path.basename(path)}: the file holds no strands")
@@ -61,7 +67,8 @@ def create(loaded, context, name=None, tag=None, radius_scale=1.0):
             head_ob = bpy.data.objects.new(name + " head", me)
             context.collection.objects.link(head_ob)
             made.append(head_ob)
-            corner_uv = scene.seam_corner_uv(loaded.head.uv, loaded.head.triangles)
+            if loaded.head.uv is not None:
+                corner_uv = scene.seam_corner_uv(loaded.head.uv, loaded.head.triangles)
         hair_ob = scene.create_hair_object(name, loaded.hair, context, bu_per_m, head_ob, corner_uv,
                                            radius_scale)
         made.append(hair_ob)

@@ -20,7 +20,11 @@ def addon_prefs(context):
 def _report_warnings(op, loaded):
     for w in loaded.hair.warnings:
         op.report({"WARNING"}, w)
-    if loaded.sidecar is None:
+    if loaded.path.lower().endswith((".glb", ".gltf")):
+        op.report({"WARNING"}, f"{os.path.basename(loaded.path)}: glTF carries no scalp uv and no "
+                  "hair colour, so the Add and Density brushes cannot work on this hair and the "
+                  "colour is Coif's default; build to .hair for both")
+    elif loaded.sidecar is None:
         op.report({"WARNING"}, f"{os.path.basename(loaded.path)}: no sidecar "
                   f"({os.path.basename(loaded.path)}.json) beside it, so the hair has no head "
                   "surface and the default colour; `coif build --out NAME.hair` writes one")
@@ -30,14 +34,14 @@ def _report_warnings(op, loaded):
 
 
 class COIF_OT_import_hair(bpy.types.Operator, ImportHelper):
-    """Import a Coif build (.hair with its sidecar) as a hair Curves object on the head"""
+    """Import a Coif build (.hair with its sidecar, or .glb) as a hair Curves object on the head"""
 
     bl_idname = "import_scene.coif_hair"
     bl_label = "Import Coif hair"
     bl_options = {"REGISTER", "UNDO", "PRESET"}
 
     filename_ext = ".hair"
-    filter_glob: StringProperty(default="*.hair", options={"HIDDEN"})
+    filter_glob: StringProperty(default="*.hair;*.glb;*.gltf", options={"HIDDEN"})
     cm_per_unit: FloatProperty(
         name="Centimetres per unit", default=1.0, min=1e-6, soft_max=1000.0,
         description="Units of .hair files not written by Coif (Coif's own files say theirs)")
@@ -270,7 +274,7 @@ class COIF_PG_build(bpy.types.PropertyGroup):
 
 
 def menu_import(self, context):
-    self.layout.operator(COIF_OT_import_hair.bl_idname, text="Coif hair (.hair)")
+    self.layout.operator(COIF_OT_import_hair.bl_idname, text="Coif hair (.hair, .glb)")
     self.layout.operator(COIF_OT_build.bl_idname, text="Coif project (build .coif)")
 
 

@@ -53,7 +53,8 @@ def seam_corner_uv(uv, triangles):
 
 
 def create_head_mesh(name, head, bu_per_m):
-    """A mesh from sidecar.HeadData with the scalp uv map and a face attribute "scalp"."""
+    """A mesh from sidecar.HeadData with the scalp uv map and a face attribute "scalp" (when the
+    head has them)."""
     V, T = len(head.positions), len(head.triangles)
     me = bpy.data.meshes.new(name)
     me.vertices.add(V)
@@ -65,11 +66,12 @@ def create_head_mesh(name, head, bu_per_m):
     if bpy.app.version < (4, 0, 0):  # loop_total is derived from loop_start from 4.0 on
         me.polygons.foreach_set("loop_total", np.full(T, 3, dtype=np.int32))
     me.update(calc_edges=True)
-    uv = me.uv_layers.new(name=SCALP_UV)
-    uv.data.foreach_set("uv", seam_corner_uv(head.uv, head.triangles).ravel())
     me.polygons.foreach_set("use_smooth", np.ones(T, dtype=bool))
-    scalp = me.attributes.new("scalp", "BOOLEAN", "FACE")
-    scalp.data.foreach_set("value", head.scalp.astype(bool))
+    if head.uv is not None:  # a glTF head has neither the scalp uv nor the scalp faces
+        uv = me.uv_layers.new(name=SCALP_UV)
+        uv.data.foreach_set("uv", seam_corner_uv(head.uv, head.triangles).ravel())
+        scalp = me.attributes.new("scalp", "BOOLEAN", "FACE")
+        scalp.data.foreach_set("value", head.scalp.astype(bool))
     me.update()
     return me
 
