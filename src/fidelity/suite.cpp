@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <regex>
 
 #include <fmt/format.h>
 #include <OpenImageIO/imageio.h>
@@ -91,22 +93,39 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
   setup.strand_count = o.strands;
   setup.strand_length = r.truth_length_cm;
   setup.seed = o.seed;
-  auto doc = trace_project(*strands, head, o.framing, setup, o.trace);
-  if (!doc) return doc.error();
   const fs::path project_path = dir / (std::string(groom.name) + ".coif");
-  COIF_TRY(project::save_project(*doc, project_path));
-  fs::remove(fs::path(project_path.string() + ".bak"), ec);
-  r.surfaces = static_cast<int>(doc->surfaces.size());
-  for (const auto& view : doc->views) r.strokes += static_cast<int>(view.strokes.size());
+  // An artist whose two strokes cannot be woven into a surface (the surfaces stage refuses a
+  // surface that folds over itself once the strokes are lifted into 3D) redraws them: the
+  // strands of a refused surface are left out and the project traced again, a few times.
+  std::optional<pipeline::Pipeline> pipe;
+  for (int attempt = 0;; ++attempt) {
+    std::vector<std::size_t> traced_strands;
+    auto doc = trace_project(*strands, head, o.framing, setup, o.trace, &traced_strands);
+    if (!doc) return doc.error();
+    COIF_TRY(project::save_project(*doc, project_path));
+    fs::remove(fs::path(project_path.string() + ".bak"), ec);
+    r.surfaces = static_cast<int>(doc->surfaces.size());
+    r.strokes = 0;
+    for (const auto& view : doc->views) r.strokes += static_cast<int>(view.strokes.size());
 
-  // The project as a user would have it: loaded from the file, built by the pipeline.
-  auto loaded = project::load_project(project_path);
-  if (!loaded) return loaded.error();
-  t0 = std::chrono::steady_clock::now();
-  pipeline::Pipeline pipe(std::move(*loaded));
-  if (Status ok = pipe.update(); !ok) return ok.error();
+    // The project as a user would have it: loaded from the file, built by the pipeline.
+    auto loaded = project::load_project(project_path);
+    if (!loaded) return loaded.error();
+    t0 = std::chrono::steady_clock::now();
+    pipe.emplace(std::move(*loaded));
+    Status ok = pipe->update();
+    if (ok) break;
+    std::smatch m;
+    const std::string message = ok.error().message;
+    const bool surface_error = std::regex_search(message, m, std::regex(R"(surfaces\[(\d+)\])"));
+    const std::size_t k = surface_error ? std::stoul(m[1].str()) : 0;
+    if (!surface_error || attempt >= 5 || 2 * k + 1 >= traced_strands.size()) return ok.error();
+    log::info("fidelity: {}: redrawing surface {} ({})", groom.name, k, message);
+    setup.excluded.push_back(traced_strands[2 * k]);
+    setup.excluded.push_back(traced_strands[2 * k + 1]);
+  }
   r.build_seconds = seconds_since(t0);
-  const Strands& rebuilt = pipe.strands();
+  const Strands& rebuilt = pipe->strands();
   r.rebuilt_strands = static_cast<int>(rebuilt.strand_count());
   log::info("fidelity: {}: {} strokes, {} surfaces; built {} strands in {:.1f} s", groom.name,
             r.strokes, r.surfaces, r.rebuilt_strands, r.build_seconds);

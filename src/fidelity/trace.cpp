@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -68,7 +69,9 @@ bool runs_cross(const Strands& truth, const sketch::ViewFrame& frame, const Run&
     const dvec2 t = (la[j1] - la[j0]) + (lb[j1] - lb[j0]);
     const dvec2 gap = lb[j] - la[j];
     const double c = t.x * gap.y - t.y * gap.x;
-    if (std::abs(c) < 0.05 * glm::length(t) * std::max(glm::length(gap), 1e-9)) return true;
+    // Side by side, not one ahead of the other: lifted into 3D with different depths, a gap
+    // that runs along the strokes turns over easily.
+    if (std::abs(c) < 0.35 * glm::length(t) * std::max(glm::length(gap), 1e-9)) return true;
     const int sj = c > 0 ? 1 : -1;
     if (sign != 0 && sj != sign) return true;
     sign = sj;
@@ -105,7 +108,11 @@ double median_strand_length(const Strands& strands) {
 
 Result<std::vector<TracedStroke>> trace_view(const Strands& truth, const head::HeadModel& head,
                                              project::ViewSide side, const PhotoFraming& framing,
-                                             int surfaces, const TraceOptions& o) {
+                                             int surfaces, const TraceOptions& o,
+                                             std::span<const std::size_t> exclude) {
+  auto excluded = [&](std::size_t strand) {
+    return std::find(exclude.begin(), exclude.end(), strand) != exclude.end();
+  };
   if (o.points_per_stroke < 2 || o.candidate_stride < 1 || !(o.cell_cm > 0) || surfaces < 1)
     return bad_input("fidelity trace: points_per_stroke >= 2, candidate_stride >= 1, cell_cm > 0 "
                      "and at least one surface are needed");
@@ -161,7 +168,7 @@ Result<std::vector<TracedStroke>> trace_view(const Strands& truth, const head::H
       if (length > best.length) best = Run{s, i, j, length, {}, {}, {}};
       i = j + 1;
     }
-    if (best.length >= o.min_length_cm) {
+    if (best.length >= 2.0 && !excluded(s)) {
       const dvec2 a(sketch::to_view(frame, dvec3(pts[best.first])));
       const dvec2 b(sketch::to_view(frame, dvec3(pts[best.last])));
       const dvec2 m(sketch::to_view(frame, dvec3(pts[(best.first + best.last) / 2])));
@@ -170,12 +177,17 @@ Result<std::vector<TracedStroke>> trace_view(const Strands& truth, const head::H
       found[c] = 1;
     }
   }, 8);
+  // Short hair (a crop) shows short runs only: the shortest traced run is min_length_cm or half
+  // the longest run there is, whichever is shorter (but 2 cm at least).
+  double longest = 0;
   for (std::size_t c = 0; c < per_strand.size(); ++c)
-    if (found[c]) runs.push_back(per_strand[c]);
-  if (runs.size() < 2)
-    return bad_input(fmt::format("fidelity trace: only {} strand(s) show a visible run of {} cm "
-                                 "from the {} view; nothing to trace",
-                                 runs.size(), o.min_length_cm, project::to_string(side)));
+    if (found[c]) longest = std::max(longest, per_strand[c].length);
+  const double min_length = std::max(2.0, std::min(o.min_length_cm, 0.5 * longest));
+  for (std::size_t c = 0; c < per_strand.size(); ++c)
+    if (found[c] && per_strand[c].length >= min_length) runs.push_back(per_strand[c]);
+  // A view where the hair shows no traceable strand (combed back, seen from the front) gets
+  // no strokes, as an artist would leave it.
+  if (runs.size() < 2) return std::vector<TracedStroke>{};
 
   // Anchors spread by farthest-point sampling over run midpoints, longest run first; each
   // paired with the longest nearby parallel run.
@@ -234,15 +246,13 @@ Result<std::vector<TracedStroke>> trace_view(const Strands& truth, const head::H
     }
     if (best < 0) break;
   }
-  if (strokes.empty())
-    return bad_input(fmt::format("fidelity trace: no two neighbouring visible strands to weave a "
-                                 "surface through in the {} view", project::to_string(side)));
   return strokes;
 }
 
 Result<project::Document> trace_project(const Strands& truth, const head::HeadModel& head,
                                         const PhotoFraming& framing, const ProjectSetup& setup,
-                                        const TraceOptions& o) {
+                                        const TraceOptions& o,
+                                        std::vector<std::size_t>* r_strands) {
   if (setup.photos.size() != kSuiteSides.size())
     return bad_input(fmt::format("fidelity trace: {} photo names for {} views", setup.photos.size(),
                                  kSuiteSides.size()));
@@ -258,8 +268,10 @@ Result<project::Document> trace_project(const Strands& truth, const head::HeadMo
     view.alignment = framing_alignment(framing);
     const int surfaces = std::min(o.surfaces_per_view, budget / 2);
     if (surfaces >= 1) {
-      auto traced = trace_view(truth, head, view.side, framing, surfaces, o);
+      auto traced = trace_view(truth, head, view.side, framing, surfaces, o, setup.excluded);
       if (!traced) return traced.error();
+      for (const TracedStroke& t : *traced)
+        if (r_strands) r_strands->push_back(t.strand);
       for (std::size_t k = 0; k + 1 < traced->size(); k += 2) {
         project::Surface surface;
         surface.samples = 24;
@@ -278,6 +290,9 @@ Result<project::Document> trace_project(const Strands& truth, const head::HeadMo
     }
     doc.views.push_back(std::move(view));
   }
+  if (doc.surfaces.empty())
+    return bad_input("fidelity trace: " + setup.name +
+                     ": no view shows two neighbouring visible strands to weave a surface through");
   doc.volume.cell_size = 1.0;
   doc.parameters.growth.strand_count = setup.strand_count;
   doc.parameters.growth.length = std::clamp(setup.strand_length, 1.0, 500.0);

@@ -14,6 +14,7 @@
 // of it; the pair becomes one guide surface of two strokes. Deterministic (no randomness: the
 // candidate order is the strand order).
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,10 +47,13 @@ struct TracedStroke {
   int first_point = 0, last_point = 0;  ///< the visible run, strand point indices
 };
 
-/// The strokes of one view, in surface order (strokes 2k and 2k+1 form surface k).
+/// The strokes of one view, in surface order (strokes 2k and 2k+1 form surface k); empty when
+/// the view shows no two neighbouring traceable strands. Strands listed in `exclude` are not
+/// traced (ones an earlier attempt could not weave a surface through).
 Result<std::vector<TracedStroke>> trace_view(const Strands& truth, const head::HeadModel& head,
                                              project::ViewSide side, const PhotoFraming& framing,
-                                             int surfaces, const TraceOptions& options = {});
+                                             int surfaces, const TraceOptions& options = {},
+                                             std::span<const std::size_t> exclude = {});
 
 /// What the project says besides its strokes.
 struct ProjectSetup {
@@ -59,14 +63,17 @@ struct ProjectSetup {
   int strand_count = 10000;         ///< parameters.growth.strand_count
   double strand_length = 25.0;      ///< parameters.growth.length, cm (what the artist sets)
   std::uint64_t seed = 1;
+  std::vector<std::size_t> excluded;  ///< truth strands not to trace (see trace_view)
 };
 
 /// The whole project: views (photos, alignments, traced strokes), guide surfaces, growth and
 /// render parameters; no template (the suite measures Coif, not its templates). The result
-/// passes project::validate.
+/// passes project::validate. `r_strands`, when given, receives the truth strand of every stroke
+/// in document order (surface k: entries 2k and 2k+1). BadInput when no view has a surface.
 Result<project::Document> trace_project(const Strands& truth, const head::HeadModel& head,
                                         const PhotoFraming& framing, const ProjectSetup& setup,
-                                        const TraceOptions& options = {});
+                                        const TraceOptions& options = {},
+                                        std::vector<std::size_t>* r_strands = nullptr);
 
 /// A length an artist would set for this hair: the median strand length, cm.
 double median_strand_length(const Strands& strands);

@@ -1,6 +1,6 @@
 // Bun: every strand combed tight over the scalp to a tie high at the back of the head, then
 // wound around it: each strand's tail coils about the bun's axis (the scalp normal at the tie)
-// at its own radius and height, which together make a rounded knot about 5 cm across.
+// at its own radius and height, which together make a rounded knot about 6.5 cm across.
 #include <cmath>
 #include <numbers>
 
@@ -16,13 +16,13 @@ Result<Strands> bun(const head::HeadModel& head, const GroomOptions& options) {
   const glm::dvec3 axis = glm::normalize(tie - centre);
   const glm::dvec3 e1 = any_perpendicular(axis);
   const glm::dvec3 e2 = glm::cross(axis, e1);
-  const glm::dvec3 knot = tie + 2.0 * axis;
+  const glm::dvec3 knot = tie + 2.6 * axis;
   auto plan = [tie](const Root& root, Draws&) { return gather_plan(root, tie, 1.2); };
   auto finish = [=](const Root&, Draws& draws, std::vector<glm::dvec3>& line) {
-    const double length = 14.0 + 6.0 * draws.uniform();
-    const double radius = 0.5 + 2.0 * std::sqrt(draws.uniform());
+    const double length = 16.0 + 8.0 * draws.uniform();
+    const double radius = 0.6 + 2.6 * std::sqrt(draws.uniform());
     // Rounded: wider coils sit at the knot's middle, narrow ones reach higher and lower.
-    const double height_room = 1.8 * std::sqrt(std::max(0.0, 1.0 - (radius / 2.7) * (radius / 2.7)));
+    const double height_room = 2.4 * std::sqrt(std::max(0.0, 1.0 - (radius / 3.4) * (radius / 3.4)));
     const double h0 = height_room * (2.0 * draws.uniform() - 1.0);
     const double a0 = 2.0 * std::numbers::pi * draws.uniform();
     const double step = 0.3;

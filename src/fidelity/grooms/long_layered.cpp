@@ -24,7 +24,7 @@ Result<Strands> long_layered(const head::HeadModel& head, const GroomOptions& op
     p.clearance_max = 1.8;
     const double phase = 2.0 * std::numbers::pi * draws.clump_uniform();
     const double wavelength = 10.0 + 3.0 * draws.clump_uniform();
-    const double drape_side = root.point.z > 1.0 ? 1.0 : -1.0;  // front roots fall in front
+    const double drape_side = root.point.z > -1.0 ? 1.0 : -1.0;  // front roots fall in front
     const double front_weight = root.point.z > 2.0 ? 1.0 : 0.3;
     p.steer = [=](const glm::dvec3& q, double s, const glm::dvec3&) {
       glm::dvec3 want = parted_comb(q, 0.0, 0.7, 0.8, front_weight);
@@ -34,7 +34,7 @@ Result<Strands> long_layered(const head::HeadModel& head, const GroomOptions& op
                                 std::max(1e-6, std::hypot(q.x, q.z + 0.75));
       want += fall * 0.22 * std::sin(2.0 * std::numbers::pi * s / wavelength + phase) * around;
       // Near the shoulders, a lean to the front or the back so strands slide off their edge.
-      want.z += drape_side * 0.35 * smoothstep(-12.0, -18.0, q.y);
+      want.z += drape_side * 1.2 * smoothstep(-9.0, -17.0, q.y);
       return want;
     };
     return p;

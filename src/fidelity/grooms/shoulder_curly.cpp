@@ -21,12 +21,15 @@ Result<Strands> shoulder_curly(const head::HeadModel& head, const GroomOptions& 
     p.clearance_gain = 0.1;
     p.clearance_max = 3.0;
     const double phase = 2.0 * std::numbers::pi * draws.clump_uniform();
-    const double wavelength = 6.0 + 2.0 * draws.clump_uniform();  // arc length per turn, cm
+    const double wavelength = 5.0 + 4.0 * draws.clump_uniform();  // arc length per turn, cm
+    const double size = 1.5 + 0.9 * draws.clump_uniform();  // lateral pull: the curl's radius
+    const double drape_side = root.point.z > -1.0 ? 1.0 : -1.0;
     const double spin = draws.clump_uniform() < 0.5 ? 1.0 : -1.0;
     const double front_weight = root.point.z > 2.0 ? 1.0 : 0.3;
     p.steer = [=](const glm::dvec3& q, double s, const glm::dvec3&) {
       glm::dvec3 want = parted_comb(q, -1.0, 0.8, 0.9, front_weight);
-      const double curl = 2.0 * smoothstep(5.0, -1.0, q.y);
+      const double curl = size * smoothstep(5.0, -1.0, q.y);
+      want.z += drape_side * 1.2 * smoothstep(-12.0, -17.0, q.y);
       const double a = spin * 2.0 * std::numbers::pi * s / wavelength + phase;
       want.x += curl * std::cos(a);
       want.z += curl * std::sin(a);

@@ -22,7 +22,7 @@ Result<Strands> side_swept(const head::HeadModel& head, const GroomOptions& opti
     const bool fringe = std::abs(root.azimuth) < 50.0 * std::numbers::pi / 180.0 &&
                         root.uv.y > 0.5 && root.point.x < 4.5;
     const double front_weight = root.point.z > 2.0 ? 1.0 : 0.3;
-    const double drape_side = root.point.z > 1.0 ? 1.0 : -1.0;
+    const double drape_side = root.point.z > -1.0 ? 1.0 : -1.0;
     if (fringe) {
       // The fringe may cover the forehead (the shield starts at the brow).
       p.shield.y_top = 3.0;
@@ -35,7 +35,7 @@ Result<Strands> side_swept(const head::HeadModel& head, const GroomOptions& opti
     } else {
       p.steer = [=](const glm::dvec3& q, double, const glm::dvec3&) {
         glm::dvec3 want = parted_comb(q, 4.5, 1.0, 0.8, front_weight);
-        want.z += drape_side * 0.35 * smoothstep(-12.0, -18.0, q.y);
+        want.z += drape_side * 1.2 * smoothstep(-9.0, -17.0, q.y);
         return want;
       };
     }

@@ -90,11 +90,14 @@ Result<Strands> build(const head::HeadModel& head, const GroomOptions& options,
   const std::uint64_t strand_seed = options.seed * 0x2545f4914f6cdd1dull + 17;
   const std::uint64_t clump_seed = options.seed * 0x9e3779b97f4a7c15ull + 91;
   std::vector<std::vector<dvec3>> lines(n);
+  std::vector<FaceShield> shields(n);
   parallel_for_dynamic(0, static_cast<std::int64_t>(n), [&](std::int64_t i) {
     Draws draws{growth::RandomStream(strand_seed, static_cast<std::uint64_t>(i)),
                 growth::RandomStream(clump_seed, static_cast<std::uint64_t>(clump_of[i]))};
     const Root& root = (*roots)[i];
-    lines[i] = drape(plan(root, draws));
+    const DrapePlan p = plan(root, draws);
+    shields[i] = p.shield;
+    lines[i] = drape(p);
     if (finish) finish(root, draws, lines[i]);
   }, 16);
 
@@ -117,14 +120,34 @@ Result<Strands> build(const head::HeadModel& head, const GroomOptions& options,
       const double t = static_cast<double>(k) / last;
       const double w = clump_options.strength * std::pow(t, clump_options.exponent);
       const dvec3 g = guide[std::min(k, guide.size() - 1)];
-      line[k] = push_out(line[k] + w * (g - line[k]), 0.1);
+      line[k] = line[k] + w * (g - line[k]);
     }
+  }, 16);
+
+  // Every point but the root back out of the body and the face's shield (clumping moved them).
+  parallel_for_dynamic(0, static_cast<std::int64_t>(n), [&](std::int64_t i) {
+    for (std::size_t k = 1; k < lines[i].size(); ++k)
+      lines[i][k] = apply_shield(shields[i], push_out(lines[i][k], 0.1));
   }, 16);
 
   Strands strands;
   strands.positions.reserve(n * static_cast<std::size_t>(points_per_strand));
   strands.radius.reserve(n * static_cast<std::size_t>(points_per_strand));
   for (const auto& line : lines) append_strand(strands, line, points_per_strand);
+  // Resampled points lie on the polylines' chords, and a chord can clip a thin part (an ear)
+  // or graze the skin; checked against the head mesh itself, whose faces also cut a little
+  // inside or outside the distance field it was polygonised from.
+  parallel_for_dynamic(0, static_cast<std::int64_t>(strands.strand_count()), [&](std::int64_t i) {
+    auto pts = strands.strand_positions(static_cast<std::size_t>(i));
+    for (std::size_t k = 1; k < pts.size(); ++k) {
+      dvec3 q(pts[k]);
+      for (int it = 0; it < 4 && head.inside(q); ++it) {
+        const head::SurfacePoint near = head.closest(q);
+        q = near.point + 0.15 * near.normal;
+      }
+      pts[k] = glm::vec3(q);
+    }
+  }, 16);
   if (Status ok = validate(strands, "fidelity groom"); !ok) return ok.error();
   return strands;
 }
