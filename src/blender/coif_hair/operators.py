@@ -145,9 +145,14 @@ def import_build(context, project, out):
     loaded = importer.load(out)
     old = find_built(project)
     name = os.path.splitext(os.path.basename(project))[0]
-    scene.remove_objects(old)
+    # The new objects first, so a failed import keeps the old hair; then they take the old names.
     hair_ob, head_ob, seconds = importer.create(loaded, context, name=name,
                                                 tag=(scene.PROJECT_KEY, project))
+    scene.remove_objects(old)
+    for ob, ob_name in ((hair_ob, name), (head_ob, name + " head")):
+        if ob is not None:
+            ob.name = ob_name
+            ob.data.name = ob_name
     return hair_ob, head_ob, loaded, seconds
 
 

@@ -168,6 +168,15 @@ def create_hair_object(name, hair, context, bu_per_m, surface=None, corner_uv=No
     sizes = hair.sizes()
     make = _new_curves_35 if hasattr(bpy.types.Curves, "add_curves") else _new_curves_34
     ob = make(name, sizes, context)
+    try:
+        _fill_hair_object(ob, hair, bu_per_m, surface, corner_uv, radius_scale)
+    except Exception:
+        remove_objects([ob])
+        raise
+    return ob
+
+
+def _fill_hair_object(ob, hair, bu_per_m, surface, corner_uv, radius_scale):
     curves = ob.data
     got = np.empty(len(curves.curves) + 1, dtype=np.int32)
     curves.curve_offset_data.foreach_get("value", got)
@@ -195,7 +204,6 @@ def create_hair_object(name, hair, context, bu_per_m, surface=None, corner_uv=No
                 "vector", uv.ravel())
         ob.parent = surface  # both at the origin: the parent inverse stays the identity
     curves.update_tag()
-    return ob
 
 
 def hair_material(name, color):
