@@ -207,8 +207,8 @@ def _fill_hair_object(ob, hair, bu_per_m, surface, corner_uv, radius_scale):
 
 
 def hair_material(name, color):
-    """Principled Hair BSDF coloured directly with the project's linear hair colour (Cycles);
-    the viewport colour is the same, so Solid and Eevee views show it too."""
+    """Principled Hair BSDF coloured directly with the project's linear hair colour (a Cycles
+    shader); the viewport display colour is the same, so the Solid view shows it too."""
     mat = bpy.data.materials.new(name)
     mat.use_nodes = True
     mat.diffuse_color = (*color, 1.0)
