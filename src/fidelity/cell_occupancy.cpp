@@ -80,8 +80,16 @@ Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::str
       for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
         const glm::dvec3 a(pts[i]), b(pts[i + 1]);
         const double len = glm::length(b - a);
-        const int k = std::max(1, int(std::ceil(len / step)));
         const glm::dvec3 d = len > 0.0 ? (b - a) / len : glm::dvec3(0.0);
+        // Both ends in one cell: every sample is in it (a cell is convex), so skip sampling.
+        const std::uint64_t ka = pack_cell(floor_int(a.x * inv), floor_int(a.y * inv),
+                                           floor_int(a.z * inv));
+        if (ka == pack_cell(floor_int(b.x * inv), floor_int(b.y * inv), floor_int(b.z * inv))) {
+          if (out.size() == strand_first || out.back().key != ka) out.push_back({ka, {}});
+          add_outer(out.back().t, d, len);
+          continue;
+        }
+        const int k = std::max(1, int(std::ceil(len / step)));
         // k+1 samples share the segment's length; consecutive samples in one cell are one entry.
         const double w = len / double(k + 1);
         for (int j = 0; j <= k; ++j) {

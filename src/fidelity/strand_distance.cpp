@@ -34,10 +34,10 @@ double point_segment_distance2(const glm::dvec3& q, const glm::dvec3& a, const g
 }
 
 /// The parameter interval [t0, t1] of p(t) = a + t d, t in [0, 1], inside the slab
-/// lo <= x <= hi of one axis; empty when t0 > t1.
-std::pair<double, double> slab(double a, double d, double lo, double hi) {
+/// lo <= x <= hi of one axis (inv_d = 1 / d, infinite when d is 0); empty when t0 > t1.
+std::pair<double, double> slab(double a, double d, double inv_d, double lo, double hi) {
   if (d == 0.0) return a < lo || a > hi ? std::pair{1.0, 0.0} : std::pair{0.0, 1.0};
-  double u = (lo - a) / d, v = (hi - a) / d;
+  double u = (lo - a) * inv_d, v = (hi - a) * inv_d;
   if (u > v) std::swap(u, v);
   return {std::max(u, 0.0), std::min(v, 1.0)};
 }
@@ -48,7 +48,7 @@ double point_segment_distance(const glm::dvec3& q, const glm::dvec3& a, const gl
   return std::sqrt(point_segment_distance2(q, a, b));
 }
 
-SegmentIndex SegmentIndex::build(const Strands& strands) {
+SegmentIndex SegmentIndex::build(const Strands& strands, double per_bucket) {
   SegmentIndex ix;
   ix.points_ = strands.positions;
   glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
@@ -80,9 +80,8 @@ SegmentIndex SegmentIndex::build(const Strands& strands) {
     }
   };
   // Bucket edge: first the extent shared out over the segments; then, since hair fills only a
-  // part of its box, rescaled so that a bucket with hair lists about kPerBucket segments
+  // part of its box, rescaled so that a bucket with hair lists about per_bucket segments
   // (estimated from the segments' midpoints; counts grow about as the edge cubed).
-  constexpr double kPerBucket = 12.0;
   set_size(std::cbrt(ext.x * ext.y * ext.z / double(std::max<std::size_t>(segments, 1))));
   {
     std::vector<std::uint8_t> used(std::size_t(ix.dims_.x) * ix.dims_.y * ix.dims_.z, 0);
@@ -94,7 +93,7 @@ SegmentIndex SegmentIndex::build(const Strands& strands) {
       u = 1;
     }
     const double per = double(segments) / double(std::max<std::size_t>(count, 1));
-    set_size(ix.h_ * std::clamp(std::cbrt(kPerBucket / per), 0.25, 4.0));
+    set_size(ix.h_ * std::clamp(std::cbrt(std::max(per_bucket, 1.0) / per), 0.25, 4.0));
   }
   const double h = ix.h_, pad = 1e-7 * h;
 
@@ -118,14 +117,17 @@ SegmentIndex SegmentIndex::build(const Strands& strands) {
       const glm::ivec3 c1 = ix.bucket_of(glm::max(pa, pb) + pad);
       // A piece is no longer than a bucket, so it spans at most 2 buckets per axis: the slab
       // intervals per axis, then their intersection per bucket (the slab test, factored).
+      const int spanned = (c1.x > c0.x) + (c1.y > c0.y) + (c1.z > c0.z);
       std::pair<double, double> iv[3][2];
-      for (int k = 0; k < 3; ++k)
-        for (int m = 0; m <= c1[k] - c0[k] && m < 2; ++m) {
-          const double blo = ix.origin_[k] + double(c0[k] + m) * h;
-          iv[k][m] = slab(pa[k], pb[k] - pa[k], blo - pad, blo + h + pad);
+      if (spanned > 1)
+        for (int k = 0; k < 3; ++k) {
+          const double dk = pb[k] - pa[k], inv = 1.0 / dk;
+          for (int m = 0; m <= c1[k] - c0[k] && m < 2; ++m) {
+            const double blo = ix.origin_[k] + double(c0[k] + m) * h;
+            iv[k][m] = slab(pa[k], dk, inv, blo - pad, blo + h + pad);
+          }
         }
       // Spanning one axis only, the piece goes from one bucket into the other: no test needed.
-      const int spanned = (c1.x > c0.x) + (c1.y > c0.y) + (c1.z > c0.z);
       for (int z = c0.z; z <= c1.z && z <= c0.z + 1; ++z)
         for (int y = c0.y; y <= c1.y && y <= c0.y + 1; ++y)
           for (int x = c0.x; x <= c1.x && x <= c0.x + 1; ++x) {

@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "coif/fidelity/cell_occupancy.h"
 #include "coif/fidelity/strand_distance.h"
@@ -339,6 +340,34 @@ TEST(CellOccupancy, StraightStrandAlongAnAxisFillsExactlyItsCells) {
   // Through compare_strands: the counts are the same.
   const Strands s = line_strand({0.25, 0.5, 0.5}, {9.75, 0.5, 0.5}, 7);
   EXPECT_EQ(strands(s, s).truth_cells, 10);
+}
+
+TEST(CellOccupancy, DenseAndSortedMergesAgreeBitForBit) {
+  const Strands h = random_hair(400, 20, 21);
+  for (double cell : {1.0, 0.3}) {
+    auto dense = occupy(h, cell, "test");
+    auto sorted = occupy(h, cell, "test", /*max_dense_cells=*/0);
+    ASSERT_TRUE(dense && sorted);
+    ASSERT_GT(dense->size(), 50u);
+    EXPECT_EQ(dense->keys, sorted->keys);
+    EXPECT_EQ(dense->tensor, sorted->tensor);
+    EXPECT_TRUE(std::is_sorted(dense->keys.begin(), dense->keys.end()));
+    EXPECT_EQ(std::adjacent_find(dense->keys.begin(), dense->keys.end()), dense->keys.end());
+  }
+}
+
+TEST(CompareStrands, SameNumbersForAnyThreadCount) {
+  const Strands t = random_hair(500, 16, 31), r = random_hair(500, 16, 32);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const VolumeMetrics one = strands(t, r);
+  omp_set_num_threads(3);
+  const VolumeMetrics three = strands(t, r);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.occupancy_iou, three.occupancy_iou);
+  EXPECT_EQ(one.direction_error_deg, three.direction_error_deg);
+  EXPECT_EQ(one.truth_to_rebuilt_cm, three.truth_to_rebuilt_cm);
+  EXPECT_EQ(one.rebuilt_to_truth_cm, three.rebuilt_to_truth_cm);
 }
 
 TEST(CellOccupancy, PackedKeysRoundTripAndSortLikeTheirCells) {

@@ -19,8 +19,9 @@ namespace coif::fidelity {
 class SegmentIndex {
  public:
   /// `strands` must be valid (coif::validate) with at least one strand. The index copies the
-  /// segments; the strands may change afterwards.
-  static SegmentIndex build(const Strands& strands);
+  /// points; the strands may change afterwards. per_bucket: about how many segments a bucket
+  /// with hair lists (larger: a faster build, slower queries); any value gives exact answers.
+  static SegmentIndex build(const Strands& strands, double per_bucket = 12.0);
 
   /// Distance, cm, from q to the nearest point of any segment (a zero-length segment is a point).
   double distance(const glm::dvec3& q) const;

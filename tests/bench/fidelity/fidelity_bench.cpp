@@ -93,19 +93,23 @@ void BM_Occupancy(benchmark::State& state) {
 }
 BENCHMARK(BM_Occupancy)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Arg: segments per bucket (SegmentIndex::build's per_bucket).
 void BM_BuildIndex(benchmark::State& state) {
   for (auto _ : state) {
-    auto ix = fidelity::SegmentIndex::build(rebuilt());
+    auto ix = fidelity::SegmentIndex::build(rebuilt(), double(state.range(0)));
     benchmark::DoNotOptimize(ix);
   }
 }
-BENCHMARK(BM_BuildIndex)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BuildIndex)->Arg(12)->Arg(24)->Arg(48)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Arg 0: truth points onto the rebuilt strands; 1: the other way.
+// Args: 0 truth points onto the rebuilt strands, 1 the other way, 2 the puffy groom's points
+// onto the truth (many far queries); segments per bucket.
 void BM_DistanceQueries(benchmark::State& state) {
-  const bool back = state.range(0) == 1;
-  const auto ix = fidelity::SegmentIndex::build(back ? truth() : rebuilt());
-  const auto pts = fidelity::sample_on_strands(back ? rebuilt() : truth(), 20000, 1);
+  const int which = int(state.range(0));
+  const Strands& onto = which == 0 ? rebuilt() : truth();
+  const Strands& from = which == 0 ? truth() : which == 1 ? rebuilt() : puffy();
+  const auto ix = fidelity::SegmentIndex::build(onto, double(state.range(1)));
+  const auto pts = fidelity::sample_on_strands(from, 20000, 1);
   for (auto _ : state) {
     double sum = 0;
     for (const auto& q : pts) sum += ix.distance(q);
@@ -113,7 +117,7 @@ void BM_DistanceQueries(benchmark::State& state) {
   }
   state.counters["bucket_cm"] = ix.bucket_size();
 }
-BENCHMARK(BM_DistanceQueries)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DistanceQueries)->ArgsProduct({{0, 1, 2}, {12, 24, 48}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
