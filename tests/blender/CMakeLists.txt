@@ -61,7 +61,9 @@ add_test(NAME blender.make_addon_zip
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/make-blender-addon.sh ${COIF_BLENDER_WORK}/coif_hair.zip)
 set_tests_properties(blender.make_addon_zip PROPERTIES FIXTURES_SETUP blender_zip TIMEOUT 60 LABELS blender)
 coif_blender_test(addon_zip test_addon_zip.py --zip ${COIF_BLENDER_WORK}/coif_hair.zip)
-set_tests_properties(blender.addon_zip PROPERTIES FIXTURES_REQUIRED blender_zip)
+# Its own user folders: the installed add-on must not shadow the sources the other tests load.
+set_tests_properties(blender.addon_zip PROPERTIES FIXTURES_REQUIRED blender_zip
+  ENVIRONMENT "BLENDER_USER_SCRIPTS=${COIF_BLENDER_WORK}/zip-user/scripts;BLENDER_USER_CONFIG=${COIF_BLENDER_WORK}/zip-user/config")
 
 # Build from Blender as an artist runs it: a Blender window (Xvfb), the operator modal until coif
 # finishes. Skipped without xvfb-run or Blender.
