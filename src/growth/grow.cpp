@@ -116,8 +116,8 @@ glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
 }
 
 // The step from p along dir (length h) crosses the body: the direction of a step from p that
-// slides along the surface instead, ending at least `offset` above it; r_normal is the surface
-// normal the slide followed.
+// slides along the surface instead, ending at least `offset` above the surface's tangent plane
+// at the crossing; r_normal is the normal of that plane.
 glm::dvec3 body_slide(const head::HeadModel& head, const glm::dvec3& p, const glm::dvec3& dir,
                       double h, double offset, glm::dvec3& r_normal) {
   const auto hit = head.ray_cast(p, dir, h);
@@ -134,11 +134,24 @@ glm::dvec3 body_slide(const head::HeadModel& head, const glm::dvec3& p, const gl
       t = r - glm::dot(r, n) * n;
     }
   }
-  glm::dvec3 q = p + h * unit_or(t, dir);
-  // The tangent step rises off a convex surface but may sink into a concave one: lift its end
-  // to the offset along the normal there.
-  const head::SurfacePoint sp = head.closest(q);
-  if (glm::dot(q - sp.point, sp.normal) < offset) q = sp.point + offset * sp.normal;
+  t = unit_or(t, dir);
+  // On skin other than the scalp, a slide more level than 60 degrees from gravity (a strand
+  // riding along the crest of the shoulder in the direction it came in) takes the downhill
+  // tangent instead where that is steeper: resting hair is pulled down the slope, and a few
+  // millimetres off a rounded crest that leads off it in front or behind.
+  if (hit && hit->part != head::BodyPart::Scalp && glm::dot(t, kGravity) < 0.5) {
+    const glm::dvec3 s = kGravity - glm::dot(kGravity, n) * n;
+    if (glm::length(s) > 1e-3 && glm::dot(glm::normalize(s), kGravity) > glm::dot(t, kGravity))
+      t = glm::normalize(s);
+  }
+  glm::dvec3 q = p + h * t;
+  // Keep the end `offset` above the tangent plane at the crossing (a nearest-point query per
+  // slide would cost more than the step): on convex skin (shoulders, the head) the surface falls
+  // away below that plane, so the end is at least that far off it; in a concave crease it may be
+  // nearer, and the segment test of the retried step still keeps it outside.
+  const glm::dvec3 x = hit ? hit->point : head.closest(p).point;
+  const double above = glm::dot(q - x, n);
+  if (above < offset) q += (offset - above) * n;
   return unit_or(q - p, dir);
 }
 

@@ -169,10 +169,11 @@ TEST(Drape, NoStrandLiesLevelOnTheShoulders) {
   const Grown g = grow_all(default_scene(), long_hair());
   const ShoulderRun run = level_on_shoulders(g);
   EXPECT_GT(run.touching, 500) << "the scene should drop long hair onto the shoulders";
-  // Strands that land on the trapezius slope (23 degrees, so its downhill runs 67 degrees from
-  // gravity) slide a few cm down it before they fall off in front or behind: at most 5 cm,
-  // and rarely more than 3 (measured: 4.5 cm and 23 of 1214).
-  EXPECT_LE(run.worst, 5.0) << "strand " << run.worst_strand << " runs " << run.worst
+  // Strands that land near the crest of the shoulder slope (about 18 degrees there, so its
+  // downhill runs 72 degrees from gravity) slide a few cm down it before they fall off in front,
+  // behind or over the shoulder's end: at most 6 cm, and rarely more than 3 (measured: 5.0 cm,
+  // 17 of 1214 strands over 3 cm; the paper's level tangent below: 13.3 cm, 345 of 1309).
+  EXPECT_LE(run.worst, 6.0) << "strand " << run.worst_strand << " runs " << run.worst
                             << " cm more level than 60 degrees within 1 cm of the shoulders";
   EXPECT_LE(run.over3, run.touching / 30);
 

@@ -14,7 +14,8 @@
 //   - the head or body: when a step's segment would cross the body surface, the step is turned
 //     into the surface's tangent plane at the crossing (its component into the body removed; a
 //     step straight into the skin takes the downhill tangent, gravity projected onto the plane)
-//     and its end lifted to `slide_offset` cm off the skin where it would come closer. So hair
+//     and its end lifted to `slide_offset` cm above that plane where it would come closer (on
+//     convex skin that keeps it as far off the skin; in a crease it may come nearer). So hair
 //     slides over the scalp and the shoulders and falls off their edge as the field leads. The
 //     segment test is exact, not the cell approximation: near the body (cells the body's
 //     triangles may touch and their neighbours) each step is checked by a ray cast along the
