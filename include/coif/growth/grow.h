@@ -15,8 +15,10 @@
 //     into the surface's tangent plane at the crossing (its component into the body removed; a
 //     step straight into the skin takes the downhill tangent, gravity projected onto the plane)
 //     and its end lifted to `slide_offset` cm above that plane where it would come closer (on
-//     convex skin that keeps it as far off the skin; in a crease it may come nearer). So hair
-//     slides over the scalp and the shoulders and falls off their edge as the field leads. The
+//     convex skin that keeps it as far off the skin; in a crease it may come nearer); on skin
+//     other than the scalp a slide more level than 60 degrees from gravity takes the downhill
+//     tangent where that is steeper (resting hair is pulled down the slope); and the next
+//     step starts in that tangent plane when it points into it. So hair slides over the scalp and the shoulders and falls off their edge as the field leads. The
 //     segment test is exact, not the cell approximation: near the body (cells the body's
 //     triangles may touch and their neighbours) each step is checked by a ray cast along the
 //     segment, unless a lower bound on the distance to the surface (from the distances at the
