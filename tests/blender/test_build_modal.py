@@ -1,6 +1,8 @@
 """Build from Blender as an artist runs it: Blender with a window (under Xvfb), the Build
 operator invoked from the window, running modally (progress in the status bar, the window
-responsive) until coif finishes, then importing the hair. Exits 0 when the hair arrived.
+responsive). First a 100k-strand build cancelled with Esc (a real key press from xdotool): coif is
+stopped and nothing is imported; then a small build that runs until coif finishes and imports the
+hair. Exits 0 when both behaved.
 
 xvfb-run -a blender --factory-startup --python-exit-code 1 --python tests/blender/test_build_modal.py --
     --addon-dir src/blender --coif build/bin/coif --project P.coif --work DIR
@@ -8,6 +10,7 @@ xvfb-run -a blender --factory-startup --python-exit-code 1 --python tests/blende
 
 import os
 import shutil
+import subprocess
 import sys
 import time
 
@@ -18,7 +21,7 @@ sys.path.insert(0, os.path.dirname(__file__))
 from blender_test import args, clear_scene  # noqa: E402
 
 A = args({"--coif": {"required": True}, "--project": {"required": True}, "--work": {"required": True}})
-STATE = {"start": None, "ticks": 0, "progress_seen": set()}
+STATE = {"start": None, "ticks": 0, "phase": "cancel"}
 
 
 def finish(ok, message):
@@ -43,14 +46,27 @@ def start():
     shutil.rmtree(proj_dir, ignore_errors=True)
     shutil.copytree(os.path.dirname(os.path.abspath(A.project)), proj_dir,
                     ignore=shutil.ignore_patterns("reference", "*.hair*", "*.ply"))
-    project = os.path.join(proj_dir, os.path.basename(A.project))
+    STATE["project"] = os.path.join(proj_dir, os.path.basename(A.project))
+    invoke(100000)
+    # Esc while coif runs (twice: a fresh user folder first shows the splash screen).
+    STATE["esc"] = subprocess.Popen(
+        ["bash", "-c", "sleep 1.5; W=$(xdotool search --onlyvisible --name Blender | head -1); "
+         "xdotool mousemove --window $W 500 400 key Escape sleep 0.5 key Escape"])
+    return None
+
+
+def invoke(strands):
     with bpy.context.temp_override(**window_override()):
-        result = bpy.ops.coif.build("INVOKE_DEFAULT", filepath=project, strands=400)
+        result = bpy.ops.coif.build("INVOKE_DEFAULT", filepath=STATE["project"], strands=strands)
     if result != {"RUNNING_MODAL"}:
         finish(False, f"the build runs modally in a window (got {result})")
-    print("ok: the build runs modally", flush=True)
+    print(f"ok: the {strands}-strand build runs modally", flush=True)
     STATE["start"] = time.time()
-    return None
+
+
+def coif_running():
+    out = os.path.splitext(STATE["project"])[0] + ".blender.hair"
+    return subprocess.run(["pgrep", "-f", out], capture_output=True).returncode == 0
 
 
 def poll():
@@ -58,6 +74,20 @@ def poll():
     if STATE["start"] is None:
         return 0.1
     hair = [o for o in bpy.data.objects if o.type == "CURVES"]
+    if STATE["phase"] == "cancel":
+        if not STATE.get("seen_running") and time.time() - STATE["start"] > 1.0:
+            STATE["seen_running"] = True  # coif is running before Esc, so Esc is what stops it
+            if not coif_running():
+                finish(False, "coif build is running one second after Build")
+        if STATE["esc"].poll() is None or time.time() - STATE["start"] < 4.0:
+            return 0.1
+        if hair or coif_running():
+            finish(False, f"Esc stops the build (hair objects {len(hair)}, coif still running "
+                   f"{coif_running()})")
+        print("ok: Esc stopped coif and imported nothing", flush=True)
+        STATE["phase"] = "build"
+        invoke(400)
+        return 0.1
     if hair:
         n = len(hair[0].data.curves)
         ok = n == 400 and hair[0].data.surface is not None
