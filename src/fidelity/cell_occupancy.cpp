@@ -102,15 +102,6 @@ Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::str
       }
     }
   }
-  std::size_t total = 0;
-  for (const auto& v : per_thread) total += v.size();
-  std::vector<Entry> all;
-  all.reserve(total);
-  for (auto& v : per_thread) {
-    all.insert(all.end(), v.begin(), v.end());
-    std::vector<Entry>().swap(v);
-  }
-
   // The entries' cells, bounded (one cell of margin for rounding in the samples).
   std::array<std::int64_t, 3> lo{kMaxCellIndex, kMaxCellIndex, kMaxCellIndex};
   std::array<std::int64_t, 3> hi{-kMaxCellIndex, -kMaxCellIndex, -kMaxCellIndex};
@@ -134,7 +125,9 @@ Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::str
     };
     constexpr std::uint32_t kEmpty = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> slot(std::size_t(nx * ny * nz), kEmpty);
-    for (const Entry& e : all) slot[dense_index(e.key)] = 0;
+    // The lists in thread order are the entries in strand order: no need to concatenate them.
+    for (const auto& list : per_thread)
+      for (const Entry& e : list) slot[dense_index(e.key)] = 0;
     for (std::int64_t x = 0; x < nx; ++x)
       for (std::int64_t y = 0; y < ny; ++y)
         for (std::int64_t z = 0; z < nz; ++z) {
@@ -144,14 +137,23 @@ Result<CellOccupancy> occupy(const Strands& strands, double cell, const std::str
           occ.keys.push_back(pack_cell(x + lo[0], y + lo[1], z + lo[2]));
         }
     occ.tensor.assign(occ.keys.size(), {});
-    for (const Entry& e : all) {
-      auto& t = occ.tensor[slot[dense_index(e.key)]];
-      for (std::size_t c = 0; c < 6; ++c) t[c] += e.t[c];
-    }
+    for (const auto& list : per_thread)
+      for (const Entry& e : list) {
+        auto& t = occ.tensor[slot[dense_index(e.key)]];
+        for (std::size_t c = 0; c < 6; ++c) t[c] += e.t[c];
+      }
     return occ;
   }
   // Far-flung cells (a huge extent for the cell size): a stable sort keeps each cell's
   // entries in list order, so the sums are the dense branch's, bit for bit.
+  std::size_t total = 0;
+  for (const auto& v : per_thread) total += v.size();
+  std::vector<Entry> all;
+  all.reserve(total);
+  for (auto& v : per_thread) {
+    all.insert(all.end(), v.begin(), v.end());
+    std::vector<Entry>().swap(v);
+  }
   __gnu_parallel::stable_sort(all.begin(), all.end(),
                               [](const Entry& x, const Entry& y) { return x.key < y.key; });
   for (const Entry& e : all) {

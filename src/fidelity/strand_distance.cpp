@@ -162,15 +162,31 @@ SegmentIndex SegmentIndex::build(const Strands& strands, double per_bucket) {
         out.push_back({std::uint32_t(bk), first[std::size_t(i)]});
       });
   }
+  // Counting sort, threads in parallel: per-thread counts give each thread its own range in
+  // every bucket, after the ranges of the threads before it (the same layout as a serial fill).
   const std::size_t buckets = std::size_t(ix.dims_.x) * ix.dims_.y * ix.dims_.z;
+  const std::size_t nt = per_thread.size();
+  std::vector<std::vector<std::uint32_t>> counts(nt);
+  parallel_for(0, std::int64_t(nt), [&](std::int64_t t) {
+    counts[std::size_t(t)].assign(buckets, 0);
+    for (const Pair& p : per_thread[std::size_t(t)]) ++counts[std::size_t(t)][p.bucket];
+  });
   ix.start_.assign(buckets + 1, 0);
-  for (const auto& v : per_thread)
-    for (const Pair& p : v) ++ix.start_[p.bucket + 1];
-  for (std::size_t b = 0; b < buckets; ++b) ix.start_[b + 1] += ix.start_[b];
-  ix.segs_.resize(ix.start_.back());
-  std::vector<std::uint32_t> fill(ix.start_.begin(), ix.start_.end() - 1);
-  for (const auto& v : per_thread)
-    for (const Pair& p : v) ix.segs_[fill[p.bucket]++] = p.point;
+  std::uint32_t running = 0;
+  for (std::size_t b = 0; b < buckets; ++b) {
+    ix.start_[b] = running;
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::uint32_t c = counts[t][b];
+      counts[t][b] = running;  // now thread t's first slot in bucket b
+      running += c;
+    }
+  }
+  ix.start_[buckets] = running;
+  ix.segs_.resize(running);
+  parallel_for(0, std::int64_t(nt), [&](std::int64_t t) {
+    std::vector<std::uint32_t>& at = counts[std::size_t(t)];
+    for (const Pair& p : per_thread[std::size_t(t)]) ix.segs_[at[p.bucket]++] = p.point;
+  });
   ix.bdims_ = (ix.dims_ + (kBlock - 1)) / kBlock;
   ix.block_used_.assign(std::size_t(ix.bdims_.x) * ix.bdims_.y * ix.bdims_.z, 0);
   for (int z = 0; z < ix.dims_.z; ++z)

@@ -83,7 +83,7 @@ void BM_CompareStrands(benchmark::State& state) {
     state.counters["r2t_cm"] = m->rebuilt_to_truth_cm;
   }
 }
-BENCHMARK(BM_CompareStrands)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CompareStrands)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_Occupancy(benchmark::State& state) {
   for (auto _ : state) {
