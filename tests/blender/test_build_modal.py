@@ -48,10 +48,6 @@ def start():
                     ignore=shutil.ignore_patterns("reference", "*.hair*", "*.ply"))
     STATE["project"] = os.path.join(proj_dir, os.path.basename(A.project))
     invoke(100000)
-    # Esc while coif runs (twice: a fresh user folder first shows the splash screen).
-    STATE["esc"] = subprocess.Popen(
-        ["bash", "-c", "sleep 1.5; W=$(xdotool search --onlyvisible --name Blender | head -1); "
-         "xdotool mousemove --window $W 500 400 key Escape sleep 0.5 key Escape"])
     return None
 
 
@@ -75,11 +71,18 @@ def poll():
         return 0.1
     hair = [o for o in bpy.data.objects if o.type == "CURVES"]
     if STATE["phase"] == "cancel":
-        if not STATE.get("seen_running") and time.time() - STATE["start"] > 1.0:
-            STATE["seen_running"] = True  # coif is running before Esc, so Esc is what stops it
-            if not coif_running():
-                finish(False, "coif build is running one second after Build")
-        if STATE["esc"].poll() is None or time.time() - STATE["start"] < 4.0:
+        if "esc" not in STATE:
+            # Esc once coif is seen running, so Esc is what stops it (twice: a fresh user
+            # folder first shows the splash screen).
+            if coif_running():
+                STATE["esc"] = subprocess.Popen(
+                    ["bash", "-c", "W=$(xdotool search --onlyvisible --name Blender | head -1); "
+                     "xdotool mousemove --window $W 500 400 key Escape sleep 0.5 key Escape"])
+                STATE["esc_at"] = time.time()
+            elif time.time() - STATE["start"] > 20:
+                finish(False, "coif build is not running 20 s after Build")
+            return 0.1
+        if STATE["esc"].poll() is None or time.time() - STATE["esc_at"] < 3.0:
             return 0.1
         if hair or coif_running():
             finish(False, f"Esc stops the build (hair objects {len(hair)}, coif still running "

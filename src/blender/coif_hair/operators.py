@@ -232,7 +232,14 @@ class COIF_OT_build(bpy.types.Operator):
             wm.event_timer_remove(self._timer)
             self._timer = None
         wm.progress_end()
-        context.workspace.status_text_set(None)
+        if context.workspace is not None:  # none while Blender quits
+            context.workspace.status_text_set(None)
+
+    def cancel(self, context):
+        # Blender calls this when it closes the window or quits mid-build: stop coif with it.
+        if self._proc is not None:
+            self._proc.cancel()
+        self._stop_ui(context)
 
     def modal(self, context, event):
         if event.type == "ESC":
