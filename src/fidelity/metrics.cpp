@@ -54,6 +54,34 @@ Status check_aov(std::span<const float> aov, std::size_t expected, const char* n
   return {};
 }
 
+/// What the metrics read of a strand set: offsets and finite positions (radii and colours are
+/// not used, so they are not required). All failures are bad input: the sets come from a groom
+/// file or generator the caller can fix.
+Status check_strands(const Strands& s, const char* name) {
+  if (s.strand_count() == 0)
+    return bad_input(fmt::format("compare_strands: the {} strand set is empty: give at least one "
+                                 "strand to compare", name));
+  if (s.offsets.front() != 0)
+    return bad_input(fmt::format("compare_strands: {} strands: offsets[0] is {}, not 0: offsets "
+                                 "start at 0 (Strands::add_strand keeps them right)",
+                                 name, s.offsets.front()));
+  for (std::size_t i = 0; i + 1 < s.offsets.size(); ++i)
+    if (s.offsets[i + 1] < s.offsets[i] + 2)
+      return bad_input(fmt::format("compare_strands: {} strands: strand {} has fewer than 2 "
+                                   "points: drop it or give it a second point", name, i));
+  if (s.offsets.back() != s.positions.size())
+    return bad_input(fmt::format("compare_strands: {} strands: offsets end at {} but there are {} "
+                                 "positions: the offsets and positions arrays do not match",
+                                 name, s.offsets.back(), s.positions.size()));
+  for (std::size_t p = 0; p < s.positions.size(); ++p) {
+    const glm::vec3& v = s.positions[p];
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+      return bad_input(fmt::format("compare_strands: {} strands: point {} is not a finite "
+                                   "number: fix the groom that made it", name, p));
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<ViewMetrics> compare_views(std::span<const float> truth_aov,
@@ -111,13 +139,8 @@ Result<ViewMetrics> compare_views(std::span<const float> truth_aov,
 
 Result<VolumeMetrics> compare_strands(const Strands& truth, const Strands& rebuilt,
                                       const VolumeCompareParams& params) {
-  for (const auto& [s, name] : {std::pair{&truth, "truth"}, std::pair{&rebuilt, "rebuilt"}}) {
-    if (s->strand_count() == 0)
-      return bad_input(fmt::format("compare_strands: the {} strand set is empty: give at least "
-                                   "one strand to compare", name));
-    if (Status ok = validate(*s, fmt::format("compare_strands: {} strands", name)); !ok)
-      return ok.error();
-  }
+  COIF_TRY(check_strands(truth, "truth"));
+  COIF_TRY(check_strands(rebuilt, "rebuilt"));
   if (!(params.cell > 0.0) || !std::isfinite(params.cell))
     return bad_input(fmt::format("compare_strands: VolumeCompareParams::cell is {} cm: give a "
                                  "cell edge > 0 cm (the suite uses 1 cm)", params.cell));

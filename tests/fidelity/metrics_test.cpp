@@ -124,6 +124,10 @@ TEST(CompareViews, RectanglesOfKnownOverlapGiveTheExactIoU) {
     EXPECT_EQ(m.intersection, 200);
     EXPECT_DOUBLE_EQ(m.iou, 200.0 / 600.0);
   }
+  // Hair cut by the frame is not eroded by the close.
+  Aov edge(64, 64);
+  edge.rect(0, 0, 20, 64, 0.0f);
+  EXPECT_EQ(views(edge, edge).truth_pixels, 20 * 64);
   // Disjoint silhouettes, and a silhouette inside the other.
   Aov far(64, 64);
   far.rect(40, 40, 50, 50, 0.0f);
@@ -484,6 +488,13 @@ TEST(CompareStrands, BadInputNamesTheProblem) {
   Strands nan = ok;
   nan.positions[3].y = std::numeric_limits<float>::quiet_NaN();
   expect_bad(compare_strands(nan, ok), "truth");
+  Strands short_positions = ok;
+  short_positions.positions.pop_back();
+  expect_bad(compare_strands(ok, short_positions), "offsets");
+  // Radii are not read: a set without them is compared.
+  Strands no_radius = ok;
+  no_radius.radius.clear();
+  EXPECT_TRUE(compare_strands(no_radius, ok));
   for (double cell : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
     VolumeCompareParams p;
     p.cell = cell;

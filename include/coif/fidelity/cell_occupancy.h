@@ -37,7 +37,7 @@ inline std::uint64_t pack_cell(std::int64_t i, std::int64_t j, std::int64_t k) {
 std::array<std::int64_t, 3> unpack_cell(std::uint64_t key);
 
 /// Samples every segment at k+1 evenly spaced points (both ends), k = ceil(length / (cell/4)),
-/// and marks the cell of each. `strands` must be valid. Bad input when cell is not positive and
+/// and marks the cell of each. `strands` must have consistent offsets and positions. Bad input when cell is not positive and
 /// finite, or a point lies farther than kMaxCellIndex cells from the origin (name `what`).
 /// Cells are merged through a dense array when the strands' box holds at most max_dense_cells
 /// cells, else by sorting; both give the same result, bit for bit, for any thread count.

@@ -84,8 +84,10 @@ struct VolumeMetrics {
   double rebuilt_to_truth_cm = 0;
 };
 
-/// Bad input when a set is empty (no strands), invalid (coif::validate), or a parameter is out
-/// of range (cell not positive and finite, distance_samples < 1).
+/// Bad input when a set is empty (no strands), its offsets do not match its positions, a strand
+/// has fewer than 2 points, a position is not finite, or a parameter is out of range (cell not
+/// positive and finite or too small for the strands' extent, distance_samples < 1). Radii and
+/// colours are not read.
 Result<VolumeMetrics> compare_strands(const Strands& truth, const Strands& rebuilt,
                                       const VolumeCompareParams& params = {});
 

@@ -18,7 +18,8 @@ namespace coif::fidelity {
 /// answer is exact, not approximate.
 class SegmentIndex {
  public:
-  /// `strands` must be valid (coif::validate) with at least one strand. The index copies the
+  /// `strands` must have consistent offsets and positions and at least one strand (radii are not
+  /// read). The index copies the
   /// points; the strands may change afterwards. per_bucket: about how many segments a bucket
   /// with hair lists (larger: a faster build, slower queries); any value gives exact answers.
   static SegmentIndex build(const Strands& strands, double per_bucket = 12.0);
@@ -63,7 +64,7 @@ double point_segment_distance(const glm::dvec3& q, const glm::dvec3& a, const gl
 /// `count` points on the strands, uniform by arc length over all their segments, from a
 /// SplitMix64 stream seeded by `seed` (the same points on every platform and thread count). When
 /// every segment has zero length the strand points themselves are drawn uniformly. `strands` must
-/// be valid with at least one strand.
+/// have consistent offsets and positions and at least one strand.
 std::vector<glm::dvec3> sample_on_strands(const Strands& strands, int count, std::uint64_t seed);
 
 }  // namespace coif::fidelity
