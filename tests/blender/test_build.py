@@ -7,6 +7,7 @@ blender -b --factory-startup --python-exit-code 1 --python tests/blender/test_bu
     --addon-dir src/blender --coif build/bin/coif --project P.coif --work DIR
 """
 
+import json
 import os
 import shutil
 import subprocess
@@ -91,6 +92,25 @@ def main():
     out3 = os.path.join(A.work, "exported_thick.hair")
     bpy.ops.export_scene.coif_hair(filepath=out3)
     check(np.allclose(read_hair_arrays(out3)[5], t0, rtol=1e-5), "export divides the radius scale out")
+
+    # Exported over a build whose sidecar has other counts (as after the Add brush), the sidecar
+    # takes the new counts and the file imports again with its head.
+    over = os.path.join(A.work, "over.hair")
+    shutil.copy(built, over)
+    with open(built + ".json") as f:
+        side = json.load(f)
+    side["strand_count"] += 7
+    side["head"]["file"] = "over.head.ply"
+    shutil.copy(os.path.join(proj_dir, name + ".blender.head.ply"), os.path.join(A.work, "over.head.ply"))
+    with open(over + ".json", "w") as f:
+        json.dump(side, f)
+    bpy.context.view_layer.objects.active = hair
+    bpy.ops.export_scene.coif_hair(filepath=over)
+    with open(over + ".json") as f:
+        check(json.load(f)["strand_count"] == S0, "export over a build updates its sidecar's counts")
+    result = bpy.ops.import_scene.coif_hair(filepath=over)
+    check(result == {"FINISHED"} and bpy.context.view_layer.objects.active.data.surface is not None,
+          "the exported file imports again with its head")
 
     png = os.path.join(A.work, "exported.png")
     r = subprocess.run([A.coif, "render", out, "--out", png, "--width", "96", "--height", "96",

@@ -10,6 +10,7 @@ from bpy_extras.io_utils import ExportHelper, ImportHelper
 from . import importer, scene
 from .coif_build import BuildError, BuildProcess, build_command, default_output, find_coif
 from .hair_file import HairFileError, write_hair
+from .sidecar import update_counts
 
 
 def addon_prefs(context):
@@ -130,7 +131,9 @@ def export_curves(ob, path, context, default_radius_cm=0.0035):
     offsets, pos, radius = curves_arrays(ob, context, default_radius_cm)
     if len(offsets) < 2:
         raise HairFileError("the object has no curves to export")
-    write_hair(bpy.path.abspath(path), offsets, pos, radius)
+    path = bpy.path.abspath(path)
+    write_hair(path, offsets, pos, radius)
+    update_counts(path, len(offsets) - 1, len(pos))
     return len(offsets) - 1, len(pos)
 
 

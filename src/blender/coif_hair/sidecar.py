@@ -140,3 +140,22 @@ def read_head_ply(path):
         raise HairFileError(f"{name}: a vertex is not a finite number: the file is damaged")
     return HeadData(np.array(verts["p"]), np.array(verts["n"]), np.array(verts["uv"]),
                     np.array(faces["v"], dtype=np.int32), faces["scalp"] != 0)
+
+
+def update_counts(hair_path, strand_count, point_count):
+    """After a .hair is written over a Coif build, its sidecar (when there is one) gets the new
+    counts, so the head and colour still come with it instead of a "different builds" refusal.
+    Returns whether there was a sidecar to update."""
+    path = sidecar_path(hair_path)
+    if not os.path.exists(path):
+        return False
+    read_sidecar(hair_path)  # refuses a sidecar that is not Coif's before touching it
+    with open(path, "r", encoding="utf-8") as f:
+        j = json.load(f)
+    j["strand_count"], j["point_count"] = int(strand_count), int(point_count)
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "w", encoding="utf-8") as f:
+        json.dump(j, f, indent=2)
+        f.write("\n")
+    os.replace(tmp, path)
+    return True
