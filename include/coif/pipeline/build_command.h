@@ -2,7 +2,8 @@
 // `coif build PROJECT --out HAIR.glb [--strands N] [--report REPORT.json]` as a library call, so
 // the command-line file stays thin and tests can run it: loads the project, runs every stage of
 // a Pipeline with one progress bar per stage, exports the final strands through coif::io (the
-// format by the extension of --out; glTF files also get the head mesh), and writes a JSON report.
+// format by the extension of --out; glTF files also get the head mesh, .hair files a sidecar with
+// the head, its scalp uv and the hair colour: coif/io/hair_sidecar.h), and writes a JSON report.
 //
 // Report (REPORT.json), times in seconds:
 //   {"project": "...", "out": "...", "total_seconds": t, "threads": n,
