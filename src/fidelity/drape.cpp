@@ -34,7 +34,7 @@ dvec3 push_out(dvec3 p, double clearance) {
   return p;
 }
 
-dvec3 apply_shield(const FaceShield& s, dvec3 p) {
+dvec3 apply_shield(const FaceShield& s, dvec3 p, const dvec3& from) {
   if (!s.enabled || p.z <= s.z_min || p.y > s.y_top || p.y < s.y_bottom) return p;
   const double mid = 0.5 * (s.y_top + s.y_bottom), half = 0.5 * (s.y_top - s.y_bottom);
   const double t = (p.y - mid) / half;
@@ -42,7 +42,7 @@ dvec3 apply_shield(const FaceShield& s, dvec3 p) {
   // the cheekbones; a flat top (the brow) keeps bangs above it free.
   const double w = s.half_width * std::sqrt(std::max(0.0, 1.0 - t * t * t * t));
   if (std::abs(p.x) >= w) return p;
-  p.x = p.x >= 0 ? w : -w;
+  p.x = from.x >= 0 ? w : -w;
   return p;
 }
 
@@ -90,11 +90,11 @@ void drape_from(const DrapePlan& plan, dvec3 p, dvec3 dir, double s,
     if (glm::length(next_dir) < 1e-9) next_dir = want;
     next_dir = glm::normalize(next_dir);
     dvec3 q = p + plan.step * next_dir;
-    q = apply_shield(plan.shield, push_out(q, clearance));
+    q = apply_shield(plan.shield, push_out(q, clearance), p);
     // Keep the segment length (pushing lengthens it), then make sure the point is still out.
     const dvec3 seg = q - p;
     if (glm::length(seg) > 1e-9) q = p + plan.step * glm::normalize(seg);
-    q = apply_shield(plan.shield, push_out(q, std::min(clearance, 0.1)));
+    q = apply_shield(plan.shield, push_out(q, std::min(clearance, 0.1)), p);
     dir = glm::length(q - p) > 1e-9 ? glm::normalize(q - p) : next_dir;
     p = q;
     s += plan.step;

@@ -132,7 +132,9 @@ TEST_P(EveryGroom, NoSegmentJumps) {
   for (std::size_t i = 0; i < s.strand_count(); ++i) {
     const auto p = s.strand_positions(i);
     for (std::size_t k = 1; k < p.size(); ++k)
-      ASSERT_LT(glm::distance(p[k - 1], p[k]), 5.0) << "strand " << i << " point " << k;
+      ASSERT_LT(glm::distance(p[k - 1], p[k]), 5.0) << "strand " << i << " point " << k << " from "
+          << p[k - 1].x << " " << p[k - 1].y << " " << p[k - 1].z << " to " << p[k].x << " "
+          << p[k].y << " " << p[k].z;
   }
 }
 

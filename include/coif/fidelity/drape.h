@@ -44,8 +44,9 @@ struct FaceShield {
   double half_width = 7.2;  ///< cm at the shield's widest
 };
 
-/// Moves p out of the shield (along x, to its nearer side); unchanged outside it.
-glm::dvec3 apply_shield(const FaceShield& shield, glm::dvec3 p);
+/// Moves p out of the shield along x, to the side of `from` (the strand's previous point, so a
+/// strand never jumps across the face); unchanged outside it.
+glm::dvec3 apply_shield(const FaceShield& shield, glm::dvec3 p, const glm::dvec3& from);
 
 /// One strand to integrate. steer(p, s, prev) returns the direction (need not be unit) the
 /// strand wants at point p after arc length s, given its previous unit direction.

@@ -34,7 +34,9 @@ Result<Strands> long_layered(const head::HeadModel& head, const GroomOptions& op
                                 std::max(1e-6, std::hypot(q.x, q.z + 0.75));
       want += fall * 0.22 * std::sin(2.0 * std::numbers::pi * s / wavelength + phase) * around;
       // Near the shoulders, a lean to the front or the back so strands slide off their edge.
-      want.z += drape_side * 1.2 * smoothstep(-9.0, -17.0, q.y);
+      // Only while touching the shoulders (within the hair layer's clearance of them): off
+      // their edge the strand falls straight.
+      want.z += drape_side * 1.2 * smoothstep(-9.0, -17.0, q.y) * smoothstep(3.3, 2.1, body_distance(q));
       return want;
     };
     return p;

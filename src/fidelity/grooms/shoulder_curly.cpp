@@ -29,7 +29,7 @@ Result<Strands> shoulder_curly(const head::HeadModel& head, const GroomOptions& 
     p.steer = [=](const glm::dvec3& q, double s, const glm::dvec3&) {
       glm::dvec3 want = parted_comb(q, -1.0, 0.8, 0.9, front_weight);
       const double curl = size * smoothstep(5.0, -1.0, q.y);
-      want.z += drape_side * 1.2 * smoothstep(-12.0, -17.0, q.y);
+      want.z += drape_side * 1.2 * smoothstep(-12.0, -17.0, q.y) * smoothstep(4.5, 3.3, body_distance(q));
       const double a = spin * 2.0 * std::numbers::pi * s / wavelength + phase;
       want.x += curl * std::cos(a);
       want.z += curl * std::sin(a);

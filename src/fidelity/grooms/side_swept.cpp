@@ -29,13 +29,15 @@ Result<Strands> side_swept(const head::HeadModel& head, const GroomOptions& opti
       p.bend_length = 4.0;
       p.steer = [](const glm::dvec3& q, double, const glm::dvec3&) {
         // Across the forehead until past the temple, then down beside the face.
-        const double across = smoothstep(-7.5, -5.0, q.x);
+        const double across = smoothstep(-6.5, -3.5, q.x);
         return glm::dvec3(-1.0 * across, -0.35 - 0.8 * (1.0 - across), 0.1 * across);
       };
     } else {
       p.steer = [=](const glm::dvec3& q, double, const glm::dvec3&) {
-        glm::dvec3 want = parted_comb(q, 4.5, 1.0, 0.8, front_weight);
-        want.z += drape_side * 1.2 * smoothstep(-9.0, -17.0, q.y);
+        glm::dvec3 want = parted_comb(q, 4.5, 0.6, 0.8, front_weight);
+        // Only while touching the shoulders (within the hair layer's clearance of them): off
+        // their edge the strand falls straight.
+        want.z += drape_side * 1.2 * smoothstep(-9.0, -17.0, q.y) * smoothstep(3.2, 2.0, body_distance(q));
         return want;
       };
     }

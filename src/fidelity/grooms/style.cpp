@@ -120,14 +120,18 @@ Result<Strands> build(const head::HeadModel& head, const GroomOptions& options,
       const double t = static_cast<double>(k) / last;
       const double w = clump_options.strength * std::pow(t, clump_options.exponent);
       const dvec3 g = guide[std::min(k, guide.size() - 1)];
-      line[k] = line[k] + w * (g - line[k]);
+      // A pull that would drag the point into the body (the guide passes the shoulder on its
+      // other side) is weakened until it does not: pushing it out could come out far away.
+      double wk = w;
+      while (wk > 1e-3 && body_distance(line[k] + wk * (g - line[k])) < 0.1) wk *= 0.5;
+      if (wk > 1e-3) line[k] = line[k] + wk * (g - line[k]);
     }
   }, 16);
 
   // Every point but the root back out of the body and the face's shield (clumping moved them).
   parallel_for_dynamic(0, static_cast<std::int64_t>(n), [&](std::int64_t i) {
     for (std::size_t k = 1; k < lines[i].size(); ++k)
-      lines[i][k] = apply_shield(shields[i], push_out(lines[i][k], 0.1));
+      lines[i][k] = apply_shield(shields[i], push_out(lines[i][k], 0.1), lines[i][k - 1]);
   }, 16);
 
   Strands strands;
