@@ -177,8 +177,9 @@ Result<VolumeMetrics> compare_strands(const Strands& truth, const Strands& rebui
   for (double a : angle) sum += a;  // in order: the same total for any thread count
   m.direction_error_deg = shared.empty() ? kNaN : sum / double(shared.size());
 
-  // Two-way distance; each direction draws its points from its own stream of the seed.
-  const auto mean_distance = [&](const Strands& from, const Strands& onto, std::uint64_t stream) {
+  // Each direction draws its points from its own stream of the seed.
+  const auto distances = [&](const Strands& from, const Strands& onto, std::uint64_t stream,
+                             double& mean, double& p90) {
     const SegmentIndex index = SegmentIndex::build(onto);
     const std::vector<glm::dvec3> pts =
         sample_on_strands(from, params.distance_samples, params.seed ^ stream);
@@ -187,11 +188,15 @@ Result<VolumeMetrics> compare_strands(const Strands& truth, const Strands& rebui
       d[std::size_t(i)] = index.distance(pts[std::size_t(i)]);
     }, 256);
     double total = 0.0;
-    for (double v : d) total += v;
-    return total / double(d.size());
+    for (double v : d) total += v;  // in order: the same total for any thread count
+    mean = total / double(d.size());
+    // The nearest-rank 90th percentile: the smallest value with at least 90% at or below it.
+    const std::size_t rank = std::size_t(std::ceil(0.9 * double(d.size()))) - 1;
+    std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(rank), d.end());
+    p90 = d[rank];
   };
-  m.truth_to_rebuilt_cm = mean_distance(truth, rebuilt, 0x7275746800000000ull);
-  m.rebuilt_to_truth_cm = mean_distance(rebuilt, truth, 0x7265627500000000ull);
+  distances(truth, rebuilt, 0x7275746800000000ull, m.truth_to_rebuilt_cm, m.truth_to_rebuilt_p90_cm);
+  distances(rebuilt, truth, 0x7265627500000000ull, m.rebuilt_to_truth_cm, m.rebuilt_to_truth_p90_cm);
   return m;
 }
 

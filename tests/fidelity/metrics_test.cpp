@@ -270,6 +270,8 @@ TEST(CompareStrands, ShiftedByHalfACentimetreIsHalfACentimetreAwayBothWays) {
     const VolumeMetrics m = strands(t, r);
     EXPECT_NEAR(m.truth_to_rebuilt_cm, 0.5, 1e-5);
     EXPECT_NEAR(m.rebuilt_to_truth_cm, 0.5, 1e-5);
+    EXPECT_NEAR(m.truth_to_rebuilt_p90_cm, 0.5, 1e-5);
+    EXPECT_NEAR(m.rebuilt_to_truth_p90_cm, 0.5, 1e-5);
     EXPECT_NEAR(m.direction_error_deg, 0.0, 1e-3);  // parallel wherever they share a cell
   }
 }
@@ -283,6 +285,8 @@ TEST(CompareStrands, SubsetIsOnTheTruthButMissesSomeOfIt) {
   EXPECT_NEAR(m.rebuilt_to_truth_cm, 0.0, 1e-5);
   // Half the truth (by length) is on a kept strand, half 3 cm from the nearest kept one.
   EXPECT_NEAR(m.truth_to_rebuilt_cm, 1.5, 0.1);
+  EXPECT_NEAR(m.truth_to_rebuilt_p90_cm, 3.0, 1e-5);  // the missing half is all 3 cm away
+  EXPECT_NEAR(m.rebuilt_to_truth_p90_cm, 0.0, 1e-5);
   EXPECT_EQ(m.both_cells, m.rebuilt_cells);
   EXPECT_EQ(m.rebuilt_cells * 2, m.truth_cells);
   EXPECT_DOUBLE_EQ(m.occupancy_iou, 0.5);

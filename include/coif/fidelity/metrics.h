@@ -82,6 +82,10 @@ struct VolumeMetrics {
   /// The same from rebuilt points to the nearest truth segment, cm (the rebuilt hair has hair
   /// where the truth has none).
   double rebuilt_to_truth_cm = 0;
+  /// 90th percentiles (nearest rank) of the same two sets of distances, cm: a mean hides a
+  /// tenth of the hair standing far off (a flared cap, strands through the face).
+  double truth_to_rebuilt_p90_cm = 0;
+  double rebuilt_to_truth_p90_cm = 0;
 };
 
 /// Bad input when a set is empty (no strands), its offsets do not match its positions, a strand
