@@ -62,10 +62,12 @@ struct PhotoLayer {
   std::vector<std::uint8_t> field_rgba;  ///< orientation overlay in photo space, or empty
   const void* field_source = nullptr;    ///< the ViewField it was made from
   std::string error;                 ///< why the photo could not be shown
-  // The hair-mask overlay in photo space (photo_size, RGBA8, straight alpha): the view's brush
-  // edits (add green, remove red, later edits win) with the stroke being painted on top; made
-  // from the copies below and rebuilt only when they change.
+  // The hair-mask overlay in photo space (photo_size, RGBA8, straight alpha): what the hull's
+  // mask (from the pipeline's snapshot) leaves out shaded and its edge outlined, then the view's
+  // brush edits (add green, remove red, later edits win) with the stroke being painted on top;
+  // made from the copies below and rebuilt only when they change.
   std::vector<std::uint8_t> mask_rgba;
+  std::shared_ptr<const std::vector<session::ViewMask>> mask_source;  ///< snapshot masks it shows
   std::vector<project::MaskEdit> mask_edits;    ///< the document's edits the overlay shows
   std::optional<project::MaskEdit> mask_active; ///< the brush stroke it shows, if any
   std::uint64_t mask_version = 0;               ///< raised on every rebuild (the compose key)

@@ -266,20 +266,44 @@ void App::update_mask_overlay(Slot slot) {
   const auto& edits = session.document().views[std::size_t(v)].mask.edits;
   std::optional<project::MaskEdit> active;
   if (mask_brush.dragging() && mask_brush.active_view() == v) active = mask_brush.active_edit();
-  if (!layer.mask_rgba.empty() && edits == layer.mask_edits && active == layer.mask_active) return;
+  // The hull's mask of this view, when the pipeline made one at the photo's size.
+  std::shared_ptr<const std::vector<session::ViewMask>> source;
+  if (snapshot && snapshot->view_masks && std::size_t(v) < snapshot->view_masks->size()) {
+    const session::ViewMask& m = (*snapshot->view_masks)[std::size_t(v)];
+    if (m.width == layer.photo_size.x && m.height == layer.photo_size.y && !m.hair.empty()) source = snapshot->view_masks;
+  }
+  if (!layer.mask_rgba.empty() && edits == layer.mask_edits && active == layer.mask_active &&
+      source == layer.mask_source)
+    return;
   layer.mask_edits = edits;
   layer.mask_active = active;
+  layer.mask_source = source;
   ++layer.mask_version;
-  cv::Mat labels(layer.photo_size.y, layer.photo_size.x, CV_8U, cv::Scalar(0));
+  const int w = layer.photo_size.x, h = layer.photo_size.y;
+  cv::Mat labels(h, w, CV_8U, cv::Scalar(0));
   auto label = [](const project::MaskEdit& e) { return std::uint8_t(e.mode == project::MaskEditMode::Add ? 1 : 2); };
   for (const auto& e : edits) paint_edit(labels, e, label(e));
   if (active) paint_edit(labels, *active, label(*active));
   layer.mask_rgba.assign(labels.total() * 4, 0);
-  for (std::size_t i = 0; i < labels.total(); ++i) {
-    std::uint8_t* d = &layer.mask_rgba[i * 4];
-    if (labels.data[i] == 1) d[0] = 70, d[1] = 220, d[2] = 110, d[3] = 115;
-    else if (labels.data[i] == 2) d[0] = 235, d[1] = 70, d[2] = 60, d[3] = 115;
-  }
+  const std::uint8_t* hair = source ? (*source)[std::size_t(v)].hair.data() : nullptr;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+      std::uint8_t* d = &layer.mask_rgba[i * 4];
+      if (hair) {
+        // Outside the hair: shaded, so what carves reads at a glance; the edge: outlined.
+        const bool in = hair[i] != 0;
+        const bool edge = in && ((x > 0 && !hair[i - 1]) || (x + 1 < w && !hair[i + 1]) ||
+                                 (y > 0 && !hair[i - std::size_t(w)]) || (y + 1 < h && !hair[i + std::size_t(w)]));
+        if (edge) {
+          d[0] = 255, d[1] = 220, d[2] = 80, d[3] = 220;
+          continue;
+        }
+        if (!in) d[0] = 15, d[1] = 20, d[2] = 45, d[3] = 140;
+      }
+      if (labels.data[i] == 1) d[0] = 70, d[1] = 220, d[2] = 110, d[3] = 115;
+      else if (labels.data[i] == 2) d[0] = 235, d[1] = 70, d[2] = 60, d[3] = 115;
+    }
 }
 
 void App::draw_mask_brush(Slot slot, const Rect& r, ImDrawList* dl) {
@@ -407,7 +431,17 @@ void App::draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl) {
       dl->AddCircleFilled(ImVec2(r.min.x + float(sp.x), r.min.y + float(sp.y)), 4, IM_COL32(255, 230, 80, 255));
     }
   }
-  if (tool == ToolMode::Mask) draw_mask_brush(slot, r, dl);
+  if (tool == ToolMode::Mask) {
+    draw_mask_brush(slot, r, dl);
+    // Say when this view's mask does not carve (the pipeline's reason: empty, no alpha, ...).
+    if (v >= 0 && snapshot && snapshot->view_masks && std::size_t(v) < snapshot->view_masks->size()) {
+      const session::ViewMask& m = (*snapshot->view_masks)[std::size_t(v)];
+      const std::string line = m.used ? fmt::format("hair mask: {}, carves the volume", m.method)
+                                      : fmt::format("hair mask not used: {}", m.skipped.empty() ? "the hull is off" : m.skipped);
+      dl->AddText(ImVec2(r.min.x + 6, r.max.y - 18), m.used ? IM_COL32(255, 220, 80, 255) : IM_COL32(255, 140, 110, 255),
+                  line.c_str());
+    }
+  }
   if (tool == ToolMode::Template) {
     draw_template_handles(tools::screen_projection(v2, viewport, slot_view(slot)), r, dl);
   }

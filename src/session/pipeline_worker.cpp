@@ -149,6 +149,25 @@ std::vector<ViewField> view_fields(const pipeline::Pipeline& p) {
   return out;
 }
 
+std::vector<ViewMask> view_masks(const pipeline::Pipeline& p) {
+  std::vector<ViewMask> out(p.document().views.size());
+  const pipeline::PhotoMasks& masks = p.photo_masks();
+  const auto& states = masks.states();
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (i < states.size()) {
+      out[i].used = states[i].used;
+      out[i].method = states[i].method;
+      out[i].skipped = states[i].skipped;
+    }
+    if (const imaging::HairMask* m = masks.mask(i); m && !m->empty()) {
+      out[i].width = m->width;
+      out[i].height = m->height;
+      out[i].hair = m->pixels;
+    }
+  }
+  return out;
+}
+
 // The pipeline's own splines, sampled for drawing (none before the sketch stage has run).
 std::vector<StrokeCurves> stroke_curves(const pipeline::Pipeline& p) {
   std::vector<StrokeCurves> out;
@@ -402,6 +421,7 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::make_snapshot(const Job&
     s->curves = prev->curves;
     s->surfaces = prev->surfaces;
     s->volume = prev->volume;
+    s->view_masks = prev->view_masks;
     s->strands = prev->strands;
     s->grown_strand_count = prev->grown_strand_count;
   }
@@ -439,6 +459,7 @@ std::shared_ptr<const PipelineSnapshot> PipelineWorker::make_snapshot(const Job&
   });
   refresh(Stage::Volume, [&] {
     s->volume = std::make_shared<const VolumeCells>(volume_cells(p.volume()));
+    s->view_masks = std::make_shared<const std::vector<ViewMask>>(view_masks(p));
   });
   refresh(Stage::Field, [] {});
   refresh(Stage::Growth, [&] { s->grown_strand_count = p.grown_strands().strand_count(); });

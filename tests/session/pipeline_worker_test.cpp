@@ -227,6 +227,60 @@ TEST_F(ExampleWorker, StylingEditSharesEverythingBeforeStyling) {
   EXPECT_NE(after->strands, before->strands);
 }
 
+// The hull's masks reach the snapshot after their brush edits, and a brush stroke re-runs the
+// volume stage on, never the photos' analysis.
+TEST_F(ExampleWorker, MaskEditPublishesTheViewMasksAfterTheEdits) {
+  auto before = worker_->latest();
+  ASSERT_TRUE(before && before->view_masks);
+  ASSERT_EQ(before->view_masks->size(), session_->document().views.size());
+  const ViewMask& m0 = (*before->view_masks)[0];
+  ASSERT_GT(m0.width, 0);
+  ASSERT_EQ(m0.hair.size(), std::size_t(m0.width) * std::size_t(m0.height));
+  EXPECT_TRUE(m0.used) << m0.skipped;
+  // A disc of hair painted in the photo's top-left corner (backdrop) and one erased in the
+  // middle of its hair region.
+  auto at = [](const ViewMask& m, int x, int y) { return m.hair[std::size_t(y) * std::size_t(m.width) + std::size_t(x)]; };
+  int hx = -1, hy = -1;
+  for (int y = m0.height / 3; y < m0.height && hx < 0; ++y)
+    for (int x = m0.width / 3; x < 2 * m0.width / 3; ++x)
+      if (at(m0, x, y) && at(m0, x + 8, y) && at(m0, x - 8, y) && at(m0, x, y + 8) && at(m0, x, y - 8)) {
+        hx = x, hy = y;
+        break;
+      }
+  ASSERT_GE(hx, 0) << "no hair in the middle third of the front photo's mask";
+  ASSERT_EQ(at(m0, 12, 12), 0);
+  project::HairMask hm = session_->document().views[0].mask;
+  project::MaskEdit add, remove;
+  add.radius = 6;
+  add.points = {{12, 12}};
+  remove.mode = project::MaskEditMode::Remove;
+  remove.radius = 4;
+  remove.points = {{double(hx), double(hy)}};
+  hm.edits.push_back(add);
+  hm.edits.push_back(remove);
+  ASSERT_TRUE(session_->apply(project::SetViewMask{0, hm}));
+  const auto rev = submit(*worker_, *session_);
+  ASSERT_TRUE(worker_->wait_for(rev, kWait));
+  auto after = worker_->latest();
+  ASSERT_TRUE(after->status) << after->status.error().message;
+  for (int i = 0; i < pipeline::kPipelineStageCount; ++i) {
+    const PipelineStage st = PipelineStage(i);
+    EXPECT_EQ(runs(*after, st), runs(*before, st) + (st >= PipelineStage::Volume ? 1 : 0)) << pipeline::to_string(st);
+  }
+  EXPECT_EQ(after->view_fields, before->view_fields);
+  ASSERT_NE(after->view_masks, before->view_masks);
+  const ViewMask& m1 = (*after->view_masks)[0];
+  ASSERT_EQ(m1.width, m0.width);
+  EXPECT_EQ(at(m1, 12, 12), 1);
+  EXPECT_EQ(at(m1, hx, hy), 0);
+  // Only the two discs changed.
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < m1.hair.size(); ++i) changed += m1.hair[i] != m0.hair[i];
+  EXPECT_GT(changed, 40u);
+  EXPECT_LT(changed, 200u);
+  EXPECT_EQ((*after->view_masks)[1].hair, (*before->view_masks)[1].hair);
+}
+
 // Pending submissions are replaced by newer ones, and their dirty stages are merged: a stroke
 // edit followed at once by a styling edit must still recompute the sketch.
 TEST_F(ExampleWorker, SupersededSubmissionsMergeTheirDirtyStages) {

@@ -100,6 +100,16 @@ struct ViewField {
   std::vector<float> confidence; ///< width*height in [0, 1]
 };
 
+/// One view's hair mask as the volume stage's visual hull saw it (after the brush edits), for
+/// the Mask tool's overlay.
+struct ViewMask {
+  int width = 0, height = 0;       ///< photo pixels; 0 x 0 when no mask was made for the view
+  std::vector<std::uint8_t> hair;  ///< width*height, 1 = hair, row-major, y down
+  bool used = false;               ///< it carved the volume
+  std::string method;              ///< "alpha", "segment", or ""
+  std::string skipped;             ///< why it carves nothing ("" when used)
+};
+
 /// How an update ended.
 enum class UpdateOutcome : std::uint8_t {
   Done,        ///< every stage succeeded
@@ -119,7 +129,7 @@ struct PipelineSnapshot {
   Status status;                ///< success for Done, else the error (Cancelled kind for both
                                 ///< Cancelled and Superseded)
   /// Parts by pipeline::PipelineStage: head, imaging (fields), sketch (curves), surfaces,
-  /// volume, field (no part of its own: the orientation field stays in the worker), growth
+  /// volume (cells and view masks), field (no part of its own: the orientation field stays in the worker), growth
   /// (grown_strand_count), styling (strands).
   std::array<bool, pipeline::kPipelineStageCount> current{};
 
@@ -128,6 +138,7 @@ struct PipelineSnapshot {
   std::shared_ptr<const std::vector<StrokeCurves>> curves;      ///< every stroke, view order
   std::shared_ptr<const std::vector<DrawMesh>> surfaces;        ///< guide surfaces
   std::shared_ptr<const VolumeCells> volume;
+  std::shared_ptr<const std::vector<ViewMask>> view_masks;      ///< one per view (volume stage)
   std::shared_ptr<const Strands> strands;                       ///< final (styled) strands
   std::size_t grown_strand_count = 0;                           ///< strands before styling
   std::vector<pipeline::StageReport> reports;                   ///< every stage, in order
