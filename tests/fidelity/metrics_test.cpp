@@ -438,6 +438,36 @@ TEST(StrandDistance, IndexIsExactAgainstBruteForce) {
   }
 }
 
+TEST(StrandDistance, ExactOnBucketFacesEdgesAndCorners) {
+  // Axis-aligned strands on integer lattice lines, and queries exactly on bucket faces, edges
+  // and corners (and a hair either side): where rounding decides which bucket a point is in.
+  Strands s;
+  for (int y = 0; y <= 6; y += 2)
+    for (int z = 0; z <= 6; z += 3) s = line_strand({0, y, z}, {9, y, z}, 10, std::move(s));
+  for (int x = 0; x <= 9; x += 3) s = line_strand({x, 0, 0}, {x, 6, 6}, 7, std::move(s));
+  const SegmentIndex index = SegmentIndex::build(s, 2.0);
+  const double h = index.bucket_size();
+  const auto brute = [&](const glm::dvec3& q) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < s.strand_count(); ++k) {
+      const auto p = s.strand_positions(k);
+      for (std::size_t i = 0; i + 1 < p.size(); ++i)
+        best = std::min(best, point_segment_distance(q, glm::dvec3(p[i]), glm::dvec3(p[i + 1])));
+    }
+    return best;
+  };
+  int n = 0;
+  for (int i = -2; i <= int(9 / h) + 2; ++i)
+    for (int j = -2; j <= int(6 / h) + 2; ++j)
+      for (int k = -2; k <= int(6 / h) + 2; k += 2)
+        for (double eps : {0.0, 1e-12, -1e-12}) {
+          const glm::dvec3 q = glm::dvec3(i, j, k) * h + eps;
+          ASSERT_EQ(index.distance(q), brute(q)) << q.x << " " << q.y << " " << q.z;
+          ++n;
+        }
+  EXPECT_GT(n, 300);
+}
+
 TEST(StrandDistance, PointSegmentDistanceClampsToTheEnds) {
   const glm::dvec3 a(0, 0, 0), b(2, 0, 0);
   EXPECT_DOUBLE_EQ(point_segment_distance({1, 3, 0}, a, b), 3.0);
