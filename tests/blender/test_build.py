@@ -43,7 +43,11 @@ def main():
     hair = [o for o in bpy.data.objects if o.type == "CURVES"]
     check(len(hair) == 1 and hair[0].name == name, "one hair object named after the project",
           [o.name for o in bpy.data.objects])
-    check(len(hair[0].data.curves) == 300, "300 strands", len(hair[0].data.curves))
+    built = os.path.join(proj_dir, name + ".blender.hair")
+    # The build's own count (styling may remove strands, so not always the 300 asked for).
+    first = read_hair_arrays(built)[0]
+    check(len(hair[0].data.curves) == first and 0 < first <= 300, "every strand of the build",
+          len(hair[0].data.curves), first)
     check(hair[0].data.surface is not None, "built hair has its head as surface")
     counts = id_counts()
 
@@ -52,7 +56,9 @@ def main():
     hair = [o for o in bpy.data.objects if o.type == "CURVES"]
     check(len(hair) == 1 and hair[0].name == name, "the rebuild replaced the hair (same name)",
           [o.name for o in bpy.data.objects])
-    check(len(hair[0].data.curves) == 500, "the rebuild has the new strand count", len(hair[0].data.curves))
+    second = read_hair_arrays(built)[0]
+    check(len(hair[0].data.curves) == second and first < second <= 500,
+          "the rebuild has the new build's strands", len(hair[0].data.curves), first, second)
     check(id_counts() == counts, "no datablock left behind by the rebuild", counts, id_counts())
     hair = hair[0]
 
@@ -74,7 +80,6 @@ def main():
     bpy.context.view_layer.objects.active = hair
     result = bpy.ops.export_scene.coif_hair(filepath=out)
     check(result == {"FINISHED"}, "export finished", result)
-    built = os.path.join(proj_dir, name + ".blender.hair")
     S0, P0, _, c0, p0, t0 = read_hair_arrays(built)
     S1, P1, _, c1, p1, t1 = read_hair_arrays(out)
     check((S0, P0) == (S1, P1) and np.array_equal(c0, c1), "export keeps strands and points",

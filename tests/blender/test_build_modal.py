@@ -10,6 +10,7 @@ xvfb-run -a blender --factory-startup --python-exit-code 1 --python tests/blende
 
 import os
 import shutil
+import struct
 import subprocess
 import sys
 import time
@@ -93,7 +94,10 @@ def poll():
         return 0.1
     if hair:
         n = len(hair[0].data.curves)
-        ok = n == 400 and hair[0].data.surface is not None
+        out = os.path.splitext(STATE["project"])[0] + ".blender.hair"
+        with open(out, "rb") as f:
+            built = struct.unpack("<I", f.read(8)[4:8])[0]  # the build's strand count
+        ok = n == built and 0 < n <= 400 and hair[0].data.surface is not None
         finish(ok and STATE["ticks"] > 3,
                f"the modal build imported {n} strands on a surface; the UI ran {STATE['ticks']} "
                "timer ticks meanwhile")
