@@ -8,6 +8,7 @@
 
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "app_state.h"
@@ -243,14 +244,26 @@ const ComposedView& App::compose_photo_view(Slot slot, const Rect& r, ImVec2 fb)
 
 namespace {
 
-// Paints one brush edit into a label image (photo pixels): a disc of the edit's radius swept
-// along its points, as the pipeline replays it over the computed mask.
+// Paints one brush edit into a label image (photo pixels) by the pipeline's own rule
+// (imaging::apply_mask_brush): a pixel whose centre (x + 0.5, y + 0.5) lies within the radius of
+// the edit's polyline, so the tint covers exactly the pixels the edit changes in the hull's mask.
 void paint_edit(cv::Mat& labels, const project::MaskEdit& e, std::uint8_t value) {
-  const int rad = std::max(1, int(std::lround(e.radius)));
-  auto pt = [](glm::dvec2 p) { return cv::Point(int(std::lround(p.x)), int(std::lround(p.y))); };
-  for (std::size_t k = 0; k < e.points.size(); ++k) {
-    cv::circle(labels, pt(e.points[k]), rad, cv::Scalar(value), cv::FILLED, cv::LINE_8);
-    if (k > 0) cv::line(labels, pt(e.points[k - 1]), pt(e.points[k]), cv::Scalar(value), 2 * rad, cv::LINE_8);
+  if (e.points.empty() || !(e.radius > 0)) return;
+  const double r2 = e.radius * e.radius;
+  for (std::size_t i = 0; i < e.points.size(); ++i) {
+    const glm::dvec2 a = e.points[i == 0 ? 0 : i - 1], b = e.points[i], ab = b - a;
+    const double len2 = glm::dot(ab, ab);
+    const int x0 = std::max(0, int(std::floor(std::min(a.x, b.x) - e.radius)));
+    const int x1 = std::min(labels.cols - 1, int(std::ceil(std::max(a.x, b.x) + e.radius)));
+    const int y0 = std::max(0, int(std::floor(std::min(a.y, b.y) - e.radius)));
+    const int y1 = std::min(labels.rows - 1, int(std::ceil(std::max(a.y, b.y) + e.radius)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const glm::dvec2 p(x + 0.5, y + 0.5);
+        const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+        const glm::dvec2 d = p - (a + t * ab);
+        if (glm::dot(d, d) <= r2) labels.at<std::uint8_t>(y, x) = value;
+      }
   }
 }
 
