@@ -155,7 +155,40 @@ glm::dvec3 body_slide(const head::HeadModel& head, const glm::dvec3& p, const gl
   return unit_or(q - p, dir);
 }
 
-// The step from p (cell cp) along dir would end in wall cell cq: a direction that runs along the
+// A wall cell the segment from p (cell cp) to q (cell cq, itself not a wall) passes through, if
+// any. A step is at most a cell long, so only cells of the box spanned by cp and cq can be
+// crossed; a diagonal step can clip the corner of one it does not end in.
+std::optional<glm::ivec3> wall_crossed(const volume::Volume& v, const glm::dvec3& p,
+                                       const glm::dvec3& q, const glm::ivec3& cp,
+                                       const glm::ivec3& cq) {
+  if (cp == cq) return std::nullopt;
+  const volume::Grid& g = v.grid;
+  const glm::ivec3 lo = glm::min(cp, cq), hi = glm::max(cp, cq);
+  const glm::dvec3 d = q - p;
+  for (int z = lo.z; z <= hi.z; ++z)
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x; x <= hi.x; ++x) {
+        const glm::ivec3 c(x, y, z);
+        if (c == cp || c == cq || !g.contains(c) || !v.wall(g.index(c))) continue;
+        // Slab test of the segment against the cell's box.
+        const glm::dvec3 b0 = g.origin + glm::dvec3(c) * g.cell, b1 = b0 + g.cell;
+        double t0 = 0, t1 = 1;
+        for (int a = 0; a < 3 && t0 <= t1; ++a) {
+          if (std::abs(d[a]) < 1e-15) {
+            if (p[a] < b0[a] || p[a] >= b1[a]) t1 = -1;
+            continue;
+          }
+          double ta = (b0[a] - p[a]) / d[a], tb = (b1[a] - p[a]) / d[a];
+          if (ta > tb) std::swap(ta, tb);
+          t0 = std::max(t0, ta);
+          t1 = std::min(t1, tb);
+        }
+        if (t0 < t1) return c;
+      }
+  return std::nullopt;
+}
+
+// The step from p (cell cp) along dir would end in, or pass through, wall cell cq: a direction that runs along the
 // wall, or nullopt when none is left. `attempt` 0 uses the wall's normal from the wall cells
 // around cp; later attempts remove, in turn, each axis whose crossed cell face leads into a
 // wall (corners, and where the neighbourhood normal cancels).
@@ -178,12 +211,18 @@ std::optional<glm::dvec3> wall_slide(const volume::Volume& v, const glm::ivec3& 
     }
   }
   if (attempt > 0 || t == dir) {
+    const glm::dvec3 before = t;
+    int smallest = -1;
     for (int a = 0; a < 3; ++a) {
       if (cq[a] == cp[a]) continue;
+      if (smallest < 0 || std::abs(t[a]) < std::abs(t[smallest])) smallest = a;
       glm::ivec3 across = cp;
       across[a] = cq[a];
       if (is_wall(across)) t[a] = 0;
     }
+    // A step that clips a wall cell's corner (no face of cp's leads into it): give up the
+    // smallest component that carries it there.
+    if (t == before && smallest >= 0) t[smallest] = 0;
   }
   if (glm::length(t) < 0.1) return std::nullopt;
   return glm::normalize(t);
@@ -301,10 +340,13 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
         break;
       }
       const std::int64_t iq = g.index(cq);
-      if (volume_->wall(iq)) {
+      std::optional<glm::ivec3> wall;
+      if (volume_->wall(iq)) wall = cq;
+      else wall = wall_crossed(*volume_, p, q, cp, cq);
+      if (wall) {
         blocked = GrowStop::Wall;
         if (!options_.deflect) break;
-        const auto t = wall_slide(*volume_, cp, cq, dir, wall_attempt++);
+        const auto t = wall_slide(*volume_, cp, *wall, dir, wall_attempt++);
         if (!t) break;
         dir = *t;
         deflected = out.slid_wall = true;

@@ -290,6 +290,13 @@ TEST(Drape, AWallOfDeletedCellsDeflectsStrands) {
     EXPECT_GT(below, slid / 2);
     EXPECT_GT(stddev(slid_end_y), 2.0);
   }
+  // No segment clips a wall cell either: the resampled strands' points (on the segments) stay
+  // out of it too.
+  GrowOptions resampled = long_hair();
+  resampled.points_per_strand = 64;
+  for (const GrownStrand& st : grow_all(walled, resampled).strands)
+    for (const glm::vec3& p : st.points)
+      ASSERT_FALSE(walled.volume.wall(walled.volume.grid.index(walled.volume.grid.cell_of(glm::dvec3(p)))));
   // The paper's rule: the strands that meet the wall end on its top face, a plane.
   GrowOptions o = long_hair();
   o.deflect = false;

@@ -24,10 +24,12 @@
 //     segment, unless a lower bound on the distance to the surface (from the distances at the
 //     nearest cell centres) shows the step cannot reach it; so no point, and no point of the
 //     segments between them, is inside the head or body.
-//   - a wall cell (volume::Volume::wall: deleted by pruning or carved by the photo hull): the
-//     step loses its component into the wall, whose outward normal is estimated from the wall
-//     cells around the current cell (then, at corners, each cell face the step would cross into
-//     a wall is removed in turn). The field solve already treats walls as no-flux, so the field
+//   - a wall cell (volume::Volume::wall: deleted by pruning or carved by the photo hull) that
+//     the step would end in or pass through (a diagonal step can clip a cell's corner; so no
+//     segment, and no resampled point, is in a wall cell): the step loses its component into
+//     the wall, whose outward normal is estimated from the wall cells around the current cell
+//     (then each cell face the step would cross into a wall is removed in turn, and at a
+//     clipped corner the step's smallest component that carries it there). The field solve already treats walls as no-flux, so the field
 //     runs along them; this keeps strands out of them where sampling blurs that.
 // A deflected step is tried again, up to 4 times; a strand ends at an obstacle only when it
 // cannot make progress: no deflection gives a free step (head-on into a flat wall), or after a
