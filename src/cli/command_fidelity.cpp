@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct FidelityOptions {
-  std::string out = "fidelity";
+  std::string out = "out/fidelity";
   std::string doc;
   std::string images;
   std::vector<std::string> grooms;

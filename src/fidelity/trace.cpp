@@ -266,7 +266,10 @@ Result<project::Document> trace_project(const Strands& truth, const head::HeadMo
     view.photo = setup.photos[v];
     view.side = kSuiteSides[v];
     view.alignment = framing_alignment(framing);
-    const int surfaces = std::min(o.surfaces_per_view, budget / 2);
+    // The budget's surfaces shared out over the views still to trace (a view that shows too
+    // little for its share leaves the rest to the views after it).
+    const int views_left = static_cast<int>(kSuiteSides.size() - v);
+    const int surfaces = (budget / 2 + views_left - 1) / views_left;
     if (surfaces >= 1) {
       auto traced = trace_view(truth, head, view.side, framing, surfaces, o, setup.excluded);
       if (!traced) return traced.error();

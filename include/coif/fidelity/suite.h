@@ -25,7 +25,7 @@
 namespace coif::fidelity {
 
 struct SuiteOptions {
-  std::filesystem::path out_dir = "fidelity";  ///< DIR: one folder per groom
+  std::filesystem::path out_dir = "out/fidelity";  ///< DIR: one folder per groom
   /// Side-by-side pictures, one <groom>.png each; empty: none.
   std::filesystem::path images_dir;
   std::vector<std::string> grooms;  ///< names; empty: every groom

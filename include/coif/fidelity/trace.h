@@ -28,8 +28,9 @@
 namespace coif::fidelity {
 
 struct TraceOptions {
-  int max_strokes = 20;         ///< in the whole project, >= 2
-  int surfaces_per_view = 3;    ///< guide surfaces (pairs of strokes) per view, >= 1
+  /// In the whole project, >= 2; its max_strokes / 2 surfaces (pairs of strokes) are shared out
+  /// over the views in turn.
+  int max_strokes = 20;
   int points_per_stroke = 6;    ///< control points, >= 2
   double min_length_cm = 6.0;   ///< shortest visible run traced, cm in the photo plane
   double cell_cm = 0.5;         ///< depth-buffer cell, cm

@@ -15,7 +15,8 @@ Result<Strands> shoulder_curly(const head::HeadModel& head, const GroomOptions& 
     p.normal = root.normal;
     p.step = 0.35;
     p.max_length = 75.0;
-    p.end_height = -19.0 + 5.0 * (draws.clump_uniform() - 0.5) + 1.5 * (draws.uniform() - 0.5);
+    // Ends at the shoulders (not on them: curls that land on the shoulders would pile up there).
+    p.end_height = -16.5 + 4.0 * (draws.clump_uniform() - 0.5) + 1.5 * (draws.uniform() - 0.5);
     p.bend_length = 0.6;
     p.clearance_root = 0.25;
     p.clearance_gain = 0.1;
