@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -149,19 +150,48 @@ Result<VolumeMetrics> compare_strands(const Strands& truth, const Strands& rebui
                                  "give at least 1 point per direction (the default is 20000)",
                                  params.distance_samples));
 
-  auto to = occupy(truth, params.cell, "compare_strands: truth strands");
-  if (!to) return to.error();
-  auto ro = occupy(rebuilt, params.cell, "compare_strands: rebuilt strands");
-  if (!ro) return ro.error();
+  // Everything one set needs of itself: its cells, its segment index, its distance samples
+  // (each direction draws from its own stream of the seed).
+  struct SetWork {
+    std::optional<Result<CellOccupancy>> occ;
+    std::optional<SegmentIndex> index;
+    std::vector<glm::dvec3> samples;
+  };
+  SetWork tw, rw;
+  const auto prepare = [&](const Strands& s, const char* what, std::uint64_t stream, SetWork& w) {
+    w.occ = occupy(s, params.cell, what);
+    if (!*w.occ) return;
+    w.index = SegmentIndex::build(s);
+    w.samples = sample_on_strands(s, params.distance_samples, params.seed ^ stream);
+  };
+  constexpr std::uint64_t kTruthStream = 0x7275746800000000ull, kRebuiltStream = 0x7265627500000000ull;
+  if (const int threads = thread_count(); threads == 2 || threads == 3) {
+    // On a machine of 2 or 3 threads the two sets' preparations run side by side, one thread
+    // each: their serial steps (merges, counting sorts) overlap instead of idling a core.
+#pragma omp parallel sections num_threads(2)
+    {
+#pragma omp section
+      prepare(truth, "compare_strands: truth strands", kTruthStream, tw);
+#pragma omp section
+      prepare(rebuilt, "compare_strands: rebuilt strands", kRebuiltStream, rw);
+    }
+  } else {  // one thread, or many: one set after the other, each across all of them
+    prepare(truth, "compare_strands: truth strands", kTruthStream, tw);
+    if (*tw.occ) prepare(rebuilt, "compare_strands: rebuilt strands", kRebuiltStream, rw);
+  }
+  if (!*tw.occ) return tw.occ->error();
+  if (!*rw.occ) return rw.occ->error();
+  const CellOccupancy& t_occ = **tw.occ;
+  const CellOccupancy& r_occ = **rw.occ;
 
   VolumeMetrics m;
-  m.truth_cells = std::int64_t(to->size());
-  m.rebuilt_cells = std::int64_t(ro->size());
+  m.truth_cells = std::int64_t(t_occ.size());
+  m.rebuilt_cells = std::int64_t(r_occ.size());
   // Both key lists are sorted: one merge finds the shared cells.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> shared;
-  for (std::size_t i = 0, j = 0; i < to->size() && j < ro->size();) {
-    if (to->keys[i] < ro->keys[j]) ++i;
-    else if (ro->keys[j] < to->keys[i]) ++j;
+  for (std::size_t i = 0, j = 0; i < t_occ.size() && j < r_occ.size();) {
+    if (t_occ.keys[i] < r_occ.keys[j]) ++i;
+    else if (r_occ.keys[j] < t_occ.keys[i]) ++j;
     else shared.emplace_back(std::uint32_t(i++), std::uint32_t(j++));
   }
   m.both_cells = std::int64_t(shared.size());
@@ -169,20 +199,16 @@ Result<VolumeMetrics> compare_strands(const Strands& truth, const Strands& rebui
 
   std::vector<double> angle(shared.size());
   parallel_for(0, std::int64_t(shared.size()), [&](std::int64_t k) {
-    const glm::dvec3 a = principal_axis(to->tensor[shared[std::size_t(k)].first]);
-    const glm::dvec3 b = principal_axis(ro->tensor[shared[std::size_t(k)].second]);
+    const glm::dvec3 a = principal_axis(t_occ.tensor[shared[std::size_t(k)].first]);
+    const glm::dvec3 b = principal_axis(r_occ.tensor[shared[std::size_t(k)].second]);
     angle[std::size_t(k)] = std::acos(std::clamp(std::abs(glm::dot(a, b)), 0.0, 1.0)) * kDeg;
   });
   double sum = 0.0;
   for (double a : angle) sum += a;  // in order: the same total for any thread count
   m.direction_error_deg = shared.empty() ? kNaN : sum / double(shared.size());
 
-  // Each direction draws its points from its own stream of the seed.
-  const auto distances = [&](const Strands& from, const Strands& onto, std::uint64_t stream,
+  const auto distances = [&](const std::vector<glm::dvec3>& pts, const SegmentIndex& index,
                              double& mean, double& p90) {
-    const SegmentIndex index = SegmentIndex::build(onto);
-    const std::vector<glm::dvec3> pts =
-        sample_on_strands(from, params.distance_samples, params.seed ^ stream);
     std::vector<double> d(pts.size());
     parallel_for_dynamic(0, std::int64_t(pts.size()), [&](std::int64_t i) {
       d[std::size_t(i)] = index.distance(pts[std::size_t(i)]);
@@ -195,8 +221,8 @@ Result<VolumeMetrics> compare_strands(const Strands& truth, const Strands& rebui
     std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(rank), d.end());
     p90 = d[rank];
   };
-  distances(truth, rebuilt, 0x7275746800000000ull, m.truth_to_rebuilt_cm, m.truth_to_rebuilt_p90_cm);
-  distances(rebuilt, truth, 0x7265627500000000ull, m.rebuilt_to_truth_cm, m.rebuilt_to_truth_p90_cm);
+  distances(tw.samples, *rw.index, m.truth_to_rebuilt_cm, m.truth_to_rebuilt_p90_cm);
+  distances(rw.samples, *tw.index, m.rebuilt_to_truth_cm, m.rebuilt_to_truth_p90_cm);
   return m;
 }
 

@@ -369,13 +369,17 @@ TEST(CompareStrands, SameNumbersForAnyThreadCount) {
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   const VolumeMetrics one = strands(t, r);
-  omp_set_num_threads(3);
-  const VolumeMetrics three = strands(t, r);
+  // 2 threads prepare the two sets side by side, 4 one after the other: the same numbers.
+  for (int n : {2, 4}) {
+    omp_set_num_threads(n);
+    const VolumeMetrics m = strands(t, r);
+    EXPECT_EQ(one.occupancy_iou, m.occupancy_iou) << n << " threads";
+    EXPECT_EQ(one.direction_error_deg, m.direction_error_deg);
+    EXPECT_EQ(one.truth_to_rebuilt_cm, m.truth_to_rebuilt_cm);
+    EXPECT_EQ(one.rebuilt_to_truth_cm, m.rebuilt_to_truth_cm);
+    EXPECT_EQ(one.truth_to_rebuilt_p90_cm, m.truth_to_rebuilt_p90_cm);
+  }
   omp_set_num_threads(threads);
-  EXPECT_EQ(one.occupancy_iou, three.occupancy_iou);
-  EXPECT_EQ(one.direction_error_deg, three.direction_error_deg);
-  EXPECT_EQ(one.truth_to_rebuilt_cm, three.truth_to_rebuilt_cm);
-  EXPECT_EQ(one.rebuilt_to_truth_cm, three.rebuilt_to_truth_cm);
 }
 
 TEST(CellOccupancy, PackedKeysRoundTripAndSortLikeTheirCells) {
