@@ -199,7 +199,7 @@ void App::draw_panel(const Rect& area) {
     for (int s = 0; s < 3; ++s) {
       const int v = doc_view(Slot(s));
       if (v < 0) continue;
-      ImGui::PushID(s + 300);
+      ImGui::PushID(s + 900);
       project::HairMask hm = doc.views[std::size_t(v)].mask;
       int src = int(hm.source);
       ImGui::SetNextItemWidth(90);
@@ -318,6 +318,15 @@ void App::draw_panel(const Rect& area) {
       project::StylingStep st = doc.styling[i];
       if (ImGui::TreeNode(fmt::format("{}. {}", i + 1, st.tool).c_str())) {
         if (edit_params(st.params)) apply(project::SetStylingStep{int(i), st}, true);
+        if (st.tool == "cut" && !st.params.count("feather")) {
+          // Not in the step yet (0, an exact cut): a slider adds it (styling/cut.h).
+          double feather = 0.0;
+          const double lo = 0.0, hi = 10.0;
+          if (ImGui::SliderScalar("feather (cm)", ImGuiDataType_Double, &feather, &lo, &hi, "%.2f") && feather > 0.0) {
+            st.params["feather"] = feather;
+            apply(project::SetStylingStep{int(i), st}, true);
+          }
+        }
         if (ImGui::SmallButton("up") && i > 0) apply(project::MoveStylingStep{int(i), int(i) - 1}, true);
         ImGui::SameLine();
         if (ImGui::SmallButton("down") && i + 1 < doc.styling.size()) apply(project::MoveStylingStep{int(i), int(i) + 1}, true);
