@@ -143,10 +143,12 @@ Result<HairMask> segment_hair(const Image& photo, const SegmentSeeds& seeds,
 
   auto field = compute_orientation_field(small, params.orientation);
   if (!field) return field.error();
-  auto texture = texture_hair_region(small, *field, params.texture);
-  if (!texture) return texture.error();
+  auto texture_small = texture_hair_region(small, *field, params.texture);
+  if (!texture_small) return texture_small.error();
+  const HairMask* texture = &*texture_small;
 
   cv::Mat seed(h, w, CV_8U, cv::Scalar(cv::GC_PR_BGD));
+  cv::Mat face(h, w, CV_8U, cv::Scalar(0));  // 1 where the visible head is face
   if (seeds.head) {
     // Painter's algorithm, far to near, so each pixel gets the part of the head it shows.
     const HeadSilhouette& hs = *seeds.head;
@@ -167,8 +169,11 @@ Result<HairMask> segment_hair(const Image& photo, const SegmentSeeds& seeds,
         const cv::Point2d p = to_small(hs.points[tri[k]]);
         pts[k] = cv::Point(int(std::lround(p.x * (1 << kShift))), int(std::lround(p.y * (1 << kShift))));
       }
-      const bool scalp = t < hs.scalp.size() && hs.scalp[t];
-      cv::fillConvexPoly(seed, pts, 3, cv::Scalar(scalp ? cv::GC_PR_FGD : cv::GC_PR_BGD),
+      const HeadPart part = t < hs.part.size() ? hs.part[t] : HeadPart::Body;
+      cv::fillConvexPoly(face, pts, 3, cv::Scalar(part == HeadPart::Face ? 1 : 0), cv::LINE_8,
+                         kShift);
+      cv::fillConvexPoly(seed, pts, 3,
+                         cv::Scalar(part == HeadPart::Scalp ? cv::GC_PR_FGD : cv::GC_PR_BGD),
                          cv::LINE_8, kShift);
     }
   }
@@ -186,8 +191,9 @@ Result<HairMask> segment_hair(const Image& photo, const SegmentSeeds& seeds,
   for (int y = 0; y < h; ++y) {
     std::uint8_t* s = seed.ptr<std::uint8_t>(y);
     const std::uint8_t* k = strokes.ptr<std::uint8_t>(y);
+    const std::uint8_t* f = face.ptr<std::uint8_t>(y);
     for (int x = 0; x < w; ++x) {
-      if (texture->pixels[std::size_t(y) * w + x]) s[x] = cv::GC_PR_FGD;
+      if (texture->pixels[std::size_t(y) * w + x] && !f[x]) s[x] = cv::GC_PR_FGD;
       if (k[x]) s[x] = cv::GC_FGD;
     }
   }
@@ -214,13 +220,33 @@ Result<HairMask> segment_hair(const Image& photo, const SegmentSeeds& seeds,
     return internal_error("grabCut has no background to start from: the whole photo looks like "
                           "hair; paint the background out with the brush or set the mask's "
                           "source to \"none\"");
+  // grabCut's cost grows faster than its pixel count (a max-flow per iteration), so it runs on
+  // the box around every hair seed, grown by a quarter of the photo's size for the background
+  // model to learn from; beyond that box nothing is hair.
+  cv::Mat hair_seeds;
+  cv::compare(seed & 1, 0, hair_seeds, cv::CMP_NE);
+  cv::Rect roi = cv::boundingRect(hair_seeds);
+  const int grow = std::max(w, h) / 4;
+  roi = cv::Rect(roi.x - grow, roi.y - grow, roi.width + 2 * grow, roi.height + 2 * grow) &
+        cv::Rect(0, 0, w, h);
   cv::Mat bgd, fgd;
+  cv::Mat roi_seed = seed(roi).clone();
+  bool has_bg = false;
+  for (int y = 0; y < roi_seed.rows && !has_bg; ++y)
+    for (int x = 0; x < roi_seed.cols; ++x)
+      if (!(roi_seed.at<std::uint8_t>(y, x) & 1)) { has_bg = true; break; }
+  if (!has_bg) {  // the seeds fill the box: give grabCut the whole photo instead
+    roi = cv::Rect(0, 0, w, h);
+    roi_seed = seed.clone();
+  }
   try {
-    cv::grabCut(to_bgr8(small), seed, cv::Rect(), bgd, fgd, params.iterations,
+    cv::grabCut(to_bgr8(small)(roi), roi_seed, cv::Rect(), bgd, fgd, params.iterations,
                 cv::GC_INIT_WITH_MASK);
   } catch (const cv::Exception& e) {
     return internal_error(fmt::format("grabCut failed: {}", e.what()));
   }
+  seed.setTo(cv::Scalar(cv::GC_BGD));
+  roi_seed.copyTo(seed(roi));
   cv::Mat hair(h, w, CV_8U);
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* s = seed.ptr<std::uint8_t>(y);

@@ -1,9 +1,12 @@
 #include "coif/pipeline/photo_masks.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 
 #include "coif/core/log.h"
 #include "coif/core/parallel.h"
@@ -48,8 +51,20 @@ struct ViewCache {
   imaging::HairMask edited;
   std::string problem;                 // mask_problem of `edited`
   imaging::MaskDistance distance;
+  glm::ivec4 bbox{0};                  // hair pixels' [x0, y0, x1, y1) of `edited`
   volume::HullView view;               // projection and distance, ready to carve
 };
+
+glm::ivec4 bounding_box(const imaging::HairMask& m) {
+  glm::ivec4 b(m.width, m.height, 0, 0);
+  for (int y = 0; y < m.height; ++y)
+    for (int x = 0; x < m.width; ++x)
+      if (m.pixels[std::size_t(y) * m.width + x]) {
+        b.x = std::min(b.x, x), b.y = std::min(b.y, y);
+        b.z = std::max(b.z, x + 1), b.w = std::max(b.w, y + 1);
+      }
+  return b;
+}
 
 std::string view_name(const project::Document& doc, std::size_t i) {
   return fmt::format("views[{}] ({})", i, doc.views[i].photo);
@@ -60,8 +75,14 @@ std::string view_name(const project::Document& doc, std::size_t i) {
 struct PhotoMasks::Impl {
   std::vector<ViewCache> cache;
   std::vector<ViewMaskState> states;
+  glm::dvec3 hair_lo{NAN}, hair_hi{NAN};
   int computed = 0;
 };
+
+void PhotoMasks::hair_extent(glm::dvec3& lo, glm::dvec3& hi) const {
+  lo = impl_->hair_lo;
+  hi = impl_->hair_hi;
+}
 
 PhotoMasks::PhotoMasks() : impl_(std::make_unique<Impl>()) {}
 PhotoMasks::~PhotoMasks() = default;
@@ -102,11 +123,20 @@ imaging::HeadSilhouette project_head(const head::HeadModel& head, const sketch::
   }
   const std::size_t t = m.indices.size() / 3;
   s.triangles.reserve(t);
-  s.scalp.reserve(t);
+  s.part.reserve(t);
   for (std::size_t i = 0; i < t; ++i) {
     s.triangles.push_back(glm::ivec3(int(m.indices[3 * i]), int(m.indices[3 * i + 1]),
                                      int(m.indices[3 * i + 2])));
-    s.scalp.push_back(head.is_scalp_face(int(i)) ? 1 : 0);
+    // Only the front of the face keeps texture out (a veil over it); the head's other
+    // non-scalp skin (temples, ears, nape) is often under hair, so it is "body" here.
+    const head::BodyPart part = head.face_part(int(i));
+    const glm::dvec3 a(m.positions[m.indices[3 * i]]), b(m.positions[m.indices[3 * i + 1]]),
+        c(m.positions[m.indices[3 * i + 2]]);
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    const bool front = glm::length(n) > 0 && glm::normalize(n).z > 0.5;
+    s.part.push_back(part == head::BodyPart::Scalp          ? imaging::HeadPart::Scalp
+                     : part == head::BodyPart::Face && front ? imaging::HeadPart::Face
+                                                             : imaging::HeadPart::Body);
   }
   return s;
 }
@@ -178,6 +208,7 @@ void PhotoMasks::update(const project::Document& doc, const head::HeadModel& hea
   const std::size_t n = doc.views.size();
   s.cache.resize(n);
   s.states.assign(n, ViewMaskState{});
+  s.hair_lo = s.hair_hi = glm::dvec3(NAN);
   // Keys first (serially: cheap), then the misses in parallel (grabCut is the cost).
   std::vector<std::optional<MaskKey>> keys(n);
   std::vector<std::optional<project::Alignment>> aligned(n);
@@ -241,6 +272,7 @@ void PhotoMasks::update(const project::Document& doc, const head::HeadModel& hea
         imaging::apply_mask_brush(c.edited, brush);
         c.problem = imaging::mask_problem(c.edited);
         c.distance = c.problem.empty() ? imaging::mask_distance(c.edited) : imaging::MaskDistance{};
+        c.bbox = bounding_box(c.edited);
         c.edits_key = doc.views[i].mask.edits;
       }
       st.coverage = c.edited.coverage();
@@ -257,8 +289,26 @@ void PhotoMasks::update(const project::Document& doc, const head::HeadModel& hea
     hv.height = c.distance.height;
     hv.distance_px = c.distance.distance_px;
     hv.name = view_name(doc, i);
-    set_projection(hv, sketch::view_frame(doc.views[i]), *aligned[i], c.distance.scale);
+    const sketch::ViewFrame frame = sketch::view_frame(doc.views[i]);
+    set_projection(hv, frame, *aligned[i], c.distance.scale);
     st.used = true;
+    // The mask's box in head-view cm, onto the world axes this view measures.
+    glm::dvec2 ulo(INFINITY), uhi(-INFINITY);
+    for (glm::dvec2 corner : {glm::dvec2(c.bbox.x, c.bbox.y), glm::dvec2(c.bbox.z, c.bbox.y),
+                              glm::dvec2(c.bbox.x, c.bbox.w), glm::dvec2(c.bbox.z, c.bbox.w)}) {
+      const glm::dvec2 uv = project::photo_to_head(*aligned[i], corner);
+      ulo = glm::min(ulo, uv), uhi = glm::max(uhi, uv);
+    }
+    auto widen = [&](int axis, double a, double b) {
+      s.hair_lo[axis] = std::isnan(s.hair_lo[axis]) ? a : std::min(s.hair_lo[axis], a);
+      s.hair_hi[axis] = std::isnan(s.hair_hi[axis]) ? b : std::max(s.hair_hi[axis], b);
+    };
+    widen(1, ulo.y, uhi.y);  // v is world y in every view
+    for (int axis : {0, 2})
+      if (std::abs(std::abs(frame.right[axis]) - 1.0) < 1e-9) {
+        const double a = ulo.x * frame.right[axis], b = uhi.x * frame.right[axis];
+        widen(axis, std::min(a, b), std::max(a, b));
+      }
   }
 }
 

@@ -224,7 +224,14 @@ struct Pipeline::Impl {
 
   Status run_volume(Progress& progress) {
     const auto views = surface_views();
-    auto spec = volume_spec(doc.volume, *head, views);
+    // The masks first: the automatic box reaches as far as the photos show hair.
+    AutoBoxHints hints;
+    hints.hair_length = doc.parameters.growth.length;
+    if (doc.volume.hull.enabled) {
+      masks.update(doc, *head, head_generation);
+      masks.hair_extent(hints.hair_min, hints.hair_max);
+    }
+    auto spec = volume_spec(doc.volume, *head, views, hints);
     if (!spec) return spec.error();
     auto grid = volume::make_grid(*spec);
     if (!grid) {
@@ -255,7 +262,6 @@ struct Pipeline::Impl {
     // order of the two does not change which cells end up walls).
     double hull_views = 0;
     if (doc.volume.hull.enabled) {
-      masks.update(doc, *head, head_generation);
       const std::vector<volume::HullView> hv = masks.hull_views();
       hull_views = double(hv.size());
       if (!hv.empty()) {

@@ -152,7 +152,10 @@ TEST(HairMask, ScalpOfTheHeadSilhouetteSeedsHairWithoutStrokes) {
     for (int k = 0; k < 64; ++k) {
       head.triangles.push_back({first, first + 1 + k, first + 1 + (k + 1) % 64});
       const double mid = 2.0 * 3.14159265358979 * (k + 0.5) / 64;
-      head.scalp.push_back(upper_is_scalp && std::sin(mid) < 0.0 ? 1 : 0);  // y down: upper
+      // y down: the upper half is scalp.
+      head.part.push_back(!upper_is_scalp       ? HeadPart::Face
+                          : std::sin(mid) < 0.0 ? HeadPart::Scalp
+                                                : HeadPart::Body);
     }
   };
   fan({200, 170}, {95, 100}, 0.0, true);        // skull: scalp above its centre

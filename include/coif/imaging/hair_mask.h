@@ -17,12 +17,14 @@
 //                        lines and specks) with discs of close_radius / open_radius px, and parts
 //                        much smaller than the largest are dropped.
 //   segment_hair         OpenCV grabCut (iterated graph cuts over colour GMMs) on the photo
-//                        reduced to at most max_size px on its long side, seeded by what is known:
+//                        reduced to at most max_size (256) px on its long side, seeded thus:
 //                        the artist's strokes are sure hair; the texture region and the part of
-//                        the head's silhouette that is scalp are probable hair; the rest of the
-//                        head's silhouette (face, neck, shoulders) and everything else probable
-//                        background; the image border sure background except where hair leaves
-//                        the frame (a seed touches it). The result is upsampled to the photo.
+//                        the head's silhouette that is scalp are probable hair; the visible face
+//                        is probable background even where it is textured (a veil of strands
+//                        over it is not the hair's outline: bangs come from strokes), the neck
+//                        and shoulders probable background unless textured; everything else
+//                        probable background; the image border sure background except where
+//                        hair leaves the frame (a seed touches it). The result is upsampled.
 // Brush edits (apply_mask_brush) are replayed over any of them, in photo pixels.
 #include <cstdint>
 #include <span>
@@ -74,13 +76,21 @@ struct TextureRegionParams {
 Result<HairMask> texture_hair_region(const Image& photo, const OrientationField& field,
                                      const TextureRegionParams& params = {});
 
+/// What a triangle of the head says about the hair over it.
+enum class HeadPart : std::uint8_t {
+  Scalp,  ///< probable hair
+  Face,   ///< probable background, even where it has texture: hair over the face comes from
+          ///< strokes (sure hair) or the brush, never from a veil's texture
+  Body,   ///< neck, shoulders, chest: probable background unless textured (hair lies there)
+};
+
 /// The head projected into the photo (photo pixels), for seeding: its triangles with the depth
-/// of each vertex toward the camera (larger = nearer) and whether each triangle is scalp.
+/// of each vertex toward the camera (larger = nearer) and each triangle's part.
 struct HeadSilhouette {
   std::vector<glm::dvec2> points;        ///< #V photo pixels
   std::vector<double> depth;             ///< #V, cm toward the camera
   std::vector<glm::ivec3> triangles;     ///< #T vertex indices
-  std::vector<std::uint8_t> scalp;       ///< #T, 1 for a scalp triangle
+  std::vector<HeadPart> part;            ///< #T
 };
 
 struct SegmentSeeds {
@@ -92,12 +102,16 @@ struct SegmentSeeds {
 };
 
 struct SegmentParams {
-  int max_size = 512;          ///< px, long side of the photo as segmented (speed)
-  int iterations = 4;          ///< grabCut iterations
-  float stroke_width = 3.0f;   ///< px at the segmented size, sure-hair band along each stroke
+  /// px, long side of the photo as segmented. grabCut's cost grows faster than its pixels
+  /// (coif_bench_hull: ~0.07 s at 160 px, ~0.25 s at 256, ~1 s at 512 with 2 iterations on
+  /// one core); 256 px of a 48 cm photo are 0.19 cm each, finer than the 1 cm cells carved.
+  int max_size = 384;
+  int iterations = 3;          ///< grabCut iterations
+  float stroke_width = 2.0f;   ///< px at the segmented size, sure-hair band along each stroke
   int border = 2;              ///< px at the segmented size, sure-background frame
-  /// The texture region as computed at the segmented size (its radii in those pixels).
-  TextureRegionParams texture;
+  /// The texture region as computed at the segmented size (radii in those pixels: smaller
+  /// than `coif score`'s, whose photos are 2-4 times larger).
+  TextureRegionParams texture{0.3f, 0.006f, 1.0f, 1.5f, 2, 3, 0.05f};
   /// Orientation field parameters at the segmented size (for the confidence seed).
   OrientationParams orientation{5, 5, 1.0f, GradientFilter::DerivativeOfGaussian, {1.0f, 2.0f}};
   /// Morphological close of grabCut's result (strand gaps), px at the segmented size.

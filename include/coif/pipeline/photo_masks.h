@@ -53,6 +53,10 @@ class PhotoMasks {
   const std::vector<ViewMaskState>& states() const;
   /// View `view`'s mask after its edits, at the photo's size; nullptr when it has none.
   const imaging::HairMask* mask(std::size_t view) const;
+  /// The world box of the hair the usable views show (their masks' bounding boxes through
+  /// their cameras): per axis, NaN where no view measures it (y from every view, x from front
+  /// and back, z from left and right).
+  void hair_extent(glm::dvec3& lo, glm::dvec3& hi) const;
   /// Masks computed from photos since this object was made (cache misses): the pipeline's
   /// caching test counts them.
   int computed() const;
