@@ -101,7 +101,7 @@ SegmentIndex SegmentIndex::build(const Strands& strands, double per_bucket) {
   const auto for_each_bucket = [&](std::size_t i, auto&& fn) {
     const glm::dvec3 a(ix.points_[first[i]]), b(ix.points_[first[i] + 1]);
     const glm::ivec3 ca = ix.bucket_of(glm::min(a, b) - pad), cb = ix.bucket_of(glm::max(a, b) + pad);
-    if (ca == cb) {  // most segments: all of it, padded, in one bucket
+    if (ca == cb) {  // the whole segment, padded, inside one bucket
       fn(ix.linear(ca));
       return;
     }
@@ -164,7 +164,16 @@ SegmentIndex SegmentIndex::build(const Strands& strands, double per_bucket) {
   }
   // Counting sort, threads in parallel: per-thread counts give each thread its own range in
   // every bucket, after the ranges of the threads before it (the same layout as a serial fill).
+  // With many threads and buckets the per-thread counts would outgrow the index itself: then
+  // one thread sorts all the lists, in the same order.
   const std::size_t buckets = std::size_t(ix.dims_.x) * ix.dims_.y * ix.dims_.z;
+  if (per_thread.size() > 1 && per_thread.size() * buckets > (std::size_t(1) << 24)) {
+    for (std::size_t t = 1; t < per_thread.size(); ++t) {
+      per_thread[0].insert(per_thread[0].end(), per_thread[t].begin(), per_thread[t].end());
+      std::vector<Pair>().swap(per_thread[t]);
+    }
+    per_thread.resize(1);
+  }
   const std::size_t nt = per_thread.size();
   std::vector<std::vector<std::uint32_t>> counts(nt);
   parallel_for(0, std::int64_t(nt), [&](std::int64_t t) {
