@@ -3,15 +3,39 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include <fmt/core.h>
 
+#include "coif/imaging/image.h"
 #include "coif/pipeline/pipeline.h"
 #include "coif/project/project_io.h"
 #include "command.h"
 
 namespace coif::cli {
 namespace {
+
+/// Every image the project names (photos, growth maps) that exists as a regular file, opened by
+/// the same safe loader `coif build` uses and checked up to its header: format by magic bytes,
+/// declared size and channels within the loader's limits. The first problem of each file.
+std::vector<project::Problem> check_image_headers(const project::Document& doc) {
+  std::vector<project::Problem> out;
+  auto probe = [&](const std::string& field, const std::string& file) {
+    if (file.empty()) return;
+    const std::filesystem::path resolved = project::resolve_path(doc, file);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(resolved, ec)) return;  // check_files reports it
+    auto header = imaging::probe_image(resolved);
+    if (!header)
+      out.push_back({project::Severity::Error, header.error().kind, field, header.error().message});
+  };
+  for (std::size_t i = 0; i < doc.views.size(); ++i)
+    probe(fmt::format("views[{}].photo", i), doc.views[i].photo);
+  probe("parameters.growth.length_map", doc.parameters.growth.length_map);
+  probe("parameters.growth.density_map", doc.parameters.growth.density_map);
+  return out;
+}
 
 int run_check(const std::filesystem::path& path) {
   std::vector<project::Problem> problems = project::check_project(path);
@@ -20,11 +44,14 @@ int run_check(const std::filesystem::path& path) {
   const bool reads = std::none_of(problems.begin(), problems.end(), [](const project::Problem& p) {
     return p.severity == project::Severity::Error;
   });
-  if (reads) {
-    project::LoadOptions lo;
-    lo.check_files = false;
-    if (auto doc = project::load_project(path, lo))
+  project::LoadOptions lo;
+  lo.check_files = false;
+  if (auto doc = project::load_project(path, lo)) {
+    if (reads)
       for (project::Problem& p : pipeline::check_stage_inputs(*doc)) problems.push_back(std::move(p));
+    // Images that exist are read as far as their header, as `build` would before decoding;
+    // a missing file is already reported by the document's file check.
+    for (project::Problem& p : check_image_headers(*doc)) problems.push_back(std::move(p));
   }
   int errors = 0, warnings = 0;
   for (const auto& p : problems) {

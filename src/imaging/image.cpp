@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <system_error>
 
 #include <OpenImageIO/imagebuf.h>
@@ -115,7 +116,19 @@ std::string oiio_error_text(std::string text) {
 
 }  // namespace
 
-Result<Image> load_image(const std::filesystem::path& path, const LoadImageOptions& options) {
+namespace {
+
+// The photo opened by the one reader its magic bytes name, its declared shape checked against
+// the limits; nothing decoded yet. Shared by load_image and probe_image so `coif check` refuses
+// exactly what `coif build` would.
+struct OpenedImage {
+  std::unique_ptr<OIIO::ImageInput> input;
+  OIIO::ImageSpec spec;
+  ImageFormat format = ImageFormat::Unknown;
+};
+
+Result<OpenedImage> open_checked(const std::filesystem::path& path,
+                                 const LoadImageOptions& options) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
@@ -201,6 +214,28 @@ Result<Image> load_image(const std::filesystem::path& path, const LoadImageOptio
   if (spec.deep) {
     return bad_input(fmt::format("{}: is a deep image; save a flat (non-deep) image instead", name));
   }
+  return OpenedImage{std::move(input), std::move(spec), format};
+}
+
+}  // namespace
+
+Result<ImageHeader> probe_image(const std::filesystem::path& path,
+                                const LoadImageOptions& options) {
+  auto opened = open_checked(path, options);
+  if (!opened) return std::move(opened.error());
+  opened->input->close();
+  return ImageHeader{opened->format, opened->spec.width, opened->spec.height,
+                     opened->spec.nchannels};
+}
+
+Result<Image> load_image(const std::filesystem::path& path, const LoadImageOptions& options) {
+  const std::string name = path.string();
+  auto opened = open_checked(path, options);
+  if (!opened) return std::move(opened.error());
+  auto& input = opened->input;
+  const OIIO::ImageSpec& spec = opened->spec;
+  const ImageFormat format = opened->format;
+  const std::int64_t w = spec.width, h = spec.height;
 
   Image image = make_image(static_cast<int>(w), static_cast<int>(h), spec.nchannels,
                            spec.format.is_floating_point() ? ColorEncoding::Linear

@@ -507,6 +507,7 @@ void read_view(Reader& r, const Json& j, const std::string& path, View& out) {
   o.object("alignment", out.alignment, read_alignment);
   o.array("strokes", out.strokes, read_stroke);
   o.object("mask", out.mask, read_mask);
+  o.number("photo_weight", out.photo_weight);
   out.extras = o.finish();
 }
 
@@ -870,9 +871,53 @@ std::pair<int, int> line_column(std::string_view text, std::size_t byte) {
   return {line, col};
 }
 
+// nlohmann parses iteratively, but copying, dumping (unknown keys are kept as text) and reading
+// the tree recurse once per level: 200,000 nested arrays overflowed the stack (SIGSEGV in `coif
+// check`). A Coif document nests about 6 levels; unknown keys of a newer minor version get room.
+constexpr int kMaxJsonDepth = 128;
+
+struct JsonDepth {
+  int max_depth = 0;
+  std::size_t first_over = std::string_view::npos;  ///< byte of the bracket passing the limit
+};
+
+/// The deepest nesting of [ and { outside strings: one pass over the bytes, before parsing, so a
+/// hostile file is refused in linear time with no recursion. Syntax is the parser's job.
+JsonDepth scan_json_depth(std::string_view text) {
+  JsonDepth out;
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;  // skips the escaped character, quote included
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+      if (depth > out.max_depth) out.max_depth = depth;
+      if (depth > kMaxJsonDepth && out.first_over == std::string_view::npos) out.first_over = i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return out;
+}
+
 /// Parses JSON and reads the document into `doc`; problems go to `r` (throws Stop in
 /// first-error mode). Returns false when nothing more can be checked (syntax, format, version).
 bool read_text(Reader& r, std::string_view text, Document& doc) {
+  if (const JsonDepth d = scan_json_depth(text); d.first_over != std::string_view::npos) {
+    const auto [line, col] = line_column(text, d.first_over);
+    r.fail("", fmt::format("line {}, column {}: JSON nested {} levels deep, deeper than the limit "
+                           "of {} (a Coif project nests about 6): the file is corrupt or not a "
+                           "Coif project; open a saved copy (NAME.coif.bak) instead",
+                           line, col, d.max_depth, kMaxJsonDepth));
+    return false;
+  }
   Json root;
   try {
     root = Json::parse(text.begin(), text.end());

@@ -75,6 +75,21 @@ struct LoadImageOptions {
   bool apply_orientation = true;
 };
 
+/// What a photo's header declares, read and checked without decoding a pixel.
+struct ImageHeader {
+  ImageFormat format = ImageFormat::Unknown;
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+};
+
+/// Every check load_image makes before decoding (the file exists and is not a folder, magic
+/// bytes of a format Coif reads, a header the decoder accepts, size and channels within
+/// `options`), with the same messages, but no pixel decoded: for `coif check`, which must refuse
+/// the photos `coif build` would refuse without spending the decode.
+Result<ImageHeader> probe_image(const std::filesystem::path& path,
+                                const LoadImageOptions& options = {});
+
 /// Loads a PNG, JPEG, TIFF or OpenEXR photo (8/16-bit integer or half/float), converting pixels
 /// to float (integers normalised to [0, 1]). Errors name the file: NotFound when it is missing,
 /// BadInput when it is of another format, too large, has too many channels, or is truncated or
