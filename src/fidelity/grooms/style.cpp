@@ -42,7 +42,10 @@ double smoothstep(double a, double b, double x) {
 
 dvec3 parted_comb(const dvec3& p, double part_x, double lateral, double back, double front_weight) {
   // Above the ears the comb carries strands away from the part; lower down only gravity acts.
-  const double high = smoothstep(-2.0, 8.0, p.y);
+  // The comb acts on hair lying on the head: a strand that has left it (beside the ears, where
+  // the head curves away) falls under gravity instead of flying off sideways.
+  const double on_head = smoothstep(3.2, 2.0, body_distance(p));
+  const double high = smoothstep(-2.0, 8.0, p.y) * on_head;
   const double side = p.x >= part_x ? 1.0 : -1.0;
   const double near_part = std::exp(-std::abs(p.x - part_x) / 6.0);
   dvec3 want(0, -1, 0);
