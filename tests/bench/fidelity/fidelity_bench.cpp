@@ -100,7 +100,7 @@ void BM_BuildIndex(benchmark::State& state) {
     benchmark::DoNotOptimize(ix);
   }
 }
-BENCHMARK(BM_BuildIndex)->Arg(12)->Arg(24)->Arg(48)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BuildIndex)->Arg(6)->Arg(12)->Arg(24)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Args: 0 truth points onto the rebuilt strands, 1 the other way, 2 the puffy groom's points
 // onto the truth (many far queries); segments per bucket.
@@ -117,7 +117,7 @@ void BM_DistanceQueries(benchmark::State& state) {
   }
   state.counters["bucket_cm"] = ix.bucket_size();
 }
-BENCHMARK(BM_DistanceQueries)->ArgsProduct({{0, 1, 2}, {12, 24, 48}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DistanceQueries)->ArgsProduct({{0, 1, 2}, {6, 12, 24}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
