@@ -74,11 +74,12 @@ struct FieldSolver::Impl {
   detail::CgWorkspace workspace;                 // OpenNL's work vectors between solves
   detail::Problem spare;                         // the system before the last, for its vectors
 
-  Result<OrientationField> solve(const volume::Volume& volume, Progress& progress);
+  Result<OrientationField> solve(const volume::Volume& volume, const SoftTargets* soft,
+                                 Progress& progress);
 };
 
 Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
-                                                  Progress& progress) {
+                                                  const SoftTargets* soft, Progress& progress) {
   COIF_TRY(validate(options));
   const auto t0 = Clock::now();
   ProgressStage stage(progress, "field: solving the orientation field");
@@ -86,15 +87,27 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
   const std::int64_t n = volume.grid.count();
   std::int64_t constrained = 0;
   for (std::int64_t i = 0; i < n; ++i) constrained += volume.constrained(i) ? 1 : 0;
+  if (soft != nullptr) {
+    if (soft->direction.size() != soft->cells.size() || soft->weight.size() != soft->cells.size())
+      return internal_error(fmt::format("field solve: soft targets with {} cells, {} directions "
+                                        "and {} weights", soft->cells.size(),
+                                        soft->direction.size(), soft->weight.size()));
+    for (size_t q = 0; q < soft->size(); ++q)
+      if (!std::isfinite(soft->weight[q]) || soft->weight[q] < 0 ||
+          !std::isfinite(soft->direction[q].x) || !std::isfinite(soft->direction[q].y) ||
+          !std::isfinite(soft->direction[q].z))
+        return internal_error(fmt::format("field solve: soft target {} is not finite or has a "
+                                          "negative weight", q));
+  }
   if (constrained == 0)
     return bad_input("field solve: the volume has no constrained cell, so there is nothing to "
                      "interpolate; draw a guide surface or give the volume a head (scalp "
                      "constraints)");
 
-  detail::Problem next = detail::build_problem(volume, std::move(spare));
+  detail::Problem next = detail::build_problem(volume, std::move(spare), soft);
   spare = detail::Problem{};
   const bool same_cells = multigrid && next.grid.dims == problem.grid.dims &&
-                          next.diag == problem.diag;
+                          next.diag == problem.diag && next.screen == problem.screen;
   if (!same_cells) multigrid.reset();
   // The previous system is kept until the warm start has compared it with the new one. The
   // hierarchy refers to `problem` by address, which the move keeps.
@@ -104,6 +117,7 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
   const detail::Problem& p = problem;
   st.unknowns = p.unknowns;
   st.unreached = p.unreached;
+  for (double w : p.screen) st.soft_cells += w > 0 ? 1 : 0;
   if (options.preconditioner == Preconditioner::Multigrid && !multigrid && p.unknowns > 0) {
     multigrid = std::make_unique<detail::Multigrid>(p, multigrid_options(options));
   }
@@ -129,7 +143,10 @@ Result<OrientationField> FieldSolver::Impl::solve(const volume::Volume& volume,
         for (std::int64_t i = blk * kZeroBlock; i < end; ++i)
           if (!p.diag[i]) x[i] = 0.0;
       });
-    if (options.local_margin > 0 && options.preconditioner == Preconditioner::Multigrid) {
+    // The box system (local_correction.h) has no screened term: with soft targets the global
+    // CG starts from the previous solution directly.
+    if (options.local_margin > 0 && options.preconditioner == Preconditioner::Multigrid &&
+        p.screen.empty()) {
       try {
         const detail::LocalCorrection lc = detail::correct_locally(
             p, previous, solution, multigrid_options(options), options.local_margin,
@@ -260,7 +277,11 @@ FieldSolver::FieldSolver(FieldSolver&&) noexcept = default;
 FieldSolver& FieldSolver::operator=(FieldSolver&&) noexcept = default;
 
 Result<OrientationField> FieldSolver::solve(const volume::Volume& volume, Progress& progress) {
-  return impl_->solve(volume, progress);
+  return impl_->solve(volume, nullptr, progress);
+}
+Result<OrientationField> FieldSolver::solve(const volume::Volume& volume, const SoftTargets* soft,
+                                            Progress& progress) {
+  return impl_->solve(volume, soft, progress);
 }
 std::vector<glm::dvec3> FieldSolver::unnormalised() const {
   const detail::Problem& p = impl_->problem;
@@ -295,10 +316,16 @@ void FieldSolver::clear() {
 
 Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOptions& options,
                                      FieldStats* r_stats, Progress& progress) {
+  return solve_field(volume, nullptr, options, r_stats, progress);
+}
+
+Result<OrientationField> solve_field(const volume::Volume& volume, const SoftTargets* soft,
+                                     const FieldOptions& options, FieldStats* r_stats,
+                                     Progress& progress) {
   FieldOptions o = options;
   o.warm_start = false;
   FieldSolver solver(o);
-  auto result = solver.solve(volume, progress);
+  auto result = solver.solve(volume, soft, progress);
   if (r_stats != nullptr) *r_stats = solver.stats();
   return result;
 }

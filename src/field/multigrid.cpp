@@ -85,6 +85,13 @@ Multigrid::~Multigrid() = default;
 Multigrid::Multigrid(const Problem& problem, const MultigridOptions& options)
     : fine_(problem), options_(options) {
   const Padded& F = problem.grid;
+  if (!problem.screen.empty()) {
+    // The fine smoother's inverse diagonal 1 / (d + w) (kInv covers only integer d).
+    fine_inv_.assign(size_t(F.count), 0.0);
+    for (std::int64_t i = 0; i < F.count; ++i)
+      if (problem.diag[size_t(i)])
+        fine_inv_[size_t(i)] = 1.0 / (double(problem.diag[size_t(i)]) + problem.screen[size_t(i)]);
+  }
   const std::uint8_t* d = problem.diag.data();
   const std::int64_t fsy = F.sy, fsz = F.sz;
   glm::ivec3 dims = F.dims;
@@ -102,11 +109,15 @@ Multigrid::Multigrid(const Problem& problem, const MultigridOptions& options)
       auto wx = [&](std::int64_t i) { return (d[i] && d[i + 1]) ? 1.0 : 0.0; };
       auto wy = [&](std::int64_t i) { return (d[i] && d[i + fsy]) ? 1.0 : 0.0; };
       auto wz = [&](std::int64_t i) { return (d[i] && d[i + fsz]) ? 1.0 : 0.0; };
+      // The screened term (soft targets) is one more diagonal coupling to fixed data, so it
+      // is restricted exactly like the lumped Dirichlet term: dropping it would leave coarse
+      // levels blind to the targets and cost iterations.
+      const double* ws = problem.screen.empty() ? nullptr : problem.screen.data();
       auto dir = [&](std::int64_t i) {
         if (!d[i]) return 0.0;
         const int nb = (d[i - 1] != 0) + (d[i + 1] != 0) + (d[i - fsy] != 0) +
                        (d[i + fsy] != 0) + (d[i - fsz] != 0) + (d[i + fsz] != 0);
-        return double(d[i] - nb);
+        return double(d[i] - nb) + (ws != nullptr ? ws[i] : 0.0);
       };
       galerkin(F, wx, wy, wz, dir, options.coarse_scale, par_src || c.parallel, c.wx, c.wy, c.wz,
                c.dir, c.diag, c.inv, c.grid);
@@ -165,18 +176,29 @@ Multigrid::Multigrid(const Problem& problem, const MultigridOptions& options)
 }
 
 std::uint64_t Multigrid::memory_bytes() const {
-  std::uint64_t bytes = cholesky_.size() * sizeof(double);
+  std::uint64_t bytes = (cholesky_.size() + fine_inv_.size()) * sizeof(double);
   for (const auto& l : coarse_) bytes += std::uint64_t(l->grid.count) * 8 * sizeof(float);
   return bytes;
 }
 
 // One colour's Gauss-Seidel update of fine slab k (padded index).
+// `inv` is the screened inverse diagonal 1 / (d + w), or null (no soft targets: kInv[d]).
 static inline void fine_slab(const Padded& P, const std::uint8_t* d, const double* r, double* z,
-                             std::int64_t k, int colour, bool from_zero) {
+                             std::int64_t k, int colour, bool from_zero,
+                             const double* inv = nullptr) {
   const std::int64_t sy = P.sy, sz = P.sz;
   for (std::int64_t j = 1; j <= P.dims.y; ++j) {
     const std::int64_t row = j * sy + k * sz;
     const std::int64_t i0 = first_of_colour(j, k, colour);
+    if (inv != nullptr) {
+      for (std::int64_t i = i0; i <= P.dims.x; i += 2) {
+        const std::int64_t c = row + i;
+        z[c] = inv[c] * (from_zero ? r[c]
+                                   : r[c] + z[c - 1] + z[c + 1] + z[c - sy] + z[c + sy] +
+                                         z[c - sz] + z[c + sz]);
+      }
+      continue;
+    }
     if (from_zero) {
       // The other colour is still zero: nothing to gather.
       for (std::int64_t i = i0; i <= P.dims.x; i += 2) z[row + i] = kInv[d[row + i]] * r[row + i];
@@ -198,14 +220,15 @@ void Multigrid::smooth_fine_pair(const double* r, double* z, int first, bool fro
   // is all a neighbouring chunk reads. Results equal two separate half-sweeps exactly.
   const Padded& P = fine_.grid;
   const std::uint8_t* d = fine_.diag.data();
+  const double* inv = fine_inv_.empty() ? nullptr : fine_inv_.data();
   const int second = first ^ 1;
   const std::int64_t nz = P.dims.z;
   const bool parallel = P.dims.x * std::int64_t(P.dims.y) * nz >= options_.parallel_cells;
   const std::int64_t chunks = std::max<std::int64_t>(
       1, std::min<std::int64_t>(parallel ? thread_count() : 1, nz / 2));
   if (nz < 2) {
-    fine_slab(P, d, r, z, 1, first, from_zero);
-    fine_slab(P, d, r, z, 1, second, false);
+    fine_slab(P, d, r, z, 1, first, from_zero, inv);
+    fine_slab(P, d, r, z, 1, second, false, inv);
     return;
   }
   auto bounds = [&](std::int64_t c, std::int64_t& k0, std::int64_t& k1) {
@@ -215,18 +238,18 @@ void Multigrid::smooth_fine_pair(const double* r, double* z, int first, bool fro
   auto ends = [&](std::int64_t c) {
     std::int64_t k0, k1;
     bounds(c, k0, k1);
-    fine_slab(P, d, r, z, k0, first, from_zero);
-    fine_slab(P, d, r, z, k1 - 1, first, from_zero);
+    fine_slab(P, d, r, z, k0, first, from_zero, inv);
+    fine_slab(P, d, r, z, k1 - 1, first, from_zero, inv);
   };
   auto pipeline = [&](std::int64_t c) {
     std::int64_t k0, k1;
     bounds(c, k0, k1);
     for (std::int64_t k = k0 + 1; k <= k1 - 2; ++k) {
-      fine_slab(P, d, r, z, k, first, from_zero);
-      fine_slab(P, d, r, z, k - 1, second, false);
+      fine_slab(P, d, r, z, k, first, from_zero, inv);
+      fine_slab(P, d, r, z, k - 1, second, false, inv);
     }
-    if (k1 - 2 >= k0) fine_slab(P, d, r, z, k1 - 2, second, false);
-    fine_slab(P, d, r, z, k1 - 1, second, false);
+    if (k1 - 2 >= k0) fine_slab(P, d, r, z, k1 - 2, second, false, inv);
+    fine_slab(P, d, r, z, k1 - 1, second, false, inv);
   };
   if (chunks == 1) {
     ends(0);
@@ -320,7 +343,7 @@ static inline void prolong_slab(const Padded& F, const Padded& C, const std::uin
 // result does not depend on which thread adds first.
 static inline void restrict_slab(const Padded& F, const Padded& C, const std::uint8_t* d,
                                  const double* r, const double* z, float* cb, std::int64_t k,
-                                 int colour) {
+                                 int colour, const double* w = nullptr) {
   const std::int64_t sy = F.sy, sz = F.sz;
   const int kk = int(k - 1);
   for (int J = 0; J < C.dims.y; ++J) {
@@ -331,8 +354,9 @@ static inline void restrict_slab(const Padded& F, const Padded& C, const std::ui
     const int c0 = (j0 + 1 + kk + 1 + 1 + colour) & 1, c1 = (j1 + 1 + kk + 1 + 1 + colour) & 1;
     for (int I = 0; I < C.dims.x; ++I) {
       auto res = [&](std::int64_t f) {
-        const double v = r[f] - (d[f] * z[f] - (z[f - 1] + z[f + 1] + z[f - sy] + z[f + sy] +
-                                                 z[f - sz] + z[f + sz]));
+        const double dd = double(d[f]) + (w != nullptr ? w[f] : 0.0);
+        const double v = r[f] - (dd * z[f] - (z[f - 1] + z[f + 1] + z[f - sy] + z[f + sy] +
+                                               z[f - sz] + z[f + sz]));
         return d[f] ? v : 0.0;
       };
       double s = res(row0 + 2 * I + c0);
@@ -349,6 +373,8 @@ void Multigrid::pipeline_fine(const double* r, double* z, Stage first, Stage sec
   const Padded& P = fine_.grid;
   const Padded* C = coarse != nullptr ? &coarse->grid : nullptr;
   const std::uint8_t* d = fine_.diag.data();
+  const double* inv = fine_inv_.empty() ? nullptr : fine_inv_.data();
+  const double* w = fine_.screen.empty() ? nullptr : fine_.screen.data();
   const int colour_b = colour_a ^ 1;
   const std::int64_t nz = P.dims.z;
   const bool parallel = P.dims.x * std::int64_t(P.dims.y) * nz >= options_.parallel_cells;
@@ -364,11 +390,13 @@ void Multigrid::pipeline_fine(const double* r, double* z, Stage first, Stage sec
       for (std::int64_t i = 0; i < slab_cells; ++i) rk[i] += a * uk[i];
     }
     switch (s) {
-      case Stage::SweepFromZeroA: fine_slab(P, d, r, z, k, colour_a, true); break;
-      case Stage::SweepA: fine_slab(P, d, r, z, k, colour_a, false); break;
-      case Stage::SweepB: fine_slab(P, d, r, z, k, colour_b, false); break;
+      case Stage::SweepFromZeroA: fine_slab(P, d, r, z, k, colour_a, true, inv); break;
+      case Stage::SweepA: fine_slab(P, d, r, z, k, colour_a, false, inv); break;
+      case Stage::SweepB: fine_slab(P, d, r, z, k, colour_b, false, inv); break;
       case Stage::ProlongB: prolong_slab(P, *C, d, coarse->x.data(), z, k, colour_b); break;
-      case Stage::RestrictA: restrict_slab(P, *C, d, r, z, coarse->b.data(), k, colour_a); break;
+      case Stage::RestrictA:
+        restrict_slab(P, *C, d, r, z, coarse->b.data(), k, colour_a, w);
+        break;
     }
     if (s == third && extra.dot_rz != nullptr) {
       // dot(r, z) and dot(r, r) of slab k while it is in cache (z is final on slab k once the
@@ -423,6 +451,7 @@ void Multigrid::restrict_fine(const double* r, const double* z, Level& c) const 
   const Padded& F = fine_.grid;
   const Padded& C = c.grid;
   const std::uint8_t* d = fine_.diag.data();
+  const double* w = fine_.screen.empty() ? nullptr : fine_.screen.data();
   const std::int64_t sy = F.sy, sz = F.sz;
   float* cb = c.b.data();
   // Called right after a black sweep, which leaves a zero residual at every black cell (each was
@@ -442,8 +471,9 @@ void Multigrid::restrict_fine(const double* r, const double* z, Level& c) const 
           const int red = int(((1 + j + 1 + k + 1) & 1));
           for (int I = 0; I < C.dims.x; ++I) {
             const std::int64_t f = row + 2 * I + red;
-            const double res = r[f] - (d[f] * z[f] - (z[f - 1] + z[f + 1] + z[f - sy] +
-                                                       z[f + sy] + z[f - sz] + z[f + sz]));
+            const double dd = double(d[f]) + (w != nullptr ? w[f] : 0.0);
+            const double res = r[f] - (dd * z[f] - (z[f - 1] + z[f + 1] + z[f - sy] +
+                                                     z[f + sy] + z[f - sz] + z[f + sz]));
             const float s = d[f] ? float(res) : 0.0f;
             out[I] = first ? s : out[I] + s;
           }

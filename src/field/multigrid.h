@@ -14,6 +14,10 @@
 // combinations of 0.5-0.8, V or W, 1 or 2 sweeps except 2 sweeps, which take 9-10 at ~1.5x the
 // cost per iteration).
 //
+// Soft targets (problem.h): the screened weight w joins the fine diagonal (the smoother divides
+// by d + w, the residuals multiply by it) and is restricted to coarse levels with the lumped
+// Dirichlet term, since both are couplings of a cell to fixed data.
+//
 // Symmetry (PCG needs a symmetric positive definite preconditioner): the pre-smoother is
 // red-black Gauss-Seidel (red then black), the post-smoother the same sweeps in reverse order
 // (black then red), the coarsest level is solved exactly by dense Cholesky, so the V-cycle is
@@ -77,6 +81,8 @@ class Multigrid {
   // Dense Cholesky factor of the coarsest level (row-major lower triangle) over its active cells.
   std::vector<std::int64_t> coarsest_cells_;
   std::vector<double> cholesky_;
+  // 1 / (d + w) per padded fine cell when the problem has soft targets (empty otherwise).
+  std::vector<double> fine_inv_;
   mutable std::vector<double> coarsest_work_;
 
   // Per-slab stages of the fused fine-level passes; colour A is the pass's first sweep colour

@@ -188,6 +188,7 @@ void mult(const GridOperator& A, const GridVector& x, GridVector& y) {
   const double* xv = x.data();
   double* yv = y.data();
   const std::uint8_t* d = p.diag.data();
+  const double* w = p.screen.empty() ? nullptr : p.screen.data();
   // dot(x, y) per slab, summed in slab order below (y is 0 outside the interior slabs).
   std::vector<double> partial(size_t(P.dims.z + 2), 0.0);
   parallel_for(1, P.dims.z + 1, [&](std::int64_t k) {
@@ -205,6 +206,11 @@ void mult(const GridOperator& A, const GridVector& x, GridVector& y) {
         // vectorizes.
         const int di = dr[i];
         yr[i] = double(di) * xr[i] - double(std::min(di, 1)) * s;
+      }
+      if (w != nullptr) {
+        // The screened term (0 at cells without a target and at non-unknowns).
+        const double* wr = w + row;
+        for (std::int64_t i = 1; i <= P.dims.x; ++i) yr[i] += wr[i] * xr[i];
       }
       // The row's share of dot(x, y), from L1 and in a separate loop so the stencil loop above
       // vectorizes (an in-order reduction would keep it scalar).
@@ -419,7 +425,7 @@ CgResult solve_jacobi_cg(const Problem& p, const std::vector<double>& b, std::ve
   const std::int64_t offsets[6] = {1, -1, P.sy, -P.sy, P.sz, -P.sz};
   for (unsigned r = 0; r < n; ++r) {
     const std::int64_t c = cells[r];
-    A.set_coef(r, r, double(p.diag[c]), true);
+    A.set_coef(r, r, double(p.diag[c]) + (p.screen.empty() ? 0.0 : p.screen[size_t(c)]), true);
     for (std::int64_t o : offsets)
       if (number[c + o] >= 0) A.set_coef(r, unsigned(number[c + o]), -1.0, true);
     bv[r] = b[c];

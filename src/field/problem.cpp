@@ -8,7 +8,7 @@
 
 namespace coif::field::detail {
 
-Problem build_problem(const volume::Volume& v, Problem reuse) {
+Problem build_problem(const volume::Volume& v, Problem reuse, const SoftTargets* soft) {
   const volume::Grid& g = v.grid;
   Problem p = std::move(reuse);
   p.grid = Padded(g.dims);
@@ -27,6 +27,21 @@ Problem build_problem(const volume::Volume& v, Problem reuse) {
         code[dst + i] = v.unknown(src + i) ? kFree : v.constrained(src + i) ? kFixed : kWall;
     }
   });
+  // Soft targets on unknowns: their padded index and their weight (a repeated cell sums).
+  const bool screened = soft != nullptr && !soft->cells.empty();
+  p.screen.clear();
+  if (screened) p.screen.assign(size_t(P.count), 0.0);
+  std::vector<std::int64_t> soft_seeds;
+  if (screened) {
+    for (size_t q = 0; q < soft->cells.size(); ++q) {
+      const std::int64_t idx = soft->cells[q];
+      if (idx < 0 || idx >= g.count() || !v.unknown(idx) || !(soft->weight[q] > 0)) continue;
+      const glm::ivec3 c = g.coords(idx);
+      const std::int64_t pc = P.at(c.x, c.y, c.z);
+      if (p.screen[size_t(pc)] == 0) soft_seeds.push_back(pc);
+      p.screen[size_t(pc)] += double(soft->weight[q]);
+    }
+  }
 
   // Free cells reachable from a constraint through free cells. The rest (pockets sealed off by
   // removed cells) have no data to interpolate: they are left out, and the fill step gives them
@@ -60,6 +75,12 @@ Problem build_problem(const volume::Volume& v, Problem reuse) {
     queue.insert(queue.end(), seeds.begin(), seeds.end());
     seeds = {};
   }
+  // Soft-target cells are data too: pockets they reach are solved, not filled.
+  for (std::int64_t c : soft_seeds)
+    if (code[c] == kFree) {
+      code[c] = kReached;
+      queue.push_back(c);
+    }
   for (size_t head = 0; head < queue.size(); ++head) {
     const std::int64_t c = queue[head];
     for (std::int64_t o : offsets)
@@ -97,9 +118,26 @@ Problem build_problem(const volume::Volume& v, Problem reuse) {
         }
         p.diag[c] = std::uint8_t(d);
         for (int comp = 0; comp < 3; ++comp) p.rhs[comp][c] = b[comp];
+        if (d == 0 && screened) {
+          // An isolated soft cell (no unknown or constrained neighbour): still an unknown, but
+          // diag 0 marks non-unknowns everywhere, so it keeps only its target. Rare (a lone
+          // free cell between walls); its screen is dropped so the operator stays consistent.
+          p.screen[size_t(c)] = 0;
+        }
       }
     }
   });
+  if (screened) {
+    for (size_t q = 0; q < soft->cells.size(); ++q) {
+      const std::int64_t idx = soft->cells[q];
+      if (idx < 0 || idx >= g.count() || !v.unknown(idx) || !(soft->weight[q] > 0)) continue;
+      const glm::ivec3 cc = g.coords(idx);
+      const std::int64_t pc = P.at(cc.x, cc.y, cc.z);
+      if (p.diag[size_t(pc)] == 0) continue;
+      const glm::dvec3 t = glm::dvec3(soft->direction[q]) * double(soft->weight[q]);
+      for (int comp = 0; comp < 3; ++comp) p.rhs[comp][size_t(pc)] += t[comp];
+    }
+  }
   return p;
 }
 
@@ -117,6 +155,10 @@ void residual(const Problem& p, const double* b, const double* x, double* r) {
         const int d = dr[i];
         const double s = xr[i - 1] + xr[i + 1] + xr[i - sy] + xr[i + sy] + xr[i - sz] + xr[i + sz];
         r[row + i] = double(std::min(d, 1)) * (b[row + i] - (double(d) * xr[i] - s));
+      }
+      if (!p.screen.empty()) {
+        const double* wr = p.screen.data() + row;
+        for (int i = 1; i <= P.dims.x; ++i) r[row + i] -= wr[i] * xr[i];
       }
     }
   });
@@ -146,6 +188,10 @@ void residual_norms(const Problem& p, const double* const x[3], double r_norm[3]
             const double s =
                 xr[i - 1] + xr[i + 1] + xr[i - sy] + xr[i + sy] + xr[i - sz] + xr[i + sz];
             rr[size_t(i)] = double(std::min(d, 1)) * (br[i] - (double(d) * xr[i] - s));
+          }
+          if (!p.screen.empty()) {
+            const double* wr = p.screen.data() + row;
+            for (int i = 1; i <= P.dims.x; ++i) rr[size_t(i)] -= wr[i] * xr[i];
           }
           for (int i = 1; i <= P.dims.x; ++i) sr += rr[size_t(i)] * rr[size_t(i)];
         } else {

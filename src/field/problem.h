@@ -9,11 +9,17 @@
 // contributes no flux (Neumann), a constrained one is a Dirichlet value. Every vector of the solve
 // is zero at non-unknown cells (ghosts, removed, constrained, unreached), which lets the stencils
 // sum all six neighbours unconditionally; the operator is the identity there.
+//
+// Soft targets (the photos' constraints, field_solve.h SoftTargets) add a screened Poisson term:
+// an unknown i with weight w_i > 0 and unit target t_i gets w_i on its diagonal and w_i t_i on
+// its right-hand side, (L + W) x = W t + Dirichlet terms. A cell with w_i > 0 is an unknown even
+// when no Dirichlet cell reaches it (its own term makes the system nonsingular there).
 #include <cstdint>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "coif/field/field_solve.h"
 #include "coif/volume/volume.h"
 
 namespace coif::field::detail {
@@ -35,6 +41,9 @@ struct Problem {
   Padded grid;
   /// Per padded cell: 0 for a non-unknown, else the number of unknown + constrained neighbours.
   std::vector<std::uint8_t> diag;
+  /// Screening weight w_i per padded cell (soft targets), or empty when there is none; when set
+  /// it is 0 at every cell without a target and the matrix diagonal is diag + screen.
+  std::vector<double> screen;
   /// Right-hand sides for the x, y and z components, per padded cell.
   std::vector<double> rhs[3];
   std::int64_t unknowns = 0;
@@ -44,7 +53,10 @@ struct Problem {
 /// Builds the system of `volume`. Serial BFS for reachability; the rest in parallel. The vectors
 /// of `reuse` (an old system of the same grid) are overwritten instead of allocated: no page
 /// faults for 25 bytes a cell on a re-solve.
-Problem build_problem(const volume::Volume& volume, Problem reuse = {});
+/// `soft` (may be null or empty) adds the screened term above; its cells must be unknowns of the
+/// volume (others are ignored).
+Problem build_problem(const volume::Volume& volume, Problem reuse = {},
+                      const SoftTargets* soft = nullptr);
 
 /// r = b - A x over the padded grid (0 at non-unknowns).
 void residual(const Problem& p, const double* b, const double* x, double* r);

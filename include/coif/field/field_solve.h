@@ -41,6 +41,22 @@ namespace coif::field {
 
 enum class Preconditioner : std::uint8_t { Multigrid, Jacobi };
 
+/// Soft constraints on free cells (the photos' targets, volume/photo_constraints.h): a screened
+/// Poisson term. With W the diagonal of the weights and t the unit targets the solve becomes
+///   (L + W) x = W t + (Dirichlet terms)
+/// with the strokes, scalp and body still hard. A weight w pulls its cell toward t like w
+/// neighbours would (a free cell has up to 6): w = 1 lets the photo matter as much as one
+/// neighbour; the solution at a lone target cell in a uniform field u moves by w/(6 + w) of the
+/// way from u to t. Cells that are not unknowns of the volume are ignored; a cell listed twice
+/// gets the sum of its terms.
+struct SoftTargets {
+  std::vector<std::int64_t> cells;    ///< volume grid indices
+  std::vector<glm::vec3> direction;   ///< unit target per cell
+  std::vector<float> weight;          ///< > 0 per cell
+  bool empty() const { return cells.empty(); }
+  std::size_t size() const { return cells.size(); }
+};
+
 struct FieldOptions {
   Preconditioner preconditioner = Preconditioner::Multigrid;
   double tolerance = 1e-6;      ///< relative residual per component
@@ -64,6 +80,7 @@ struct FieldStats {
   double residual[3] = {0, 0, 0};         ///< true relative residual |b - A x| / |b| at the end
   bool converged = false;
   std::int64_t unknowns = 0;              ///< cells solved for
+  std::int64_t soft_cells = 0;            ///< cells with a soft target (screened term)
   std::int64_t unreached = 0;             ///< free cells sealed off from every constraint
   std::int64_t filled = 0;                ///< cells given a neighbour's direction
   int levels = 0;                         ///< multigrid levels (1 for Jacobi)
@@ -82,6 +99,11 @@ struct FieldStats {
 /// out-of-range options; a solve that stops at max_iterations returns its field with
 /// stats.converged false and a warning. Cancellation through `progress` returns Cancelled.
 Result<OrientationField> solve_field(const volume::Volume& volume, const FieldOptions& options = {},
+                                     FieldStats* r_stats = nullptr,
+                                     Progress& progress = null_progress());
+/// The same with soft targets (may be null).
+Result<OrientationField> solve_field(const volume::Volume& volume, const SoftTargets* soft,
+                                     const FieldOptions& options = {},
                                      FieldStats* r_stats = nullptr,
                                      Progress& progress = null_progress());
 
@@ -115,6 +137,11 @@ class FieldSolver {
   FieldSolver& operator=(FieldSolver&&) noexcept;
 
   Result<OrientationField> solve(const volume::Volume& volume,
+                                 Progress& progress = null_progress());
+  /// With soft targets (null or empty: none). The hierarchy is reused only while the cells'
+  /// kinds and the weights stay the same; warm starts work as without targets, but the local
+  /// box correction is skipped when there are targets.
+  Result<OrientationField> solve(const volume::Volume& volume, const SoftTargets* soft,
                                  Progress& progress = null_progress());
   /// The last solve's unnormalised solution, grid.count() vectors: the solved value at every
   /// unknown cell, 0 elsewhere (constrained cells hold their Dirichlet value in the volume).
