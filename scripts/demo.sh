@@ -27,6 +27,17 @@ mkdir -p "$OUT"
 "$COIF" render "$OUT/long_straight.glb" --out "$OUT/long_straight_front.png" --width 512 \
   --height 512 --camera front
 
+# The examples from the fidelity suite (assets/examples/<style>/, made by
+# scripts/make-fidelity-examples.sh: photos of a ground-truth groom, strokes traced on them):
+# each built to glTF and rendered with its own lights and hair colour.
+for project in "$COIF_ROOT"/assets/examples/*/*.coif; do
+  name=$(basename "$project" .coif)
+  [ "$name" = long_straight ] && continue
+  "$COIF" check "$project"
+  "$COIF" build "$project" --out "$OUT/$name.glb"
+  "$COIF" render "$project" --out "$OUT/${name}_three_quarter.png" --width 512 --height 512
+done
+
 echo
 echo "coif: results are in $OUT:"
 ls -l "$OUT"
