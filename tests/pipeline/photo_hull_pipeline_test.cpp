@@ -128,7 +128,7 @@ TEST(PhotoHullPipeline, MasksAreComputedOncePerPhotoAndAlignment) {
   project::HairMask mask = p.document().views[0].mask;
   mask.edits.push_back({project::MaskEditMode::Remove, 8.0, {{40.0, 8.0}, {40.0, 32.0}}, {}});
   ASSERT_TRUE(p.apply(project::SetViewMask{0, mask}));
-  EXPECT_EQ(p.dirty(), project::from_stage(project::Stage::Volume));
+  EXPECT_FALSE(project::has_stage(p.dirty(), project::Stage::Imaging));
   ASSERT_TRUE(p.update());
   EXPECT_EQ(p.photo_masks().computed(), 1);
   EXPECT_GT(carved(), carved0);

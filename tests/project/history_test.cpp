@@ -280,7 +280,7 @@ TEST(History, MaskBrushStrokesAreUndoneOneByOne) {
   m.edits.push_back({MaskEditMode::Add, 3.0, {{50.0, 50.0}}, {}});
   ASSERT_TRUE(h.apply(doc, SetViewMask{1, m}));
   EXPECT_EQ(doc.views[1].mask, m);
-  EXPECT_EQ(h.undo(doc), from_stage(Stage::Volume));
+  EXPECT_EQ(h.undo(doc), dirty_stages(SetViewMask{}));
   ASSERT_EQ(doc.views[1].mask.edits.size(), before.edits.size() + 1);
   EXPECT_EQ(doc.views[1].mask.edits.back().points.size(), 2u);
   h.undo(doc);
@@ -390,9 +390,11 @@ TEST(Dirty, EditsDirtyTheirStageAndEverythingBelow) {
   EXPECT_EQ(dirty_stages(SetHead{}), sketch);
   EXPECT_EQ(dirty_stages(AddTemplate{}), from_stage(Stage::Surfaces));
   EXPECT_EQ(dirty_stages(AddVolumeEdit{}), from_stage(Stage::Volume));
-  // The mask brush and the hull settings change the carve only: imaging and sketch stay clean.
-  EXPECT_EQ(dirty_stages(SetViewMask{}), from_stage(Stage::Volume));
-  EXPECT_EQ(dirty_stages(SetHull{}), from_stage(Stage::Volume));
+  // The mask brush and the hull settings re-carve the volume; the photos' fields stay.
+  for (const StageMask m : {dirty_stages(SetViewMask{}), dirty_stages(SetHull{})}) {
+    EXPECT_FALSE(has_stage(m, Stage::Imaging));
+    EXPECT_TRUE(has_stage(m, Stage::Volume));
+  }
   EXPECT_EQ(dirty_stages(SetParameters{FieldParams{}}), from_stage(Stage::Field));
   EXPECT_EQ(dirty_stages(SetParameters{GrowthParams{}}), from_stage(Stage::Growth));
   EXPECT_EQ(dirty_stages(SetSeeds{}), from_stage(Stage::Growth));

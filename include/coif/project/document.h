@@ -35,7 +35,7 @@
 //                     "rotate": [0,0,0], "scale": [1,1,1]}, "params": {}} ],
 //     "volume": {"cell_size": 1.0, "bounds": {"mode": "auto", "margin": 2.0} |
 //                {"mode": "explicit", "min": [x,y,z], "max": [x,y,z]},
-//                "hull": {"enabled": true, "margin": 1.0}, "edits": [...]},
+//                "hull": {"enabled": true, "margin": 2.0}, "edits": [...]},
 //     "parameters": {"imaging": {...}, "field": {...}, "growth": {...}, "render": {...}},
 //     "seeds": {"project": 1, "growth": n (optional)},
 //     "styling": [ {"tool": "cut" (req), "params": {}, "seed": n (optional),
@@ -278,7 +278,10 @@ struct VolumeEdit {
 /// view with a usable mask are walls (volume::kCarved), before the pruning edits.
 struct Hull {
   bool enabled = true;   ///< "enabled"
-  double margin = 1.0;   ///< "margin": cm the masks are dilated by before carving, [0, 50]
+  /// "margin": cm the masks are dilated by before carving, [0, 50]. Two cells at 1 cm: a cell
+  /// is judged by its centre, and an estimated mask's outline is a few pixels off; less carves
+  /// into the hair's own outline (on the example, tufts at the crown where strands meet it).
+  double margin = 2.0;
   Extras extras;
   bool operator==(const Hull&) const = default;
 };

@@ -54,7 +54,7 @@ struct HullResult {
 
 /// Marks every cell outside the hull kCarved (see the header comment). `margin_cm` dilates the
 /// hair regions (a cell is kept when some hair pixel lies within margin_cm of its projected
-/// centre, in head-view cm); about one cell keeps the cells the hair's outline cuts. Clears any
+/// centre, in head-view cm); a cell or two keeps the cells the hair's outline cuts. Clears any
 /// kCarved mark first, so it can be re-run on the same volume.
 HullResult carve_photo_hull(Volume& volume, std::span<const HullView> views, double margin_cm);
 
