@@ -49,6 +49,7 @@ inline constexpr RealRange kUvRadius{0.0, 2.0, true, false, "a uv radius", ""};
 inline constexpr RealRange kBrushRadius{0.0, 2000.0, true, false, "a brush radius", " px"};
 inline constexpr RealRange kHullMargin{0.0, 50.0, false, false, "a hull margin", " cm"};
 inline constexpr RealRange kYaw{-360.0, 360.0, false, false, "a yaw angle", " degrees"};
+inline constexpr RealRange kPhotoWeight{0.0, 20.0, false, false, "a photo weight", ""};
 
 inline constexpr int kMaxStrokePoints = 10000;
 inline constexpr int kMaxMaskEditPoints = 100000;

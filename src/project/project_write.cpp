@@ -108,6 +108,8 @@ Json write(const View& v) {
   if (v.side == ViewSide::Other) j["yaw"] = v.yaw;
   j["alignment"] = write(v.alignment);
   Json strokes = Json::array();
+  // Written only when set, so files saved before the photo weight existed round-trip unchanged.
+  if (v.photo_weight != kDefaultPhotoWeight) j["photo_weight"] = v.photo_weight;
   for (const Stroke& s : v.strokes) strokes.push_back(write(s));
   j["strokes"] = std::move(strokes);
   Json mask = Json::object();

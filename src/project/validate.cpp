@@ -156,6 +156,7 @@ void check_views(Checker& c, const Document& d) {
                                          "side \"{}\"; set it to 0 or the side to \"other\"",
                                          v.yaw, to_string(v.side)));
     }
+    c.real(key(vp, "photo_weight"), v.photo_weight, limits::kPhotoWeight);
     const std::string ap = key(vp, "alignment");
     c.real(key(ap, "scale"), v.alignment.scale, limits::kScale);
     c.real(key(ap, "rotation"), v.alignment.rotation, limits::kRotation);

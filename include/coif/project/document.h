@@ -163,6 +163,9 @@ struct HairMask {
   bool operator==(const HairMask&) const = default;
 };
 
+/// The default per-view photo weight (View::photo_weight).
+inline constexpr double kDefaultPhotoWeight = 1.0;
+
 struct View {
   std::string photo;                   ///< "photo": image path, relative to the project file
   ViewSide side = ViewSide::Front;     ///< "side"
@@ -170,6 +173,10 @@ struct View {
   Alignment alignment;                 ///< "alignment"
   std::vector<Stroke> strokes;         ///< "strokes"
   HairMask mask;                       ///< "mask"
+  /// "photo_weight": how strongly the photo's 2D orientation pulls the visible layer of the 3D
+  /// field (field/photo_constraints.h), per confident pixel, in neighbours' worth; 0 disables.
+  /// Range limits::kPhotoWeight; the default was chosen on the fidelity suite.
+  double photo_weight = kDefaultPhotoWeight;
   Extras extras;
   bool operator==(const View&) const = default;
 };
