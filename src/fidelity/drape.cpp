@@ -25,8 +25,8 @@ dvec3 body_normal(const dvec3& p) {
 
 dvec3 push_out(dvec3 p, double clearance) {
   // The distance is a bound (|grad| <= 1), so one step along the normal may fall short where
-  // primitives blend; a few iterations converge.
-  for (int it = 0; it < 6; ++it) {
+  // primitives blend; a few iterations converge (more from deep inside).
+  for (int it = 0; it < 16; ++it) {
     const double d = body_distance(p);
     if (d >= clearance) break;
     p += (clearance - d + 1e-3) * body_normal(p);

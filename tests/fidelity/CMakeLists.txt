@@ -3,5 +3,6 @@ coif_add_test(fidelity_tests
   LIBS coif::fidelity)
 # The suite itself: grooms, tracing and the runner end to end (lavapipe, validation layer).
 coif_add_test(fidelity_suite_tests
-  SOURCES groom_test.cpp trace_test.cpp suite_test.cpp examples_test.cpp ../render/vulkan_test_env.cpp
+  SOURCES drape_test.cpp groom_test.cpp trace_test.cpp suite_test.cpp examples_test.cpp
+          ../render/vulkan_test_env.cpp
   LIBS coif::fidelity coif::sketch coif::pipeline OpenImageIO::OpenImageIO)
