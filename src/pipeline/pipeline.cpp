@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "coif/core/log.h"
+#include "coif/field/photo_constraints.h"
 #include "coif/growth/growth_settings.h"
 #include "coif/volume/head_body.h"
 #include "coif/pipeline/photo_masks.h"
@@ -17,7 +18,10 @@
 #include "coif/volume/voxelize.h"
 
 #if COIF_PIPELINE_HAS_SURFACES
+#include "coif/sketch/alignment.h"
 #include "coif/sketch/sketch.h"
+#include "coif/sketch/stroke_spline.h"
+#include "coif/sketch/view_frame.h"
 #include "coif/surfaces/build.h"
 #include "coif/surfaces/templates.h"
 #endif
@@ -117,6 +121,12 @@ struct Pipeline::Impl {
   PhotoMasks masks;  // the hull's hair masks, cached per photo across updates
 
   field::FieldSolver solver;
+  // The solve with the photos' soft targets (its own solver: the screened system has its own
+  // hierarchy, and both warm-start from their own last solution).
+  field::FieldSolver photo_solver;
+  // Orientation fields the imaging stage skipped (views without strokes that need snapping)
+  // but the photo constraints read; dropped with the imaging stage's.
+  std::vector<imaging::OrientationField> photo_fields;
   std::optional<project::FieldParams> solver_params;
   std::optional<field::OrientationField> field;
 
@@ -145,7 +155,10 @@ struct Pipeline::Impl {
   }
 
   void drop_from(Stage s) {
-    if (s <= Stage::Imaging) fields.clear();
+    if (s <= Stage::Imaging) {
+      fields.clear();
+      photo_fields.clear();
+    }
 #if COIF_PIPELINE_HAS_SURFACES
     if (s <= Stage::Sketch) sketch.reset();
     if (s <= Stage::Surfaces) surfaces.clear();
@@ -286,22 +299,102 @@ struct Pipeline::Impl {
     return {};
   }
 
+  // The photo constraints' view of each aligned photo whose hull mask is used and whose photo
+  // weight is above 0 (field/photo_constraints.h). The views keep pointers into `fields`,
+  // `photo_fields` and the masks: use them before those change.
+  Result<std::vector<field::PhotoView>> photo_views(Progress& progress) {
+    std::vector<field::PhotoView> out;
+#if COIF_PIPELINE_HAS_SURFACES
+    if (!doc.volume.hull.enabled) return out;   // no hull: no visible layer to constrain
+    const auto& states = masks.states();
+    photo_fields.resize(doc.views.size());
+    for (std::size_t i = 0; i < doc.views.size() && i < states.size(); ++i) {
+      const project::View& view = doc.views[i];
+      const imaging::HairMask* mask = masks.mask(i);
+      if (view.photo_weight <= 0 || !states[i].used || mask == nullptr) continue;
+      const imaging::OrientationField* of =
+          i < fields.size() && !fields[i].empty() ? &fields[i] : nullptr;
+      if (of == nullptr) {
+        if (progress.cancelled()) return cancelled();
+        if (photo_fields[i].empty()) {
+          auto photo = sketch::load_view_photo(doc, i);
+          if (!photo) return photo.error();
+          auto computed = imaging::compute_photo_orientation_field(
+              *photo, sketch::orientation_params(doc.parameters.imaging));
+          if (!computed) {
+            computed.error().prepend(fmt::format("views[{}]", i));
+            return computed.error();
+          }
+          photo_fields[i] = std::move(*computed);
+        }
+        of = &photo_fields[i];
+      }
+      if (of->width != mask->width || of->height != mask->height) continue;
+      auto fit = sketch::resolve_alignment(view.alignment, fmt::format("views[{}].alignment", i));
+      if (!fit) return fit.error();
+      const project::Alignment& a = fit->alignment;
+      const sketch::ViewFrame frame = sketch::view_frame(view);
+      // World -> photo pixel is affine (frame, then alignment): read off the origin and axes.
+      auto px = [&](const glm::dvec3& p) {
+        const glm::dvec3 q = sketch::to_view(frame, p);
+        return project::head_to_photo(a, {q.x, q.y});
+      };
+      field::PhotoView pv;
+      const glm::dvec2 o = px(glm::dvec3(0.0));
+      const glm::dvec2 ex = px({1, 0, 0}) - o, ey = px({0, 1, 0}) - o, ez = px({0, 0, 1}) - o;
+      pv.to_x = {ex.x, ey.x, ez.x};
+      pv.to_y = {ex.y, ey.y, ez.y};
+      pv.offset = o;
+      pv.toward = frame.toward;
+      pv.width = of->width;
+      pv.height = of->height;
+      pv.angle = of->angle;
+      pv.confidence = of->confidence;
+      pv.mask = mask->pixels;
+      pv.weight = view.photo_weight;
+      pv.name = fmt::format("views[{}] ({})", i, view.photo);
+      out.push_back(std::move(pv));
+    }
+#else
+    (void)progress;
+#endif
+    return out;
+  }
+
   Status run_field(Progress& progress) {
     if (!solver_params || !(*solver_params == doc.parameters.field)) {
       field::FieldOptions o = field_options(doc.parameters.field);
       solver.set_options(o);
+      photo_solver.set_options(o);
       solver_params = doc.parameters.field;
     }
+    // First the strokes, scalp and body alone: the photos' targets take their signs from it.
     auto f = solver.solve(*volume, progress);
     if (!f) return f.error();
+    const field::FieldSolver* used = &solver;
+    field::PhotoConstraintStats pst;
+    auto views = photo_views(progress);
+    if (!views) return views.error();
+    if (!views->empty()) {
+      auto targets = field::photo_constraints(*volume, *views, &*f, {}, &pst);
+      if (!targets) return targets.error();
+      if (!targets->empty()) {
+        auto g = photo_solver.solve(*volume, &*targets, progress);
+        if (!g) return g.error();
+        f = std::move(g);
+        used = &photo_solver;
+      }
+    }
     field = std::move(*f);
-    const field::FieldStats& st = solver.stats();
+    const field::FieldStats& st = used->stats();
     reports[int(PipelineStage::Field)].sizes = {
         {"unknowns", double(st.unknowns)},
         {"iterations", double(std::max({st.iterations[0], st.iterations[1], st.iterations[2]}))},
         {"levels", double(st.levels)},
         {"converged", st.converged ? 1.0 : 0.0},
-        {"warm", st.warm ? 1.0 : 0.0}};
+        {"warm", st.warm ? 1.0 : 0.0},
+        {"photo_views", double(views->size())},
+        {"photo_cells", double(pst.cells)}};
     return {};
   }
 
