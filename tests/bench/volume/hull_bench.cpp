@@ -1,6 +1,7 @@
 // coif_bench_hull: what the visual hull costs on the bundled example (three 640 px photos,
 // 1 cm cells, the automatic box).
-//   BM_SegmentHair/N     one photo's grabCut mask (imaging::segment_hair) at N px long side:
+//   BM_SegmentHair/N/I   one photo's grabCut mask (imaging::segment_hair) at N px long side
+//                        and I iterations (the default: 384, 3):
 //                        the cost of a cache miss (a new photo, alignment or strokes).
 //   BM_VolumeStage/H     the pipeline's volume stage alone (mark it dirty, update) with the
 //                        hull off (H = 0, the baseline) or on (H = 1) and the masks cached, as
@@ -45,7 +46,7 @@ void BM_SegmentHair(benchmark::State& state) {
     benchmark::DoNotOptimize(m->pixels.data());
   }
 }
-BENCHMARK(BM_SegmentHair)->ArgsProduct({{160, 256, 512}, {2, 4}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SegmentHair)->ArgsProduct({{256, 384, 512}, {3}})->Unit(benchmark::kMillisecond);
 
 // The parts of BM_SegmentHair at 512 px: the orientation field, the texture region.
 void BM_SegmentParts(benchmark::State& state) {
