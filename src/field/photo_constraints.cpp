@@ -12,11 +12,28 @@
 namespace coif::field {
 namespace {
 
+// Sign-free sums: the photo gives lines, not vectors, so views and samples are combined as
+// structure tensors sum(w t t^T) and the sign is chosen afterwards for the whole layer.
 struct Accum {
-  glm::dvec3 sum_wt{0.0};   // sum of weight * sign-aligned target
-  double sum_w = 0;
+  glm::dmat3 tensor{0.0};
+  glm::dvec3 first{0.0};    // a sample's line: the power iteration's start
   int count = 0;
 };
+
+// The principal eigenvector of a symmetric positive semi-definite 3x3 matrix (power iteration
+// from `start`, which lies near it: the matrices here are sums of nearly parallel lines) and its
+// eigenvalue.
+glm::dvec3 principal(const glm::dmat3& m, glm::dvec3 start, double& r_value) {
+  glm::dvec3 v = start;
+  for (int it = 0; it < 32; ++it) {
+    const glm::dvec3 w = m * v;
+    const double l = glm::length(w);
+    if (!(l > 1e-300)) break;
+    v = w / l;
+  }
+  r_value = glm::dot(v, m * v);
+  return v;
+}
 
 // The entry and exit parameters of the line p0 + t dir through the box [lo, hi]; false when it
 // misses.
@@ -54,6 +71,73 @@ glm::dvec3 outward_normal(const volume::Volume& v, const glm::ivec3& c) {
       }
   const double len = glm::length(n);
   return len > 1e-9 ? n / len : glm::dvec3(0.0);
+}
+
+// Signs for the layer's lines. The reference (the prior's direction, or gravity where there is
+// none) decides only where it is clearly not perpendicular to the line (|cos| >= 0.5: hair on
+// the sides runs down, and the strokes-and-scalp field agrees); elsewhere, on the crown where
+// the lines are level and the scalp's field is radial, a sign is carried from neighbour to
+// neighbour across the layer (breadth first from the confident cells, in cell order, each cell
+// agreeing with the sum of its already-signed 26 neighbours), since the hair's direction turns
+// smoothly over the head. Cells no confident cell reaches take the reference's sign.
+void orient_lines(const volume::Grid& g, const std::vector<std::int64_t>& cells,
+                  std::vector<glm::dvec3>& lines, const OrientationField* prior,
+                  const glm::dvec3& gravity) {
+  const size_t n = cells.size();
+  std::unordered_map<std::int64_t, size_t> slot;
+  slot.reserve(n);
+  for (size_t q = 0; q < n; ++q) slot[cells[q]] = q;
+  auto ref = [&](size_t q) {
+    if (prior != nullptr) {
+      const glm::dvec3 pr(prior->direction[size_t(cells[q])]);
+      if (glm::length(pr) > 0.5) return pr;
+    }
+    return gravity;
+  };
+  std::vector<std::uint8_t> fixed(n, 0);
+  std::vector<size_t> queue;
+  queue.reserve(n);
+  auto fix_by_ref = [&](size_t q) {
+    if (glm::dot(lines[q], ref(q)) < 0) lines[q] = -lines[q];
+    fixed[q] = 1;
+    queue.push_back(q);
+  };
+  for (size_t q = 0; q < n; ++q)
+    if (std::abs(glm::dot(lines[q], ref(q))) >= 0.5) fix_by_ref(q);
+  size_t head = 0;
+  auto flood = [&]() {
+    for (; head < queue.size(); ++head) {
+      const glm::ivec3 c = g.coords(cells[queue[head]]);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const glm::ivec3 nc = c + glm::ivec3(dx, dy, dz);
+            if (!g.contains(nc)) continue;
+            const auto it = slot.find(g.index(nc));
+            if (it == slot.end() || fixed[it->second]) continue;
+            const size_t j = it->second;
+            // Agree with every signed neighbour of j, not only the one that reached it.
+            glm::dvec3 sum(0.0);
+            for (int ez = -1; ez <= 1; ++ez)
+              for (int ey = -1; ey <= 1; ++ey)
+                for (int ex = -1; ex <= 1; ++ex) {
+                  const glm::ivec3 mc = nc + glm::ivec3(ex, ey, ez);
+                  if (!g.contains(mc)) continue;
+                  const auto jt = slot.find(g.index(mc));
+                  if (jt != slot.end() && fixed[jt->second]) sum += lines[jt->second];
+                }
+            if (glm::dot(lines[j], sum) < 0) lines[j] = -lines[j];
+            fixed[j] = 1;
+            queue.push_back(j);
+          }
+    }
+  };
+  flood();
+  for (size_t q = 0; q < n; ++q)
+    if (!fixed[q]) {
+      fix_by_ref(q);
+      flood();
+    }
 }
 
 }  // namespace
@@ -162,24 +246,16 @@ Result<SoftTargets> photo_constraints(const volume::Volume& v, std::span<const P
         const double nt = std::max(glm::dot(n, toward), 1e-3);
         const double b = std::clamp(-glm::dot(e, n) / nt, -o.max_depth_slope, o.max_depth_slope);
         glm::dvec3 target = glm::normalize(e + b * toward);
-        glm::dvec3 ref = gravity;
-        if (use_prior) {
-          const glm::dvec3 pr(prior->direction[size_t(hit)]);
-          if (glm::length(pr) > 0.5) ref = pr;
-        }
-        double s = glm::dot(target, ref);
-        if (s == 0) s = glm::dot(target, gravity);
-        if (s < 0) target = -target;
         Accum& acc = mine[hit];
         const double w = double(conf) * view.weight;
-        acc.sum_wt += w * target;
-        acc.sum_w += w;
+        acc.tensor += w * glm::outerProduct(target, target);
+        if (acc.count == 0) acc.first = target;
         acc.count += 1;
       }
     for (const auto& [cell, acc] : mine) {
       Accum& t = total[cell];
-      t.sum_wt += acc.sum_wt / double(acc.count);   // the view's mean weight times its mean target
-      t.sum_w += acc.sum_w / double(acc.count);
+      t.tensor += acc.tensor / double(acc.count);   // the view's mean
+      if (t.count == 0) t.first = acc.first;
       t.count += 1;
       ++view_cells;
     }
@@ -192,15 +268,19 @@ Result<SoftTargets> photo_constraints(const volume::Volume& v, std::span<const P
   for (const auto& [cell, acc] : total) cells.push_back(cell);
   std::sort(cells.begin(), cells.end());
   SoftTargets out;
+  std::vector<glm::dvec3> lines;
   for (std::int64_t cell : cells) {
     const Accum& acc = total[cell];
-    const double len = glm::length(acc.sum_wt);
-    if (!(len > 1e-9)) continue;
+    double value = 0;
+    const glm::dvec3 d = principal(acc.tensor, acc.first, value);
+    if (!(value > 1e-9)) continue;
     out.cells.push_back(cell);
-    out.direction.push_back(glm::vec3(acc.sum_wt / len));
-    out.weight.push_back(float(len));
+    lines.push_back(d);
+    out.weight.push_back(float(value));
     if (acc.count > 1) ++st.shared;
   }
+  orient_lines(g, out.cells, lines, use_prior ? prior : nullptr, gravity);
+  for (const glm::dvec3& d : lines) out.direction.push_back(glm::vec3(d));
   st.cells = std::int64_t(out.cells.size());
   if (r_stats != nullptr) *r_stats = st;
   return out;

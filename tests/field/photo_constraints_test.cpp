@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -122,8 +123,24 @@ TEST(PhotoConstraints, TargetsProjectOntoThePhotosOrientationOnTheVisibleLayer) 
   ASSERT_GT(counted, 100);
   EXPECT_LT(sum / counted, 4.0) << "mean image-angle error, degrees";
   EXPECT_LT(tangent / counted, 0.3) << "mean |cos| to the sphere's normal";
-  // Without a prior the sign follows gravity.
-  for (const glm::vec3& d : t->direction) EXPECT_LE(d.y, 1e-6f);
+  // Without a prior the sign follows gravity where the line is clearly not level.
+  for (const glm::vec3& d : t->direction) {
+    if (std::abs(d.y) >= 0.5f) EXPECT_LT(d.y, 0.0f);
+  }
+  // Where gravity cannot tell (level lines), the sign is carried across the layer: neighbouring
+  // targets do not flip against each other (the swirl turns smoothly; a flip would cancel).
+  std::map<std::int64_t, glm::vec3> by_cell;
+  for (size_t q = 0; q < t->size(); ++q) by_cell[t->cells[q]] = t->direction[q];
+  int pairs = 0, flips = 0;
+  for (const auto& [cell, d] : by_cell)
+    for (std::int64_t o : {std::int64_t(1), std::int64_t(v.grid.dims.x)}) {
+      const auto it = by_cell.find(cell + o);
+      if (it == by_cell.end()) continue;
+      ++pairs;
+      if (glm::dot(d, it->second) < -0.2f) ++flips;
+    }
+  ASSERT_GT(pairs, 200);
+  EXPECT_LE(flips, pairs / 50) << flips << " of " << pairs << " neighbouring targets flip";
 }
 
 TEST(PhotoConstraints, SignFollowsThePriorAndTwoViewsCombine) {

@@ -5,17 +5,20 @@
 // confident orientation, the pixel's view ray (orthographic, along the view axis) is walked from
 // the camera through the volume; the first cell that is not a wall (carved by the photo hull or
 // deleted) is the cell the photo sees:
-//   - a free cell gets a target: the direction in the hair's tangent plane there (normal from the
-//     wall and out-of-box cells around it, i.e. toward the empty space the photo looks through)
-//     whose projection onto the photo is the photo's 2D orientation, with its depth slope capped
-//     (at the silhouette the tangent plane contains the view axis and the photo says little
-//     about depth); the sign, free in the photo, agrees with `prior` (the stroke-and-scalp
-//     solution) at that cell, or with gravity where there is none;
+//   - a free cell gets a target line: the direction in the hair's tangent plane there (normal
+//     from the wall and out-of-box cells around it, i.e. toward the empty space the photo looks
+//     through) whose projection onto the photo is the photo's 2D orientation, with its depth
+//     slope capped (at the silhouette the tangent plane contains the view axis and the photo
+//     says little about depth);
 //   - a constrained cell (stroke surface, scalp, skin) or a body cell ends the ray with no
 //     target: hard data wins, and a ray that meets the body first saw skin or hair lying on it.
-// Per view the samples in one cell are averaged (weight confidence * the view's photo weight);
-// cells seen by several views sum the views' sign-aligned weighted means, so the target is their
-// weighted average and the weight is the length of that sum (views that disagree weaken it).
+// Lines are combined sign-free, as structure tensors: per view the mean of w t t^T over its
+// samples in the cell (w = confidence * the view's photo weight), summed over the views; the
+// target is the principal eigenvector, its weight the eigenvalue (views that disagree weaken
+// it). The sign, free in the photo, comes from `prior` (the stroke-and-scalp solution), or
+// gravity where there is none, where the line is clearly not perpendicular to it (|cos| >= 0.5),
+// and elsewhere (the crown, where the lines are level and the scalp's field radial) is carried
+// across the layer from neighbour to neighbour, since hair turns smoothly over the head.
 // Needs no image library: the pipeline hands in each view's camera, mask and field as arrays.
 #include <cstdint>
 #include <span>
