@@ -109,6 +109,13 @@ constexpr int kStepTries = 4;
 // from where the strand was kStuckSteps steps ago.
 constexpr int kStuckSteps = 8;
 constexpr double kStuckFraction = 0.25;
+// A wall met within 30 degrees of head-on (the step's part along it below sin 30 degrees) is a
+// face the hair ends at, not one it flows along: the strand slides at most kHeadOnCells cells
+// along such walls (enough to slip past an edge it meets near it) before it ends there. Without
+// the limit, hair falling onto the photo hull's bottom or a pruned floor would spread over it
+// as a flat shelf.
+constexpr double kGlancing = 0.5;
+constexpr double kHeadOnCells = 5.0;
 
 glm::dvec3 unit_or(const glm::dvec3& v, const glm::dvec3& fallback) {
   const double len = glm::length(v);
@@ -188,10 +195,11 @@ std::optional<glm::ivec3> wall_crossed(const volume::Volume& v, const glm::dvec3
   return std::nullopt;
 }
 
-// The step from p (cell cp) along dir would end in, or pass through, wall cell cq: a direction that runs along the
-// wall, or nullopt when none is left. `attempt` 0 uses the wall's normal from the wall cells
-// around cp; later attempts remove, in turn, each axis whose crossed cell face leads into a
-// wall (corners, and where the neighbourhood normal cancels).
+// The step from p (cell cp) along dir would end in, or pass through, wall cell cq: a direction
+// that runs along the wall (not normalised: its length says how glancing the step was), or
+// nullopt when none is left. `attempt` 0 uses the wall's normal from the wall cells around cp;
+// later attempts remove, in turn, each axis whose crossed cell face leads into a wall (corners,
+// and where the neighbourhood normal cancels).
 std::optional<glm::dvec3> wall_slide(const volume::Volume& v, const glm::ivec3& cp,
                                      const glm::ivec3& cq, const glm::dvec3& dir, int attempt) {
   const volume::Grid& g = v.grid;
@@ -203,7 +211,8 @@ std::optional<glm::dvec3> wall_slide(const volume::Volume& v, const glm::ivec3& 
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const glm::ivec3 o(dx, dy, dz);
-          if (o != glm::ivec3(0) && is_wall(cp + o)) n -= glm::dvec3(o) / glm::length(glm::dvec3(o));
+          if (o != glm::ivec3(0) && is_wall(cp + o))
+            n -= glm::dvec3(o) / glm::length(glm::dvec3(o));
         }
     if (glm::length(n) > 1e-9) {
       n = glm::normalize(n);
@@ -225,7 +234,7 @@ std::optional<glm::dvec3> wall_slide(const volume::Volume& v, const glm::ivec3& 
     if (t == before && smallest >= 0) t[smallest] = 0;
   }
   if (glm::length(t) < 0.1) return std::nullopt;
-  return glm::normalize(t);
+  return t;  // |t| = sin of the step's angle to the wall's normal (dir is unit)
 }
 
 }  // namespace
@@ -238,6 +247,38 @@ double length_jitter_factor(const GrowOptions& o, std::uint64_t index) {
   RandomStream rng(o.seed + 0x6c656e677468ull, index);
   return 1.0 - o.length_jitter * rng.uniform();
 }
+
+double wall_trim_fraction(const GrowOptions& o, std::uint64_t index) {
+  if (!(o.length_jitter > 0)) return 0.0;
+  RandomStream rng(o.seed + 0x6c656e677468ull, index);
+  rng.next();  // the length factor's draw
+  return o.length_jitter * rng.uniform();
+}
+
+namespace {
+
+// Cuts `trim` cm off the end of the polyline (keeping at least its first segment's start and
+// `keep` cm); the new end lies on the old last kept segment, so it is as far from the body and
+// walls as that segment. Returns the length removed.
+double trim_end(std::vector<glm::dvec3>& poly, double trim, double keep) {
+  double total = 0;
+  for (std::size_t i = 1; i < poly.size(); ++i) total += glm::length(poly[i] - poly[i - 1]);
+  trim = std::min(trim, total - keep);
+  if (!(trim > 0)) return 0;
+  double left = trim;
+  while (poly.size() > 2) {
+    const double seg = glm::length(poly.back() - poly[poly.size() - 2]);
+    if (seg > left) break;
+    left -= seg;
+    poly.pop_back();
+  }
+  const glm::dvec3 a = poly[poly.size() - 2], b = poly.back();
+  const double seg = glm::length(b - a);
+  if (seg > 0 && left > 0) poly.back() = a + (b - a) * ((seg - left) / seg);
+  return trim;
+}
+
+}  // namespace
 
 // field::sample_neighbourhood's rule (Gaussian weights exp(-|p - c|^2 / h^2) over the 3x3x3
 // cells around p's cell, cells with their own direction only, normalised; trilinear where the
@@ -301,7 +342,8 @@ Result<StrandGrower> StrandGrower::create(const head::HeadModel& head,
   return grower;
 }
 
-std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) const {
+std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target,
+                                              double wall_trim) const {
   if (!(target > 0)) return std::nullopt;
   const volume::Grid& g = volume_->grid;
   const glm::dvec3 root = f.point + options_.root_offset * f.normal;
@@ -317,6 +359,8 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
   // to its tangent plane, so the next step starts there instead of striking the skin again
   // (half the ray casts where hair rests on the shoulders).
   std::optional<glm::dvec3> contact;
+  // How far the strand has slid along walls it met head-on, since it last stepped clear of one.
+  double head_on_run = 0;
   GrownStrand out;
   double travelled = 0;
   bool stopped = false;
@@ -324,6 +368,7 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
     const double h = std::min(step, target - travelled);
     const glm::ivec3 cp = g.cell_of(p);  // inside the grid: p was accepted
     glm::dvec3 dir = d, q(0.0);
+    bool head_on = false, wall_hit = false;
     if (contact && glm::dot(dir, *contact) < 0) {
       const glm::dvec3 t = dir - glm::dot(dir, *contact) * *contact;
       if (glm::length(t) > 0.1) dir = glm::normalize(t);
@@ -348,8 +393,9 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
         if (!options_.deflect) break;
         const auto t = wall_slide(*volume_, cp, *wall, dir, wall_attempt++);
         if (!t) break;
-        dir = *t;
-        deflected = out.slid_wall = true;
+        head_on = head_on || glm::length(*t) < kGlancing;
+        dir = glm::normalize(*t);
+        deflected = wall_hit = out.slid_wall = true;
         continue;
       }
       if ((near_[g.index(cp)] || near_[iq]) &&
@@ -369,9 +415,11 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
       break;
     }
     if (stopped) break;
-    if (!free || (deflected && poly.size() > std::size_t(kStuckSteps) &&
-                  glm::length(q - poly[poly.size() - kStuckSteps]) <
-                      kStuckFraction * kStuckSteps * step)) {
+    head_on_run = head_on ? head_on_run + h : (wall_hit ? head_on_run : 0.0);
+    if (!free || head_on_run > kHeadOnCells * g.cell ||
+        (deflected && poly.size() > std::size_t(kStuckSteps) &&
+         glm::length(q - poly[poly.size() - kStuckSteps]) <
+             kStuckFraction * kStuckSteps * step)) {
       out.stop = blocked;
       break;
     }
@@ -386,6 +434,10 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target) 
     const double len = glm::length(next);
     if (len > 1e-9) d = next / len;
   }
+  // Ends stuck at a wall would all lie on its surface (the hull's, a pruned region's): cut each
+  // back by its own amount so they are feathered like ends grown to length.
+  if (out.stop == GrowStop::Wall && wall_trim > 0 && poly.size() >= 2)
+    travelled -= trim_end(poly, wall_trim, std::min(travelled, step));
   out.steps = std::int64_t(poly.size()) - 1;
   if (poly.size() < 2) return std::nullopt;
   out.length = travelled;
@@ -428,10 +480,12 @@ Result<Strands> grow_strands(const head::HeadModel& head, const volume::Volume& 
   parallel_for_dynamic(0, n, [&](std::int64_t s) {
     if (progress.cancelled()) return;
     const Follicle& f = follicles[s];
-    const double target = options.length * double(length_map.sample(f.uv)) *
-                          length_jitter_factor(options, std::uint64_t(s));
+    const double full = options.length * double(length_map.sample(f.uv));
+    const double target = full * length_jitter_factor(options, std::uint64_t(s));
     if (!(target > 0)) bald.fetch_add(1, std::memory_order_relaxed);
-    else grown[std::size_t(s)] = grower.grow(f, target);
+    else
+      grown[std::size_t(s)] =
+          grower.grow(f, target, full * wall_trim_fraction(options, std::uint64_t(s)));
     const std::int64_t k = done.fetch_add(1, std::memory_order_relaxed) + 1;
     if ((k & 1023) == 0) progress.update(double(k) / double(n));
   });

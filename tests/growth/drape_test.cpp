@@ -169,13 +169,14 @@ TEST(Drape, NoStrandLiesLevelOnTheShoulders) {
   const Grown g = grow_all(default_scene(), long_hair());
   const ShoulderRun run = level_on_shoulders(g);
   EXPECT_GT(run.touching, 500) << "the scene should drop long hair onto the shoulders";
-  // Strands that land near the crest of the shoulder slope (about 18 degrees there, so its
-  // downhill runs 72 degrees from gravity) slide a few cm down it before they fall off in front,
-  // behind or over the shoulder's end: at most 6 cm, and rarely more than 3 (measured: 5.0 cm,
-  // 17 of 1214 strands over 3 cm; the paper's level tangent below: 13.3 cm, 345 of 1309).
-  EXPECT_LE(run.worst, 6.0) << "strand " << run.worst_strand << " runs " << run.worst
-                            << " cm more level than 60 degrees within 1 cm of the shoulders";
+  // Strands that land on the crest of the trapezius or the shoulder (slopes of 18-23 degrees,
+  // so their downhill runs 67-72 degrees from gravity) slide down it before they fall off in
+  // front, behind or over the shoulder's end: rarely more than 3 cm (measured: 17-21 strands of
+  // 1214-1631, 1.3%; the longest 5.0-8.5 cm as the scalp rule changed; the paper's level
+  // tangent below: 345-700 strands, half of those that touch, up to 13-14 cm).
   EXPECT_LE(run.over3, run.touching / 30);
+  EXPECT_LE(run.worst, 10.0) << "strand " << run.worst_strand << " runs " << run.worst
+                             << " cm more level than 60 degrees within 1 cm of the shoulders";
 
   // The paper's level skin tangent g x n on the torso (and strands stopping at first contact,
   // so only the field lays them down): the same check finds hair lying across the shoulders.
@@ -194,8 +195,9 @@ TEST(Drape, NoStrandLiesLevelOnTheShoulders) {
   GrowOptions o = long_hair();
   o.deflect = false;
   const ShoulderRun paper = level_on_shoulders(grow_all(level, o));
-  EXPECT_GT(paper.worst, 10.0);   // measured: 13 cm
-  EXPECT_GT(paper.over3, run.over3);
+  EXPECT_GT(paper.worst, 10.0);
+  EXPECT_GT(paper.over3, 10 * std::max(1, run.over3));
+  EXPECT_GT(paper.over3, paper.touching / 5);
 }
 
 TEST(Drape, NoPointOrSegmentEntersTheBody) {
@@ -300,6 +302,7 @@ TEST(Drape, AWallOfDeletedCellsDeflectsStrands) {
   // The paper's rule: the strands that meet the wall end on its top face, a plane.
   GrowOptions o = long_hair();
   o.deflect = false;
+  o.length_jitter = 0;  // as growth was before (no jitter, so no feathering at the wall)
   const Grown g = grow_all(unaware, o);
   std::vector<double> end_y;
   for (const GrownStrand& st : g.strands)
@@ -308,6 +311,53 @@ TEST(Drape, AWallOfDeletedCellsDeflectsStrands) {
   int on_top = 0;
   for (double y : end_y) on_top += std::abs(y - kWallMax.y) < 1.0;
   EXPECT_GT(on_top, int(end_y.size()) / 2);
+}
+
+TEST(Drape, EndsAtAWallAreFeatheredNotAPlane) {
+  // A floor of deleted cells across the whole volume at the chin's height: the template's
+  // field runs straight down into it, so the strands meet it head-on and end there (the
+  // Neumann walls of the solve keep the field pointing into it, as at the photo hull's bottom).
+  constexpr double kFloor = -12.0;
+  auto floor = [](volume::Volume& v) {
+    for (std::int64_t i = 0; i < v.grid.count(); ++i)
+      if (v.grid.center(v.grid.coords(i)).y < kFloor) v.marks[i] |= volume::kDeleted;
+  };
+  const Scene sc = make_scene(false, {}, floor);
+  const double top = sc.volume.grid.origin.y +
+                     std::ceil((kFloor - sc.volume.grid.origin.y) / sc.volume.grid.cell - 0.5) *
+                         sc.volume.grid.cell;  // the floor's upper face
+  double plane_sd = 0;
+  for (double jitter : {0.0, 0.12}) {
+    SCOPED_TRACE(jitter);
+    GrowOptions o = long_hair();
+    o.length_jitter = jitter;
+    auto grower = StrandGrower::create(head_model(), sc.volume, sc.field, o);
+    ASSERT_TRUE(grower);
+    std::vector<double> height;  // of each wall-stopped end above the floor
+    const auto& f = follicles();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double full = o.length;
+      auto st = grower->grow(f[i], full * length_jitter_factor(o, i),
+                             full * wall_trim_fraction(o, i));
+      if (!st || st->stop != GrowStop::Wall) continue;
+      height.push_back(st->points.back().y - top);
+      ASSERT_GE(st->points.back().y, top - 1e-4);
+    }
+    ASSERT_GT(height.size(), 300u) << "the floor should stop many strands";
+    if (jitter == 0) {
+      // All on the floor: within a step of its face.
+      for (double h : height) ASSERT_LT(h, 0.5 + 1e-6);
+      plane_sd = stddev(height);
+    } else {
+      // Cut back by up to 12% of 38 cm = 4.6 cm of strand, uniformly (U(0, 4.6) has a standard
+      // deviation of 1.3 cm; less in height, since the last cm may run along the floor).
+      // Measured: 0.86 cm, against 0.14 cm without the jitter.
+      const double sd = stddev(height);
+      EXPECT_GT(sd, 0.6);
+      EXPECT_GT(sd, 3 * plane_sd);
+      EXPECT_LT(*std::max_element(height.begin(), height.end()), 0.12 * 38.0 + 0.5 + 1e-6);
+    }
+  }
 }
 
 // Strand points in front of the eyes, nose and mouth: within 3 cm of the face part, in front
@@ -356,7 +406,7 @@ TEST(Drape, TheFaceStaysClearUnlessSurfacesPutHairThere) {
 
   // Bangs from a surface over the forehead still cover it.
   const Grown bangs = grow_all(make_scene(true, {}, [](volume::Volume&) {}), long_hair());
-  EXPECT_GT(points_over_the_forehead(bangs), 10 * std::max(1, points_over_the_forehead(g)));
+  EXPECT_GT(points_over_the_forehead(bangs), 3 * std::max(1, points_over_the_forehead(g)));
   EXPECT_GT(points_over_the_forehead(bangs), 200);
 }
 

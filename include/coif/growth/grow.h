@@ -18,7 +18,8 @@
 //     convex skin that keeps it as far off the skin; in a crease it may come nearer); on skin
 //     other than the scalp a slide more level than 60 degrees from gravity takes the downhill
 //     tangent where that is steeper (resting hair is pulled down the slope); and the next
-//     step starts in that tangent plane when it points into it. So hair slides over the scalp and the shoulders and falls off their edge as the field leads. The
+//     step starts in that tangent plane when it points into it. So hair slides over the scalp
+//     and the shoulders and falls off their edge as the field leads. The
 //     segment test is exact, not the cell approximation: near the body (cells the body's
 //     triangles may touch and their neighbours) each step is checked by a ray cast along the
 //     segment, unless a lower bound on the distance to the surface (from the distances at the
@@ -29,17 +30,25 @@
 //     segment, and no resampled point, is in a wall cell): the step loses its component into
 //     the wall, whose outward normal is estimated from the wall cells around the current cell
 //     (then each cell face the step would cross into a wall is removed in turn, and at a
-//     clipped corner the step's smallest component that carries it there). The field solve already treats walls as no-flux, so the field
-//     runs along them; this keeps strands out of them where sampling blurs that.
+//     clipped corner the step's smallest component that carries it there). The field solve
+//     already treats walls as no-flux, so the field runs along them; this keeps strands out of
+//     them where sampling blurs that.
 // A deflected step is tried again, up to 4 times; a strand ends at an obstacle only when it
-// cannot make progress: no deflection gives a free step (head-on into a flat wall), or after a
-// deflection it is less than a quarter of its last 8 steps' path from where it was 8 steps ago
-// (caught in a crease). Otherwise a strand ends at its target length (the last step is
-// shortened to end exactly) or the volume's edge (the next point would leave the grid's box).
+// cannot make progress: no deflection gives a free step, or after a deflection it is less than
+// a quarter of its last 8 steps' path from where it was 8 steps ago (caught in a crease), or it
+// has slid more than 5 cells along walls it met within 30 degrees of head-on (a face hair ends
+// at, such as the photo hull's bottom, rather than one it flows along: the field runs into it,
+// and sliding on would spread the hair over it as a flat shelf; 5 cells let a strand that meets
+// a pruned block's top within 5 cells of its edge slip past it and fall beside it). Otherwise a
+// strand ends at its target length (the last step is shortened to end exactly) or the volume's
+// edge (the next point would leave the grid's box).
 //
 // The target length is length * length_map(uv) * (1 - length_jitter * u), u uniform in [0, 1)
 // drawn per follicle from the seed (length_jitter_factor): the ends of hair grown to its length
 // are feathered over the last length_jitter fraction, not a plane; `length` is the longest.
+// A strand that ends stuck at a wall (head-on into the photo hull's or a pruned region's face)
+// is cut back by its own second draw of up to length_jitter of that length, so ends at a wall
+// are feathered too, not a copy of the wall's surface.
 //
 // Then the polyline is resampled to `points_per_strand` points (resample.h) and given radii
 // tapered linearly from root_radius to tip_radius.
@@ -106,6 +115,10 @@ struct GrowOptions {
 /// The factor in [1 - length_jitter, 1] that follicle `index`'s target length is multiplied by
 /// (its own random stream of `seed`, independent of the follicle sampling's).
 double length_jitter_factor(const GrowOptions& options, std::uint64_t index);
+/// The fraction in [0, length_jitter) of follicle `index`'s full length (before the jitter)
+/// that its strand is cut back by when it ends stuck at a wall (the next draw of the same
+/// stream): ends at a wall are feathered like ends at the length.
+double wall_trim_fraction(const GrowOptions& options, std::uint64_t index);
 
 /// Why strands stopped, and sizes, for reports and tests.
 struct GrowStats {
@@ -161,10 +174,12 @@ class StrandGrower {
                                      const field::OrientationField& field,
                                      const GrowOptions& options);
 
-  /// Grows the strand of `follicle` to `target_length` cm (the length map already applied).
-  /// nullopt when it cannot grow at all: a target of 0 (bald), a root outside the volume, in
-  /// a wall cell or inside the body, or blocked at its first step.
-  std::optional<GrownStrand> grow(const Follicle& follicle, double target_length) const;
+  /// Grows the strand of `follicle` to `target_length` cm (the length map already applied);
+  /// a strand that ends stuck at a wall is cut back by `wall_trim` cm (keeping at least one
+  /// step). nullopt when it cannot grow at all: a target of 0 (bald), a root outside the
+  /// volume, in a wall cell or inside the body, or blocked at its first step.
+  std::optional<GrownStrand> grow(const Follicle& follicle, double target_length,
+                                  double wall_trim = 0.0) const;
 
   const GrowOptions& options() const { return options_; }
 
