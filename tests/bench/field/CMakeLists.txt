@@ -13,3 +13,12 @@ add_executable(coif_bench_field_floor warm_floor.cpp)
 target_link_libraries(coif_bench_field_floor PRIVATE coif::field)
 target_include_directories(coif_bench_field_floor PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
 coif_target_warnings(coif_bench_field_floor)
+
+# coif_bench_field_photo: the solve with the photos' soft targets at 100^3 against the
+# strokes-only solve of the same carved volume, and the photo constraints themselves:
+#   OMP_WAIT_POLICY=passive build/tests/bench/field/coif_bench_field_photo \
+#     --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+add_executable(coif_bench_field_photo photo_bench.cpp)
+target_link_libraries(coif_bench_field_photo PRIVATE coif::field benchmark::benchmark)
+target_include_directories(coif_bench_field_photo PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+coif_target_warnings(coif_bench_field_photo)
