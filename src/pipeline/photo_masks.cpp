@@ -207,6 +207,9 @@ void PhotoMasks::update(const project::Document& doc, const head::HeadModel& hea
   Impl& s = *impl_;
   const std::size_t n = doc.views.size();
   s.cache.resize(n);
+  // Warnings are given when a view's reason changes, not on every update: several stages read
+  // the masks, and the app updates after every edit.
+  const std::vector<ViewMaskState> previous = std::move(s.states);
   s.states.assign(n, ViewMaskState{});
   s.hair_lo = s.hair_hi = glm::dvec3(NAN);
   // Keys first (serially: cheap), then the misses in parallel (grabCut is the cost).
@@ -279,6 +282,7 @@ void PhotoMasks::update(const project::Document& doc, const head::HeadModel& hea
       st.skipped = c.problem;
     }
     if (!st.skipped.empty()) {
+      if (i < previous.size() && previous[i].skipped == st.skipped) continue;
       log::warning("{}: {}; this view does not carve the volume (paint the hair with the mask "
                    "brush, set views[{}].mask.source, or turn volume.hull.enabled off)",
                    view_name(doc, i), st.skipped, i);

@@ -168,6 +168,54 @@ TEST(HairMask, ScalpOfTheHeadSilhouetteSeedsHairWithoutStrokes) {
   EXPECT_GT(iou(*m, p.truth), 0.85);
 }
 
+TEST(HairMask, AVeilOverTheFrontOfTheFaceIsNotHair) {
+  // The portrait with strands drawn faintly over the face (a veil, as the example's photos
+  // have): its texture would seed the face as hair; the face of the head's silhouette keeps it
+  // probable background, so the mask keeps to the real hair.
+  Portrait p = make_portrait(400, 4);
+  SyntheticHairParams hp;
+  hp.width = hp.height = 400;
+  hp.seed = 9;
+  hp.angle = 1.5f;
+  auto veil = generate_synthetic_hair(hp);
+  ASSERT_TRUE(veil);
+  const glm::dvec2 face_c(200, 208), face_r(68, 96);
+  std::vector<std::uint8_t> face(400 * 400, 0);
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x) {
+      const glm::dvec2 f = (glm::dvec2(x + 0.5, y + 0.5) - face_c) / face_r;
+      if (p.truth[std::size_t(y) * 400 + x] || glm::dot(f, f) > 1.0) continue;
+      face[std::size_t(y) * 400 + x] = 1;
+      const float v = veil->image.at(x, y, 0);
+      for (int c = 0; c < 3; ++c) p.photo.at(x, y, c) = 0.6f * p.photo.at(x, y, c) + 0.3f * v;
+    }
+  HeadSilhouette head;
+  const int first = 0;
+  head.points.push_back(face_c);
+  head.depth.push_back(10.0);
+  for (int k = 0; k < 64; ++k) {
+    const double a = 2.0 * 3.14159265358979 * k / 64;
+    head.points.push_back(face_c + face_r * glm::dvec2(std::cos(a), std::sin(a)));
+    head.depth.push_back(10.0);
+    head.triangles.push_back({first, first + 1 + k, first + 1 + (k + 1) % 64});
+    head.part.push_back(HeadPart::Face);
+  }
+  SegmentSeeds seeds;
+  seeds.strokes = p.strokes;
+  seeds.head = &head;
+  auto m = segment_hair(p.photo, seeds);
+  ASSERT_TRUE(m) << m.error().message;
+  dump("veil", p.photo, *m);
+  std::int64_t face_px = 0, face_hair = 0;
+  for (std::size_t i = 0; i < face.size(); ++i) {
+    face_px += face[i];
+    face_hair += face[i] && m->pixels[i];
+  }
+  ASSERT_GT(face_px, 10000);
+  EXPECT_LT(double(face_hair) / double(face_px), 0.1);
+  EXPECT_GT(iou(*m, p.truth), 0.85);
+}
+
 TEST(HairMask, NothingToSeedFailsWithAReason) {
   Image flat = make_image(64, 64, 3);
   std::fill(flat.pixels.begin(), flat.pixels.end(), 0.5f);

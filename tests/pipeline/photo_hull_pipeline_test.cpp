@@ -166,6 +166,29 @@ TEST(PhotoHullPipeline, AnEmptyMaskWarnsNamingTheViewAndCarvesNothing) {
   EXPECT_EQ(size_of(p.report(PipelineStage::Volume), "hull_views"), 0.0);
   EXPECT_FALSE(p.photo_masks().states()[0].used);
   EXPECT_FALSE(p.strands().strand_count() == 0);  // the build went on
+  // Once per reason: rebuilding the volume does not repeat it.
+  const int warnings = capture.count(log::Level::Warning);
+  p.mark_dirty(project::stage_bit(project::Stage::Volume));
+  ASSERT_TRUE(p.update());
+  EXPECT_EQ(capture.count(log::Level::Warning), warnings);
+
+  // A photo that is texture from edge to edge (small_project's stripes, no alpha): all of it
+  // looks like hair (only the projected face is probable background), so the mask covers
+  // nearly the whole photo, says so, and the view carves nothing.
+  {
+    test::TempDir striped("hull_striped");
+    log::ScopedCapture c2;
+    Pipeline s(test::small_project(striped.path));
+    ASSERT_TRUE(s.update());
+    EXPECT_NE(c2.text().find("views[0] (front.png): the hair mask covers "), std::string::npos)
+        << c2.text();
+    EXPECT_NE(c2.text().find("of the photo (more than 97%), so it cannot tell hair from "
+                             "background; this view does not carve the volume"),
+              std::string::npos)
+        << c2.text();
+    EXPECT_EQ(s.photo_masks().states()[0].method, "segment");
+    EXPECT_EQ(size_of(s.report(PipelineStage::Volume), "carved"), 0.0);
+  }
 
   // An unaligned view is not used, silently; a "none" source likewise.
   project::Document unaligned = matte_project(dir.path);

@@ -44,7 +44,8 @@ class PhotoMasks {
 
   /// Brings every view's mask up to date with `doc`, computing only the masks whose key
   /// changed (views in parallel). `head_generation` changes whenever the head is reloaded.
-  /// Logs one warning per unusable view; never fails.
+  /// Logs a warning for each unusable view whose reason is new since the last update (so a
+  /// project warns once, not after every edit); never fails.
   void update(const project::Document& doc, const head::HeadModel& head, int head_generation);
 
   /// The usable views, ready for volume::carve_photo_hull.
