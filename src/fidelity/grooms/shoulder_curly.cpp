@@ -21,7 +21,10 @@ Result<Strands> shoulder_curly(const head::HeadModel& head, const GroomOptions& 
     p.clearance_root = 0.25;
     p.clearance_gain = 0.1;
     p.clearance_max = 3.0;
-    const double phase = 2.0 * std::numbers::pi * draws.clump_uniform();
+    // The clump's phase with a little of the strand's own, so a clump curls together but not
+    // as one wire; each clump starts curling at its own height.
+    const double phase = 2.0 * std::numbers::pi * draws.clump_uniform() + 0.5 * (draws.uniform() - 0.5);
+    const double onset = 2.0 + 5.0 * draws.clump_uniform();
     const double wavelength = 5.0 + 4.0 * draws.clump_uniform();  // arc length per turn, cm
     const double size = 1.5 + 0.9 * draws.clump_uniform();  // lateral pull: the curl's radius
     const double drape_side = root.point.z > -1.0 ? 1.0 : -1.0;
@@ -29,7 +32,7 @@ Result<Strands> shoulder_curly(const head::HeadModel& head, const GroomOptions& 
     const double front_weight = root.point.z > 2.0 ? 1.0 : 0.3;
     p.steer = [=](const glm::dvec3& q, double s, const glm::dvec3&) {
       glm::dvec3 want = parted_comb(q, -1.0, 0.8, 0.9, front_weight);
-      const double curl = size * smoothstep(5.0, -1.0, q.y);
+      const double curl = size * smoothstep(onset, onset - 6.0, q.y);
       want.z += drape_side * 1.2 * smoothstep(-12.0, -17.0, q.y) * smoothstep(4.5, 3.3, body_distance(q));
       const double a = spin * 2.0 * std::numbers::pi * s / wavelength + phase;
       want.x += curl * std::cos(a);
