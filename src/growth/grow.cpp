@@ -34,6 +34,9 @@ Status check_options(const GrowOptions& o) {
   if (!positive(o.slide_offset))
     return bad_input(fmt::format("slide offset {} must be a positive number of cm",
                                  o.slide_offset));
+  if (!(std::isfinite(o.root_lift) && o.root_lift >= 0))
+    return bad_input(fmt::format("root lift {} must be a finite number >= 0 (0.3 = the first "
+                                 "step rises 17 degrees off the scalp)", o.root_lift));
   if (!(o.length_jitter >= 0 && o.length_jitter < 1))
     return bad_input(fmt::format("length jitter {} must be a fraction in [0, 1) (0.12 = strands "
                                  "up to 12% shorter)", o.length_jitter));
@@ -342,6 +345,17 @@ Result<StrandGrower> StrandGrower::create(const head::HeadModel& head,
   return grower;
 }
 
+glm::dvec3 StrandGrower::first_direction(const Follicle& f, const glm::dvec3& root) const {
+  const glm::dvec3 n = unit_or(f.normal, glm::dvec3(0, 1, 0));
+  if (options_.first_step_normal) return n;
+  // The field's own sign: the scalp's constraints point downhill and the surfaces root to tip.
+  const glm::dvec3 s = sample_direction(*field_, root, options_.sampling);
+  glm::dvec3 t = s - glm::dot(s, n) * n;
+  if (glm::length(t) < 0.1) t = kGravity - glm::dot(kGravity, n) * n;   // along n: downhill
+  if (glm::length(t) < 0.1) return n;                                  // the very top
+  return glm::normalize(glm::normalize(t) + options_.root_lift * n);
+}
+
 std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target,
                                               double wall_trim) const {
   if (!(target > 0)) return std::nullopt;
@@ -354,7 +368,7 @@ std::optional<GrownStrand> StrandGrower::grow(const Follicle& f, double target,
   std::vector<glm::dvec3> poly;
   poly.reserve(std::size_t(target / step) + 2);
   poly.push_back(root);
-  glm::dvec3 p = root, d = f.normal;
+  glm::dvec3 p = root, d = first_direction(f, root);
   // The normal of the skin the last step slid along, if it did: a strand lying on skin keeps
   // to its tangent plane, so the next step starts there instead of striking the skin again
   // (half the ray casts where hair rests on the shoulders).

@@ -41,6 +41,45 @@ glm::dvec3 skin_direction(const glm::dvec3& n_in, const BodyConstraintOptions& o
   return glm::normalize(r);
 }
 
+glm::dvec3 scalp_direction(const glm::dvec3& n_in, const BodyConstraintOptions& o) {
+  const glm::dvec3 n = glm::normalize(n_in);
+  if (o.scalp.paper_normal) return n;
+  const glm::dvec3 g = glm::normalize(o.gravity);
+  // At the top, downhill is undefined (and radial around the highest point, a whorl): free.
+  if (-glm::dot(g, n) > std::cos(o.scalp.top_degrees * M_PI / 180.0)) return glm::dvec3(0.0);
+  const glm::dvec3 t = g - glm::dot(g, n) * n;
+  const double len = glm::length(t);
+  if (!(len > 1e-9)) return glm::dvec3(0.0);   // the underside (not scalp on a head)
+  return glm::normalize(t / len + o.scalp.lift * n);
+}
+
+namespace {
+
+// 1 where a Surface cell lies within `reach` cells on every axis (a separable max filter).
+std::vector<std::uint8_t> near_surface_cells(const Volume& v, int reach) {
+  const Grid& g = v.grid;
+  std::vector<std::uint8_t> a(std::size_t(g.count()), 0), b(a.size(), 0);
+  for (std::int64_t i = 0; i < g.count(); ++i)
+    a[std::size_t(i)] = v.kind[std::size_t(i)] == CellKind::Surface ? 1 : 0;
+  if (reach <= 0) return a;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (std::int64_t i = 0; i < g.count(); ++i) {
+      if (!a[std::size_t(i)]) continue;
+      const glm::ivec3 c = g.coords(i);
+      for (int d = -reach; d <= reach; ++d) {
+        glm::ivec3 q = c;
+        q[axis] += d;
+        if (g.contains(q)) b[std::size_t(g.index(q))] = 1;
+      }
+    }
+    std::swap(a, b);
+    std::fill(b.begin(), b.end(), 0);
+  }
+  return a;
+}
+
+}  // namespace
+
 Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQuery& body,
                                                    const BodyConstraintOptions& options,
                                                    Progress& progress) {
@@ -51,20 +90,33 @@ Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQue
   if (!(options.parallel_degrees >= 0 && options.parallel_degrees < 90))
     return bad_input(fmt::format("body constraints: parallel_degrees {} is outside [0, 90); use "
                                  "a small angle such as 5", options.parallel_degrees));
+  const ScalpFlowOptions& so = options.scalp;
+  if (!(std::isfinite(so.lift) && so.lift >= 0))
+    return bad_input(fmt::format("body constraints: scalp lift {} must be a finite number >= 0 "
+                                 "(0.3 lifts hair 17 degrees off the scalp)", so.lift));
+  if (!(so.top_degrees >= 0 && so.top_degrees < 90))
+    return bad_input(fmt::format("body constraints: scalp top_degrees {} is outside [0, 90); use "
+                                 "about 25", so.top_degrees));
+  if (so.surface_reach < 0 || so.surface_reach > 16)
+    return bad_input(fmt::format("body constraints: scalp surface_reach {} is outside [0, 16] "
+                                 "cells; use 2", so.surface_reach));
   if (auto s = check_face_clearance(options.face); !s) {
     s.error().prepend("body constraints");
     return s.error();
   }
   ProgressStage stage(progress, "volume: scalp and skin constraints");
   const Grid& grid = volume.grid;
-  std::atomic<std::int64_t> scalp{0}, skin{0}, fallback{0};
+  std::atomic<std::int64_t> scalp{0}, skin{0}, fallback{0}, scalp_top{0}, scalp_near{0};
+  const std::vector<std::uint8_t> near_surface =
+      so.paper_normal || so.surface_reach == 0 ? std::vector<std::uint8_t>()
+                                               : near_surface_cells(volume, so.surface_reach);
   std::mutex seeds_mutex;
   std::vector<std::int64_t> face_seeds;
   const glm::ivec3 offsets[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
                                  {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   parallel_for_dynamic(0, grid.dims.z, [&](std::int64_t kk) {
     const int k = int(kk);
-    std::int64_t n_scalp = 0, n_skin = 0, n_fallback = 0;
+    std::int64_t n_scalp = 0, n_skin = 0, n_fallback = 0, n_top = 0, n_near = 0;
     std::vector<std::int64_t> seeds;
     for (int j = 0; j < grid.dims.y; ++j)
       for (int i = 0; i < grid.dims.x; ++i) {
@@ -83,8 +135,16 @@ Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQue
         const glm::dvec3 centre = grid.center({i, j, k});
         const BodyPoint p = body.closest(centre);
         if (p.part == BodyPart::Scalp) {
+          const glm::dvec3 d = scalp_direction(p.normal, options);
+          const bool near = !near_surface.empty() && near_surface[std::size_t(idx)];
+          if (near || glm::length(d) == 0) {
+            volume.kind[idx] = CellKind::Free;
+            volume.direction[idx] = glm::vec3(0.0f);
+            ++(near ? n_near : n_top);
+            continue;
+          }
           volume.kind[idx] = CellKind::Scalp;
-          volume.direction[idx] = glm::vec3(glm::normalize(p.normal));
+          volume.direction[idx] = glm::vec3(d);
           ++n_scalp;
           continue;
         }
@@ -104,12 +164,19 @@ Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQue
     scalp += n_scalp;
     skin += n_skin;
     fallback += n_fallback;
+    scalp_top += n_top;
+    scalp_near += n_near;
     if (!seeds.empty()) {
       std::lock_guard lock(seeds_mutex);
       face_seeds.insert(face_seeds.end(), seeds.begin(), seeds.end());
     }
   }, 1);
-  BodyConstraintStats st{scalp.load(), skin.load(), fallback.load(), 0};
+  BodyConstraintStats st;
+  st.scalp = scalp.load();
+  st.skin = skin.load();
+  st.fallback = fallback.load();
+  st.scalp_top = scalp_top.load();
+  st.scalp_near_surface = scalp_near.load();
   // Every first-layer cell is set above, so the face rule sees the final scalp layer (which it
   // leaves alone). Seed order does not change the result: each cell's outcome depends only on it.
   st.face = apply_face_clearance_seeded(volume, body, g, options.face, face_seeds);

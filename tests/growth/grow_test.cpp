@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <glm/geometric.hpp>
@@ -68,9 +69,33 @@ field::OrientationField downward_field() {
   return f;
 }
 
+// The scene's volume with the paper's scalp rule (scalp cells along the normal) and its field:
+// hair stands out from the head, for tests of what meets it there and as the baseline.
+struct PaperScene {
+  volume::Volume volume;
+  field::OrientationField field;
+};
+const PaperScene& paper_scene() {
+  static const PaperScene made = [] {
+    PaperScene ps{scene().volume, {}};
+    volume::clear_constraints(ps.volume);
+    volume::HeadBody body(scene().head);
+    volume::BodyConstraintOptions paper;
+    paper.scalp.paper_normal = true;
+    EXPECT_TRUE(volume::apply_body_constraints(ps.volume, body, paper).has_value());
+    auto fld = field::solve_field(ps.volume);
+    EXPECT_TRUE(fld) << fld.error().message;
+    if (fld) ps.field = std::move(*fld);
+    return ps;
+  }();
+  return made;
+}
+
 TEST(GrowStrands, StartOnTheScalpAlongTheNormal) {
+  // The paper's first step (first_step_normal); the default is below.
   const auto f = follicles(1500);
   GrowOptions o;
+  o.first_step_normal = true;
   o.points_per_strand = 0;  // raw steps: the first segment is the first step
   o.length = 6.0;
   GrowStats st;
@@ -87,6 +112,86 @@ TEST(GrowStrands, StartOnTheScalpAlongTheNormal) {
     EXPECT_GT(glm::dot(first, f[i].normal), 0.9999) << "strand " << i;
     EXPECT_NEAR(glm::length(glm::dvec3(pts[1]) - root), 0.5 * scene().volume.grid.cell, 1e-4);
   }
+}
+
+TEST(GrowStrands, FirstStepFollowsTheFieldWithTheLift) {
+  // The first step is the field at the root made tangent, plus root_lift times the normal: it
+  // rises exactly atan(lift) off the scalp's tangent plane (unless it slid on the body).
+  const auto f = follicles(1500);
+  for (double lift : {0.0, 0.3, 1.0}) {
+    GrowOptions o;
+    o.points_per_strand = 0;
+    o.length = 2.0;
+    o.root_lift = lift;
+    auto grower = StrandGrower::create(scene().head, scene().volume, scene().field, o);
+    ASSERT_TRUE(grower) << grower.error().message;
+    int exact = 0;
+    for (const Follicle& fo : f) {
+      const auto g = grower->grow(fo, o.length);
+      ASSERT_TRUE(g);
+      const glm::dvec3 first = glm::normalize(glm::dvec3(g->points[1] - g->points[0]));
+      if (std::abs(glm::dot(first, fo.normal) - lift / std::sqrt(1 + lift * lift)) < 1e-4)
+        ++exact;
+    }
+    EXPECT_GT(exact, int(f.size()) * 95 / 100) << "lift " << lift;
+  }
+}
+
+// Strands grown on the canonical head with no surfaces, from the follicles whose normal points
+// backward or to the side (the back and the crown's rim): how far they stand off the scalp over
+// their first `reach` cm, and how steeply they fall after it.
+struct LieDown {
+  double max_off = 0;         // the largest distance to the head over the first `reach` cm
+  double mean_fall_deg = 0;   // mean angle to gravity of the segments from reach to 2 reach
+  int strands = 0;
+};
+LieDown lie_down(const volume::Volume& vol, const field::OrientationField& fld,
+                 const GrowOptions& o, double reach) {
+  const auto f = follicles(1500);
+  auto grower = StrandGrower::create(scene().head, vol, fld, o);
+  EXPECT_TRUE(grower) << grower.error().message;
+  LieDown r;
+  double fall = 0;
+  int falls = 0;
+  for (const Follicle& fo : f) {
+    if (fo.normal.y > 0.6) continue;   // the top: downhill is undefined there
+    const auto g = grower->grow(fo, 2.5 * reach);
+    if (!g) continue;
+    ++r.strands;
+    double at = 0;
+    for (std::size_t k = 1; k < g->points.size(); ++k) {
+      const glm::dvec3 a(g->points[k - 1]), b(g->points[k]);
+      at += glm::length(b - a);
+      if (at <= reach) r.max_off = std::max(r.max_off, scene().head.closest(b).distance);
+      else if (at <= 2 * reach) {
+        fall += std::acos(std::clamp(-glm::normalize(b - a).y, -1.0, 1.0)) * 180 / M_PI;
+        ++falls;
+      }
+    }
+  }
+  r.mean_fall_deg = falls > 0 ? fall / falls : 180;
+  return r;
+}
+
+TEST(GrowStrands, HairLiesDownOnTheScalpAndFalls) {
+  GrowOptions o;
+  o.points_per_strand = 0;
+  const LieDown now = lie_down(scene().volume, scene().field, o, 5.0);
+  ASSERT_GT(now.strands, 300);
+  // Within a cell and a half of the scalp (2 cm cells) for the first 5 cm, then falling.
+  EXPECT_LT(now.max_off, 3.5);
+  EXPECT_LT(now.mean_fall_deg, 35.0);
+
+  // The paper's rule (scalp cells along the normal, first step along it) stands out: the same
+  // measures fail, so they can tell the two apart.
+  GrowOptions po = o;
+  po.first_step_normal = true;
+  const LieDown before = lie_down(paper_scene().volume, paper_scene().field, po, 5.0);
+  EXPECT_GT(before.max_off, 4.5);
+  EXPECT_GT(before.mean_fall_deg, now.mean_fall_deg + 10);
+  std::printf("lie down (no surfaces): max off the scalp over 5 cm %.2f cm (paper %.2f), mean "
+              "angle to gravity 5-10 cm %.1f deg (paper %.1f)\n",
+              now.max_off, before.max_off, now.mean_fall_deg, before.mean_fall_deg);
 }
 
 TEST(GrowStrands, NoPointInsideTheBody) {
@@ -163,20 +268,24 @@ TEST(GrowStrands, StopsAtTheVolumeEdge) {
 
 TEST(GrowStrands, SlideAlongWallCellsInsteadOfEnteringThem) {
   // Delete (or carve) every cell more than 3 cm above the head's top: a ceiling the field was
-  // not solved for, so the strands growing up meet it head-on or at a slant.
+  // not solved for, so the strands growing up meet it head-on or at a slant. Hair that lies
+  // down (the default scalp rule) never reaches it: this uses the paper's rule, whose hair
+  // stands out along the normal.
   const double top = scene().head.bounds_max().y + 3.0;
   const auto f = follicles(1000);
   for (std::uint8_t mark : {std::uint8_t(volume::kDeleted), std::uint8_t(volume::kCarved)}) {
-    volume::Volume vol = scene().volume;
+    volume::Volume vol = paper_scene().volume;
     for (std::int64_t i = 0; i < vol.grid.count(); ++i)
       if (vol.grid.center(vol.grid.coords(i)).y > top) vol.marks[i] |= mark;
     GrowOptions o;
     o.length = 30.0;
     o.points_per_strand = 0;
+    o.first_step_normal = true;
     GrowStats st, paper;
-    const Strands s = grow(f, o, &st, constant_map(1.0f), &vol);
+    const Strands s = grow(f, o, &st, constant_map(1.0f), &vol, &paper_scene().field);
     o.deflect = false;
-    const Strands stopped = grow(f, o, &paper, constant_map(1.0f), &vol);
+    const Strands stopped =
+        grow(f, o, &paper, constant_map(1.0f), &vol, &paper_scene().field);
     // The paper's rule ends strands at the ceiling; deflected, most of those run on along it.
     ASSERT_GT(paper.stopped_wall, 20);
     EXPECT_GT(st.slid_wall, paper.stopped_wall / 2);
@@ -290,6 +399,9 @@ TEST(GrowStrands, FollowsTheFieldWithContinuity) {
   GrowOptions o;
   o.points_per_strand = 0;
   o.length = 8.0;
+  // The first step along the normal, so those on the upper head leave it before falling (a
+  // first step along the downward field's tangent would lay most of them on the scalp).
+  o.first_step_normal = true;
   auto grower = StrandGrower::create(scene().head, scene().volume, down, o);
   ASSERT_TRUE(grower) << grower.error().message;
   int straight = 0;

@@ -16,7 +16,7 @@ bool touches_body(const Volume& v, glm::ivec3 c) {
   return false;
 }
 
-TEST(Constraints, ScalpCellsPointAlongTheNormalSkinCellsRunDownhill) {
+TEST(Constraints, ScalpCellsLieDownhillWithALiftSkinCellsRunDownhill) {
   test::AnalyticBody body;
   body.head_radius = 5.0;
   body.scalp_y = -1.0;
@@ -31,7 +31,7 @@ TEST(Constraints, ScalpCellsPointAlongTheNormalSkinCellsRunDownhill) {
   EXPECT_GT(stats->skin, 50);
   EXPECT_EQ(stats->face, 0);
   const glm::dvec3 g(0, -1, 0);
-  std::int64_t scalp = 0, skin = 0, fallback = 0;
+  std::int64_t scalp = 0, skin = 0, fallback = 0, top = 0;
   for (std::int64_t i = 0; i < v.grid.count(); ++i) {
     const glm::ivec3 c = v.grid.coords(i);
     const glm::dvec3 p = v.grid.center(c);
@@ -40,8 +40,17 @@ TEST(Constraints, ScalpCellsPointAlongTheNormalSkinCellsRunDownhill) {
     if (v.kind[i] == CellKind::Scalp) {
       ++scalp;
       ASSERT_TRUE(touches_body(v, c));
-      EXPECT_NEAR(glm::dot(d, n), 1.0, 1e-6) << "scalp cell " << i;
       EXPECT_GT(5.0 * n.y, body.scalp_y);
+      // Unit, rising atan(lift) off the tangent plane, its tangential part the downhill
+      // direction: in the plane of g and n, pointing down.
+      const double lift = options.scalp.lift;
+      EXPECT_NEAR(glm::length(d), 1.0, 1e-6);
+      EXPECT_NEAR(glm::dot(d, n), lift / std::sqrt(1 + lift * lift), 1e-6) << "scalp cell " << i;
+      EXPECT_NEAR(glm::dot(d, glm::cross(g, n)), 0.0, 1e-6) << "scalp cell " << i;
+      const glm::dvec3 t = d - glm::dot(d, n) * n;
+      EXPECT_GT(glm::dot(t, g), 0.0) << "scalp cell " << i << " runs uphill";
+      // Never within top_degrees of straight up: the top is left free.
+      EXPECT_LT(n.y, std::cos(options.scalp.top_degrees * M_PI / 180) + 1e-9);
     } else if (v.kind[i] == CellKind::Skin) {
       ++skin;
       ASSERT_TRUE(touches_body(v, c));
@@ -53,11 +62,20 @@ TEST(Constraints, ScalpCellsPointAlongTheNormalSkinCellsRunDownhill) {
       EXPECT_LT(d.y, 0.0) << "skin cell " << i << " runs uphill";
       EXPECT_NEAR(glm::dot(d, g), std::sqrt(1.0 - glm::dot(g, n) * glm::dot(g, n)), 1e-6);
     } else if (v.kind[i] == CellKind::Free && touches_body(v, c)) {
-      // Only the fallback leaves a first-layer cell free: the bottom of the head, n ~ gravity.
-      EXPECT_LT(glm::length(glm::cross(g, n)), std::sin(5.0 * M_PI / 180)) << "cell " << i;
-      ++fallback;
+      // The top of the scalp (downhill undefined) or the skin fallback at the bottom of the
+      // head, n ~ gravity.
+      if (n.y > 0) {
+        EXPECT_GT(n.y, std::cos(options.scalp.top_degrees * M_PI / 180) - 1e-9) << "cell " << i;
+        ++top;
+      } else {
+        EXPECT_LT(glm::length(glm::cross(g, n)), std::sin(5.0 * M_PI / 180)) << "cell " << i;
+        ++fallback;
+      }
     }
   }
+  EXPECT_EQ(top, stats->scalp_top);
+  EXPECT_GT(top, 0);
+  EXPECT_EQ(stats->scalp_near_surface, 0);
   EXPECT_EQ(scalp, stats->scalp);
   EXPECT_EQ(skin, stats->skin);
   EXPECT_EQ(fallback, stats->fallback);
@@ -150,6 +168,66 @@ TEST(Constraints, SurfaceCellsKeepTheirFlow) {
   EXPECT_GT(count_cells(v).body, 0);
 }
 
+TEST(Constraints, PaperRuleConstrainsTheScalpToTheNormal) {
+  test::AnalyticBody body;
+  body.head_radius = 5.0;
+  auto made = make_volume({{-8, -8, -8}, {8, 8, 8}, 0.5}, &body);
+  ASSERT_TRUE(made.has_value());
+  Volume v = std::move(*made);
+  BodyConstraintOptions o;
+  o.face.enabled = false;
+  o.scalp.paper_normal = true;
+  auto stats = apply_body_constraints(v, body, o);
+  ASSERT_TRUE(stats.has_value());
+  EXPECT_EQ(stats->scalp_top, 0);
+  std::int64_t checked = 0;
+  for (std::int64_t i = 0; i < v.grid.count(); ++i)
+    if (v.kind[i] == CellKind::Scalp) {
+      const glm::dvec3 n = glm::normalize(v.grid.center(v.grid.coords(i)));
+      EXPECT_NEAR(glm::dot(glm::dvec3(v.direction[i]), n), 1.0, 1e-6);
+      ++checked;
+    }
+  EXPECT_GT(checked, 100);
+  // The lift 0 rule is the bare downhill tangent; the lift tilts it toward n by atan(lift).
+  BodyConstraintOptions flat;
+  flat.scalp.lift = 0;
+  const glm::dvec3 side(1, 0, 0);   // the side of the head: downhill is straight down
+  EXPECT_NEAR(glm::length(scalp_direction(side, flat) - glm::dvec3(0, -1, 0)), 0.0, 1e-12);
+  flat.scalp.lift = 1;
+  EXPECT_NEAR(glm::length(scalp_direction(side, flat) - glm::normalize(glm::dvec3(1, -1, 0))),
+              0.0, 1e-12);
+  EXPECT_EQ(scalp_direction({0, 1, 0}, flat), glm::dvec3(0.0));   // the top: free
+}
+
+TEST(Constraints, ScalpNearSurfacesIsLeftFreeForTheSurfacesFlow) {
+  test::AnalyticBody body;
+  body.head_radius = 5.0;
+  auto made = make_volume({{-8, -8, -8}, {8, 8, 8}, 1.0}, &body);
+  ASSERT_TRUE(made.has_value());
+  Volume v = std::move(*made);
+  // A surface cell 2 cells off the side of the head (+x), another far from the scalp.
+  const std::int64_t s = v.grid.index(v.grid.cell_of({7.5, 0.5, 0.5}));
+  v.kind[s] = CellKind::Surface;
+  v.direction[s] = {0, 0, 1};
+  BodyConstraintOptions o;
+  o.face.enabled = false;
+  auto stats = apply_body_constraints(v, body, o);
+  ASSERT_TRUE(stats.has_value());
+  EXPECT_GT(stats->scalp_near_surface, 0);
+  const glm::ivec3 cs = v.grid.coords(s);
+  for (std::int64_t i = 0; i < v.grid.count(); ++i) {
+    const glm::ivec3 c = v.grid.coords(i);
+    if (!touches_body(v, c) || v.kind[i] == CellKind::Body || i == s) continue;
+    if (5.0 * glm::normalize(v.grid.center(c)).y <= body.scalp_y) continue;   // face, not scalp
+    const glm::ivec3 d = glm::abs(c - cs);
+    const bool near = std::max({d.x, d.y, d.z}) <= o.scalp.surface_reach;
+    if (near) { EXPECT_EQ(v.kind[i], CellKind::Free) << "cell " << i << " near the surface"; }
+  }
+  o.scalp.surface_reach = 0;
+  ASSERT_TRUE(apply_body_constraints(v, body, o).has_value());
+  EXPECT_EQ(v.kind[v.grid.index(cs - glm::ivec3(2, 0, 0))], CellKind::Scalp);
+}
+
 TEST(Constraints, RefusesBadOptions) {
   test::AnalyticBody body;
   auto v = make_volume({{-10, -10, -10}, {10, 10, 10}, 2.0}, &body);
@@ -167,6 +245,14 @@ TEST(Constraints, RefusesBadOptions) {
   r = apply_body_constraints(*v, body, o);
   ASSERT_FALSE(r.has_value());
   EXPECT_NE(r.error().message.find("reach"), std::string::npos) << r.error().message;
+  o.face.reach = FaceClearanceOptions{}.reach;
+  o.scalp.lift = -0.1;
+  r = apply_body_constraints(*v, body, o);
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().message.find("lift"), std::string::npos) << r.error().message;
+  o.scalp.lift = 0.3;
+  o.scalp.top_degrees = 90;
+  EXPECT_FALSE(apply_body_constraints(*v, body, o).has_value());
 }
 
 }  // namespace

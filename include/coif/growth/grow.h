@@ -3,8 +3,10 @@
 //
 // Each strand starts at its follicle, lifted `root_offset` cm off the skin along the scalp
 // normal (a point on the surface counts as inside the head), takes its first step along the
-// scalp normal, then steps `step` cm (default half a cell) at a time along the field sampled at
-// the current point. The field is a signed root-to-tip direction field where guide surfaces
+// field at the root made tangent to the scalp plus `root_lift` times the normal (the paper's
+// first step along the bare normal, `first_step_normal`, made hair stand out from the crown and
+// the back where no surface lays it down), then steps `step` cm (default half a cell) at a time
+// along the field sampled at the current point. The field is a signed root-to-tip direction field where guide surfaces
 // and the scalp constrain it, but the smoothing between opposing constraints carries no
 // reliable sign, so every sampled direction is flipped to agree with the previous step
 // (direction continuity: a strand never folds back on itself).
@@ -98,6 +100,12 @@ struct GrowOptions {
   double tip_radius = 0.002;     ///< cm, >= 0
   /// Height of the root above the skin along the normal, cm, > 0 (see above).
   double root_offset = 0.005;
+  /// The first step is normalize(t + root_lift * n): t the field at the root projected onto
+  /// the scalp's tangent plane (else the downhill tangent, else n), n the normal. >= 0; the
+  /// pipeline passes the scalp constraint's lift (volume::ScalpFlowOptions::lift).
+  double root_lift = 0.3;
+  /// The paper's first step along the bare normal instead (baselines and tests).
+  bool first_step_normal = false;
   /// Height above the skin a point that slid along the body is kept at, cm, > 0 (a strand
   /// lying on skin, with room for its ribbon's shading); at most a quarter step is used.
   double slide_offset = 0.1;
@@ -186,6 +194,8 @@ class StrandGrower {
  private:
   StrandGrower(const head::HeadModel& head, const volume::Volume& volume,
                const field::OrientationField& field, const GrowOptions& options);
+  /// The first step's direction from `root` (GrowOptions::root_lift, first_step_normal).
+  glm::dvec3 first_direction(const Follicle& follicle, const glm::dvec3& root) const;
   const head::HeadModel* head_;
   const volume::Volume* volume_;
   const field::OrientationField* field_;

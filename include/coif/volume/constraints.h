@@ -2,7 +2,16 @@
 // Scalp and skin constraints (paper section 4, constraints (1) and (2)). The cells they apply to
 // are the first layer of non-body cells around the body: every cell 6-adjacent to a Body cell.
 // For each, the nearest body surface point decides:
-//  - on the scalp: the scalp's outward normal n (hair leaves the scalp along it);
+//  - on the scalp: the scalp's downhill tangent t (gravity projected onto its tangent plane)
+//    with the outward normal n only as a small lift, normalize(t + lift * n) (ScalpFlowOptions).
+//    The paper constrains scalp cells to n itself; with few guide surfaces that made hair leave
+//    the crown and the back along the normal and stand out from the head (then run level in
+//    layers where the photo hull stopped it). Hair lies on the scalp and falls, rising only
+//    enough to lie over the hair rooted below it. Two kinds of scalp cells are left free
+//    instead: near guide-surface cells (the solve carries the surfaces' flow down to the
+//    scalp, so drawn strokes, not gravity, decide the flow under them), and at the top of the
+//    head where downhill is undefined (a downhill rule there is a star-shaped whorl around the
+//    highest point; the surfaces, photos and the downhill rim fill it);
 //  - on the face, neck or torso ("skin"): gravity projected onto the skin's tangent plane,
 //    t = (g - (g.n) n) / |g - (g.n) n|: hair lying on skin runs downhill along it.
 // The paper writes t = g x n instead, which is level: it lays hair horizontally across the
@@ -37,8 +46,25 @@ enum class SkinFallback : std::uint8_t {
   Outward,
 };
 
+/// How scalp cells are constrained (see above).
+struct ScalpFlowOptions {
+  /// The lift off the scalp: direction = normalize(t + lift * n), so hair rises atan(lift) from
+  /// the tangent plane (0.3: 17 degrees). >= 0 and finite.
+  double lift = 0.3;
+  /// Scalp cells whose normal is within this many degrees of straight up (against gravity) are
+  /// left free: downhill is undefined or nearly so there. [0, 90).
+  double top_degrees = 25.0;
+  /// Scalp cells within this many cells (on each axis) of a Surface cell are left free, so the
+  /// solve carries the surfaces' flow to the scalp. 0 = none. [0, 16].
+  int surface_reach = 2;
+  /// The paper's rule instead: every scalp cell constrained to the bare normal (baselines).
+  bool paper_normal = false;
+  bool operator==(const ScalpFlowOptions&) const = default;
+};
+
 struct BodyConstraintOptions {
   glm::dvec3 gravity{0.0, -1.0, 0.0};   ///< direction of gravity (length ignored)
+  ScalpFlowOptions scalp{};
   /// The projection counts as undefined when |g - (g.n) n| = sin(angle(g, n)) is below
   /// sin(parallel_degrees) (unit g, n).
   double parallel_degrees = 5.0;
@@ -52,6 +78,8 @@ struct BodyConstraintOptions {
 struct BodyConstraintStats {
   std::int64_t scalp = 0, skin = 0, fallback = 0;   ///< cells set (fallback: by the fallback rule
                                                     ///< or left free by it)
+  /// Scalp-layer cells left free (ScalpFlowOptions): at the top of the head, near surfaces.
+  std::int64_t scalp_top = 0, scalp_near_surface = 0;
   std::int64_t face = 0;   ///< cells set by the face clearance rule (counted as skin cells too
                            ///< when they are in the first layer)
 };
@@ -62,9 +90,14 @@ struct BodyConstraintStats {
 glm::dvec3 skin_direction(const glm::dvec3& n, const BodyConstraintOptions& options,
                           bool* r_fallback = nullptr, const glm::dvec3& p = glm::dvec3(0.0));
 
+/// The scalp direction for normal n (need not be unit) by options.scalp: normalize(t + lift n)
+/// with t the downhill tangent, or a zero vector at the top of the head (leave the cell free);
+/// the bare unit normal under paper_normal.
+glm::dvec3 scalp_direction(const glm::dvec3& n, const BodyConstraintOptions& options);
+
 /// Sets CellKind::Scalp / CellKind::Skin and the directions of the cells around the body, then
 /// applies the face clearance rule (options.face). Refuses a zero or non-finite gravity, a
-/// parallel_degrees outside [0, 90) and bad face clearance options.
+/// parallel_degrees outside [0, 90), bad scalp options and bad face clearance options.
 Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQuery& body,
                                                    const BodyConstraintOptions& options = {},
                                                    Progress& progress = null_progress());

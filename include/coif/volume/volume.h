@@ -49,7 +49,7 @@ class BodyQuery {
 enum class CellKind : std::uint8_t {
   Free = 0,  ///< unknown: its orientation comes from the smoothness solve
   Surface,   ///< constrained to a guide surface's flow
-  Scalp,     ///< constrained to the scalp normal
+  Scalp,     ///< constrained to the scalp's downhill flow lifted off it (constraints.h)
   Skin,      ///< constrained to gravity x skin normal (face, neck, shoulders)
   Body,      ///< removed: its centre lies inside the head/body
 };
