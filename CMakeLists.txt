@@ -12,6 +12,17 @@ endif()
 
 option(COIF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(COIF_BUILD_BENCH "Build the benchmarks under tests/bench" ON)
+# libFuzzer harnesses for the readers (tests/fuzz), clang only, in their own build folder
+# (scripts/fuzz.sh): every target is compiled with fuzzer coverage, ASan and UBSan.
+option(COIF_FUZZ "Build the libFuzzer harnesses under tests/fuzz (clang; use scripts/fuzz.sh)" OFF)
+if(COIF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "COIF_FUZZ needs clang (CXX=clang++); scripts/fuzz.sh configures it")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CoifWarnings)
@@ -41,6 +52,10 @@ configure_file(cmake/version.h.in ${COIF_GENERATED_DIR}/coif/version.h @ONLY)
 
 add_subdirectory(shaders)
 add_subdirectory(src)
+
+if(COIF_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(COIF_BUILD_TESTS)
   enable_testing()

@@ -30,6 +30,8 @@ if(COIF_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
 endif()
 # The Blender add-on (src/blender/coif_hair), tested with Blender itself in batch mode.
 add_subdirectory(blender)
+# Cross-stage hardening (issue #16): the bad-input corpus and saves under SIGKILL.
+add_subdirectory(hardening)
 
 # The design forbids Eigen (the sparse solve is CGAL's OpenNL). Debian installs Eigen as a
 # dependency of OpenCV's headers, so guard against a target picking it up (CGAL::Eigen3_support,

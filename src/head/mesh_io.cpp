@@ -89,6 +89,29 @@ bool is_supported_mesh_extension(const std::filesystem::path& path) {
   return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
 }
 
+// A PLY header's element counts against the file's size: every vertex or face takes at least
+// 2 bytes in ASCII and binary alike, so a larger count is a damaged or hostile file, refused
+// before OpenMesh reserves memory for it.
+namespace {
+Status check_ply_counts(const std::filesystem::path& path, std::uintmax_t size) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int n = 0; n < 200 && std::getline(in, line); ++n) {
+    if (line.rfind("end_header", 0) == 0) break;
+    std::istringstream words(line);
+    std::string keyword, element;
+    double count = 0;
+    if (!(words >> keyword >> element >> count) || keyword != "element") continue;
+    if (count < 0 || count * 2 > static_cast<double>(size))
+      return bad_input(fmt::format("{}: the PLY header declares {:.0f} {} elements, more than a "
+                                   "file of {} bytes can hold: the file is truncated or damaged, "
+                                   "export it again",
+                                   path.string(), count, element, size));
+  }
+  return {};
+}
+}  // namespace
+
 Result<MeshFile> read_mesh(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
@@ -106,6 +129,7 @@ Result<MeshFile> read_mesh(const std::filesystem::path& path) {
     return bad_input(fmt::format("{}: the file is empty; export the mesh again", name));
 
   if (lower_extension(path) == ".obj") COIF_TRY(check_obj_vertices(path));
+  if (lower_extension(path) == ".ply") COIF_TRY(check_ply_counts(path, size));
 
   MeshFile out;
   TriMesh& mesh = out.mesh;
@@ -120,7 +144,16 @@ Result<MeshFile> read_mesh(const std::filesystem::path& path) {
   bool ok = false;
   {
     CaptureOpenMeshMessages capture;
-    ok = OpenMesh::IO::read_mesh(mesh, name, options);
+    // OpenMesh's readers reserve what a header declares and may throw (std::bad_alloc on a
+    // PLY header declaring 10^11 vertices, found by the bad-input corpus): bad input, not a crash.
+    try {
+      ok = OpenMesh::IO::read_mesh(mesh, name, options);
+    } catch (const std::exception& e) {
+      return bad_input(fmt::format("{}: the file could not be read as a mesh ({}: its header "
+                                   "declares more than it holds?); check that it is a valid {} "
+                                   "file (export it again)",
+                                   name, e.what(), lower_extension(path).substr(1)));
+    }
     messages = capture.errors();
   }
   if (!ok)

@@ -17,6 +17,7 @@
 #include <limits>
 #include <sstream>
 
+#include "coif/core/json_depth.h"
 #include "coif/core/log.h"
 #include "coif/io/atomic_file.h"
 #include "coif/version.h"
@@ -705,6 +706,10 @@ Result<Strands> read_gltf(const fs::path& path, const ImportOptions& options) {
   } else {
     json_text = {reinterpret_cast<const char*>(bytes->data()), bytes->size()};
   }
+  // Before tinygltf: its conversion of "extras" recurses per level (200,000 levels: SIGSEGV).
+  if (const JsonDepth d = scan_json_depth(json_text); d.too_deep())
+    return bad_input(name + ": " + json_depth_message(d, "a glTF file", 5,
+                                                      "the file is corrupt; re-export it"));
   COIF_TRY(check_uris(json_text, name));
 
   std::error_code ec;

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "coif/core/json_depth.h"
 #include "coif/core/log.h"
 #include "coif/project/project_io.h"
 #include "json_util.h"
@@ -871,51 +872,14 @@ std::pair<int, int> line_column(std::string_view text, std::size_t byte) {
   return {line, col};
 }
 
-// nlohmann parses iteratively, but copying, dumping (unknown keys are kept as text) and reading
-// the tree recurse once per level: 200,000 nested arrays overflowed the stack (SIGSEGV in `coif
-// check`). A Coif document nests about 6 levels; unknown keys of a newer minor version get room.
-constexpr int kMaxJsonDepth = 128;
-
-struct JsonDepth {
-  int max_depth = 0;
-  std::size_t first_over = std::string_view::npos;  ///< byte of the bracket passing the limit
-};
-
-/// The deepest nesting of [ and { outside strings: one pass over the bytes, before parsing, so a
-/// hostile file is refused in linear time with no recursion. Syntax is the parser's job.
-JsonDepth scan_json_depth(std::string_view text) {
-  JsonDepth out;
-  int depth = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\') ++i;  // skips the escaped character, quote included
-      else if (c == '"') in_string = false;
-      continue;
-    }
-    if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      ++depth;
-      if (depth > out.max_depth) out.max_depth = depth;
-      if (depth > kMaxJsonDepth && out.first_over == std::string_view::npos) out.first_over = i;
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
-  return out;
-}
-
 /// Parses JSON and reads the document into `doc`; problems go to `r` (throws Stop in
 /// first-error mode). Returns false when nothing more can be checked (syntax, format, version).
 bool read_text(Reader& r, std::string_view text, Document& doc) {
-  if (const JsonDepth d = scan_json_depth(text); d.first_over != std::string_view::npos) {
-    const auto [line, col] = line_column(text, d.first_over);
-    r.fail("", fmt::format("line {}, column {}: JSON nested {} levels deep, deeper than the limit "
-                           "of {} (a Coif project nests about 6): the file is corrupt or not a "
-                           "Coif project; open a saved copy (NAME.coif.bak) instead",
-                           line, col, d.max_depth, kMaxJsonDepth));
+  // Before parsing: deeper nesting would overflow the stack in the tree's recursive walks.
+  if (const JsonDepth d = scan_json_depth(text); d.too_deep()) {
+    r.fail("", json_depth_message(d, "a Coif project", 6,
+                                  "the file is corrupt or not a Coif project; open a saved copy "
+                                  "(NAME.coif.bak) instead"));
     return false;
   }
   Json root;
@@ -928,8 +892,13 @@ bool read_text(Reader& r, std::string_view text, Document& doc) {
     const auto colon = what.find(": ", what.find("parse error"));
     if (colon != std::string::npos) what = what.substr(colon + 2);
     std::string msg = fmt::format("line {}, column {}: invalid JSON: {}", line, col, what);
+    const auto u8 = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
     if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
       msg += " (the file is empty)";
+    else if (text.size() >= 2 && ((u8(0) == 0xFF && u8(1) == 0xFE) || (u8(0) == 0xFE && u8(1) == 0xFF)))
+      msg += " (the file is UTF-16 text: save it as UTF-8)";
+    else if (text.find('\0') != std::string_view::npos)
+      msg += " (the file holds binary data, not JSON text: is it a Coif project?)";
     else if (e.byte >= text.size())
       msg += " (the file ends too early: is it truncated?)";
     r.fail("", msg);

@@ -45,7 +45,9 @@ Json number(double v) {
 
 Json params(const Params& p) {
   Json j = Json::object();
-  for (const auto& [k, value] : p) {
+  for (const auto& entry : p) {
+    const std::string& k = entry.first;  // not a structured binding: clang 14 cannot capture one
+    const auto& value = entry.second;
     std::visit([&](const auto& x) {
       using T = std::decay_t<decltype(x)>;
       if constexpr (std::is_same_v<T, double>) {

@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "coif/core/json_depth.h"
 #include "coif/io/atomic_file.h"
 #include "coif/sketch/spline.h"
 
@@ -300,6 +301,10 @@ Result<project::ParamValue> json_param(const Json& j, const std::string& where) 
 }  // namespace
 
 Result<TemplateDefinition> parse_template(std::string_view text, std::string_view source) {
+  if (const JsonDepth d = scan_json_depth(text); d.too_deep())
+    return bad_input(fmt::format("{}: {}", source,
+                                 json_depth_message(d, "a template", 3,
+                                                    "the file is corrupt; restore it")));
   Json j;
   try {
     j = Json::parse(text);
