@@ -30,8 +30,10 @@ int run_build(const BuildOptions& o) {
   TerminalProgress progress;
   auto summary = pipeline::run_build(args, progress);
   if (!summary) return report(summary.error());
-  fmt::print("{}: {} strands, {} points in {:.2f} s\n", o.out, summary->strands, summary->points,
-             summary->total_seconds);
+  // Every strand asked for is accounted for, lost ones by reason (issue #18: no silent drops).
+  const auto strands = pipeline::account_strands(summary->stages, summary->asked);
+  fmt::print("{}: {} strands, {} points in {:.2f} s\n  {}\n", o.out, summary->strands,
+             summary->points, summary->total_seconds, pipeline::describe_strands(strands));
   return kExitOk;
 }
 

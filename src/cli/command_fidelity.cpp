@@ -68,8 +68,8 @@ int run_fidelity(const FidelityOptions& o) {
   auto run = fidelity::run_suite(so, progress);
   if (!run) return report(run.error());
 
-  fmt::print("{:16} {:>8} {:>7} {:>7} {:>8} {:>9} {:>9}  targets\n", "groom", "2D deg", "IoU",
-             "3D IoU", "3D deg", "t->r cm", "r->t cm");
+  fmt::print("{:16} {:>8} {:>7} {:>7} {:>8} {:>9} {:>9} {:>8}  targets\n", "groom", "2D deg",
+             "IoU", "3D IoU", "3D deg", "t->r cm", "r->t cm", "lift>1.5");
   bool all_ok = true;
   for (const auto& r : run->grooms) {
     if (!r.error.empty()) {
@@ -79,10 +79,10 @@ int run_fidelity(const FidelityOptions& o) {
     }
     const bool ok = fidelity::meets_targets(r);
     all_ok = all_ok && ok;
-    fmt::print("{:16} {:8.1f} {:7.3f} {:7.3f} {:8.1f} {:9.2f} {:9.2f}  {}\n", r.name,
+    fmt::print("{:16} {:8.1f} {:7.3f} {:7.3f} {:8.1f} {:9.2f} {:9.2f} {:7.1f}%  {}\n", r.name,
                fidelity::mean_direction_error(r), fidelity::mean_iou(r), r.volume.occupancy_iou,
                r.volume.direction_error_deg, r.volume.truth_to_rebuilt_cm,
-               r.volume.rebuilt_to_truth_cm, ok ? "pass" : "fail");
+               r.volume.rebuilt_to_truth_cm, 100.0 * r.lift.share_far(), ok ? "pass" : "fail");
   }
   if (!o.doc.empty()) {
     const std::string md = fidelity::format_report(*run, so, o.command_line, o.doc);

@@ -34,11 +34,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Scoring renders every view at the photo's size; on a software rasteriser (lavapipe) that is
-/// seconds per view per 10k strands, so a project asking for more is scored with this many
-/// unless --strands says otherwise. The score is a density-independent ratio, so it hardly moves.
-constexpr int kDefaultScoreStrands = 10000;
-
 struct ScoreOptions {
   std::string project;
   std::optional<int> strands;
@@ -102,8 +97,9 @@ int run_score(const ScoreOptions& o) {
   }
 
   pipeline::PipelineOptions options;
-  options.strand_count = o.strands ? *o.strands
-                                   : std::min(doc->parameters.growth.strand_count, kDefaultScoreStrands);
+  // The build's own count by default: the score judges the hair `coif build` makes (a sparser
+  // groom drops strands differently and its silhouette closes less).
+  options.strand_count = o.strands ? *o.strands : doc->parameters.growth.strand_count;
   const imaging::OrientationParams field_params = sketch::orientation_params(doc->parameters.imaging);
   pipeline::Pipeline built(std::move(*doc), options);
   {
@@ -246,9 +242,9 @@ void add_score_command(CLI::App& app, Action& r_action) {
   auto o = std::make_shared<ScoreOptions>();
   cmd->add_option("PROJECT", o->project, "Project (.coif)")->required();
   cmd->add_option("--strands", o->strands,
-                  fmt::format("Number of strands to grow (default: the project's, at most {}, "
-                              "since every view is rendered at its photo's size)",
-                              kDefaultScoreStrands))
+                  "Number of strands to grow (default: the project's "
+                  "parameters.growth.strand_count, as `coif build` grows; fewer scores faster on a "
+                  "software rasteriser)")
       ->check(CLI::Range(1, 2000000));
   cmd->add_option("--json", o->json, "Also write the numbers to this JSON file");
   cmd->add_option("--masks", o->masks,

@@ -2,11 +2,13 @@
 // orientation field (a faint hue overlay) and its strokes' splines and control points, drawn so
 // a person can check the snapping. All the work is sketch::run_splines_command().
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/core.h>
 
 #include "coif/core/progress.h"
+#include "coif/project/project_io.h"
 #include "coif/sketch/splines_command.h"
 #include "command.h"
 
@@ -17,7 +19,7 @@ struct SplinesOptions {
   std::string project;
   std::string view = "front";
   std::string out;
-  double thickness = 1.0;
+  std::optional<double> thickness;  // default: the project's parameters.sketch.thickness
 };
 
 int run_splines(const SplinesOptions& o) {
@@ -25,7 +27,14 @@ int run_splines(const SplinesOptions& o) {
   args.project = o.project;
   args.view = o.view;
   args.out = o.out;
-  args.sketch.lift.thickness = o.thickness;
+  // One thickness for the build and the previews: the project's unless told otherwise.
+  if (o.thickness) {
+    args.sketch.lift.thickness = *o.thickness;
+  } else {
+    auto doc = project::load_project(o.project);
+    if (!doc) return report(doc.error());
+    args.sketch.lift.thickness = doc->parameters.sketch.thickness;
+  }
   TerminalProgress progress;
   auto summary = sketch::run_splines_command(args, progress);
   if (!summary) return report(summary.error());
@@ -48,9 +57,9 @@ void add_splines_command(CLI::App& app, Action& r_action) {
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Image to write (.png)")->required();
   cmd->add_option("--thickness", options->thickness,
-                  "Hair layer above the skin where strokes are lifted onto the head, cm")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
+                  "Hair layer above the skin where strokes are lifted onto the head, cm "
+                  "(default: the project's parameters.sketch.thickness, as the build uses)")
+      ->check(CLI::Range(0.0, 20.0));
   cmd->callback([options, &r_action] { r_action = [options] { return run_splines(*options); }; });
 }
 

@@ -2,11 +2,13 @@
 // [--surface I]]`: every guide surface of a project (sketched, then templates) with its flow as
 // PLY vertex properties. All the work is surfaces::run_surfaces_command(); this file maps options.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/core.h>
 
 #include "coif/core/progress.h"
+#include "coif/project/project_io.h"
 #include "coif/surfaces/surfaces_command.h"
 #include "command.h"
 
@@ -17,7 +19,7 @@ struct SurfacesOptions {
   std::string project;
   std::string out;
   bool ascii = false;
-  double thickness = 1.0;
+  std::optional<double> thickness;  // default: the project's parameters.sketch.thickness
   std::string save_template;
   int surface = 0;
 };
@@ -27,7 +29,14 @@ int run_surfaces(const SurfacesOptions& o) {
   args.project = o.project;
   args.out = o.out;
   args.encoding = o.ascii ? surfaces::PlyEncoding::Ascii : surfaces::PlyEncoding::BinaryLittleEndian;
-  args.build.sketch.lift.thickness = o.thickness;
+  // One thickness for the build and the previews: the project's unless told otherwise.
+  if (o.thickness) {
+    args.build.sketch.lift.thickness = *o.thickness;
+  } else {
+    auto doc = project::load_project(o.project);
+    if (!doc) return report(doc.error());
+    args.build.sketch.lift.thickness = doc->parameters.sketch.thickness;
+  }
   if (!o.save_template.empty()) args.save_template = o.save_template;
   args.template_surface = o.surface;
   TerminalProgress progress;
@@ -50,9 +59,9 @@ void add_surfaces_command(CLI::App& app, Action& r_action) {
   cmd->add_option("--out", options->out, "PLY file to write")->required();
   cmd->add_flag("--ascii", options->ascii, "Write ASCII PLY instead of binary little-endian");
   cmd->add_option("--thickness", options->thickness,
-                  "Hair layer above the skin where strokes are lifted onto the head, cm")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
+                  "Hair layer above the skin where strokes are lifted onto the head, cm "
+                  "(default: the project's parameters.sketch.thickness, as the build uses)")
+      ->check(CLI::Range(0.0, 20.0));
   cmd->add_option("--save-template", options->save_template,
                   "Also save one surface as a reusable template (JSON, generator \"mesh\")");
   cmd->add_option("--surface", options->surface,

@@ -122,9 +122,11 @@ std::string format_report(const SuiteRun& run, const SuiteOptions& o, const std:
       continue;
     }
     md += fmt::format("{} truth strands (median length {:.1f} cm); {} strokes in {} surfaces; the "
-                      "build grew {} strands in {:.1f} s.\n\n",
+                      "build grew {} strands in {:.1f} s. Lifting: {:.1f}% of {} control points more than "
+                      "1.5 cm from the truth's depth (mean {:.2f} cm); {} surface(s) redrawn.\n\n",
                       r.truth_strands, r.truth_length_cm, r.strokes, r.surfaces, r.rebuilt_strands,
-                      r.build_seconds);
+                      r.build_seconds, 100.0 * r.lift.share_far(), r.lift.points, r.lift.mean_cm,
+                      r.redraws);
     md += "| view | 2D dir (deg) | IoU | pixels compared | truth px | rebuilt px |\n|---|---|---|---|---|---|\n";
     for (std::size_t v = 0; v < kSuiteSides.size(); ++v) {
       const ViewMetrics& m = r.views[v];

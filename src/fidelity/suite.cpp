@@ -15,6 +15,7 @@
 #include "coif/io/cy_hair.h"
 #include "coif/pipeline/pipeline.h"
 #include "coif/project/project_io.h"
+#include "coif/sketch/sketch.h"
 
 namespace coif::fidelity {
 
@@ -114,7 +115,29 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
     t0 = std::chrono::steady_clock::now();
     pipe.emplace(std::move(*loaded));
     Status ok = pipe->update();
+    if (attempt == 0 && pipe->sketch() != nullptr) {
+      auto lift = measure_lift_error(*strands, *pipe->sketch(), traced_strands);
+      if (!lift) return lift.error();
+      r.lift = *lift;
+      log::info("fidelity: {}: {} of {} control points ({:.1f}%) lifted more than 1.5 cm from "
+                "the truth's depth (mean {:.2f} cm)", groom.name, r.lift.far, r.lift.points,
+                100.0 * r.lift.share_far(), r.lift.mean_cm);
+      log::info("fidelity: {}: lifted by override {}/{} far, head {}/{}, hull {}/{}, strokes "
+                "{}/{}, interpolated {}/{}, plane {}/{}", groom.name, r.lift.far_by_source[0],
+                r.lift.by_source[0], r.lift.far_by_source[1], r.lift.by_source[1],
+                r.lift.far_by_source[2], r.lift.by_source[2], r.lift.far_by_source[3],
+                r.lift.by_source[3], r.lift.far_by_source[4], r.lift.by_source[4],
+                r.lift.far_by_source[5], r.lift.by_source[5]);
+      log::info("fidelity: {}: bias (lifted - truth, cm) head {:.2f}, hull {:.2f}, strokes {:.2f}, "
+                "interpolated {:.2f}, plane {:.2f}", groom.name, r.lift.bias_by_source[1],
+                r.lift.bias_by_source[2], r.lift.bias_by_source[3], r.lift.bias_by_source[4],
+                r.lift.bias_by_source[5]);
+      for (std::size_t v = 0; v < r.lift.view_points.size(); ++v)
+        log::info("fidelity: {}: view {}: {} of {} far", groom.name, v, r.lift.view_far[v],
+                  r.lift.view_points[v]);
+    }
     if (ok) break;
+    r.redraws = attempt + 1;
     std::smatch m;
     const std::string message = ok.error().message;
     const bool surface_error = std::regex_search(message, m, std::regex(R"(surfaces\[(\d+)\])"));

@@ -131,6 +131,7 @@ Result<BuildSummary> run_build(const BuildArgs& args, Progress& progress) {
   summary.stages = pipeline.reports();
   summary.export_seconds = std::chrono::duration<double>(clock::now() - t_export).count();
   summary.strands = strands.strand_count();
+  summary.asked = args.strands ? *args.strands : pipeline.document().parameters.growth.strand_count;
   summary.points = strands.point_count();
   summary.total_seconds = std::chrono::duration<double>(clock::now() - t0).count();
 

@@ -11,6 +11,7 @@
 #include "coif/growth/growth_settings.h"
 #include "coif/volume/head_body.h"
 #include "coif/pipeline/photo_masks.h"
+#include "hair_probe.h"
 #include "coif/pipeline/project_volume.h"
 #include "coif/volume/constraints.h"
 #include "coif/volume/photo_hull.h"
@@ -205,7 +206,15 @@ struct Pipeline::Impl {
   Status run_sketch() {
     double strokes = 0;
 #if COIF_PIPELINE_HAS_SURFACES
-    auto s = sketch::build_sketch(doc, *head, fields);
+    // Strokes off the head are lifted onto the photo hull, so the masks come first (cached per
+    // photo: the volume stage's own update below finds them computed). Mask edits and hull
+    // settings therefore dirty the sketch (project/dirty.cpp).
+    sketch::SketchOptions options = sketch::sketch_options(doc);
+    if (doc.volume.hull.enabled) {
+      masks.update(doc, *head, head_generation);
+      options.hair = hair_probes(doc, masks);
+    }
+    auto s = sketch::build_sketch(doc, *head, fields, options);
     if (!s) return s.error();
     sketch = std::move(*s);
     for (const auto& v : sketch->views) strokes += double(v.strokes.size());
@@ -424,7 +433,8 @@ struct Pipeline::Impl {
         {"body_tests", double(st.grow.body_tests)},
         {"follicle_seconds", st.follicle_seconds},
         {"grow_seconds", st.grow_seconds},
-        {"mean_length_cm", st.grow.mean_length}};
+        {"mean_length_cm", st.grow.mean_length},
+        {"bald", double(st.grow.bald)}};
     return {};
   }
 
@@ -515,7 +525,9 @@ void Pipeline::set_options(const PipelineOptions& options) {
 }
 const PipelineOptions& Pipeline::options() const { return impl_->options; }
 
-Status Pipeline::update(Progress& progress) {
+Status Pipeline::update(Progress& progress) { return update_through(Stage::Styling, progress); }
+
+Status Pipeline::update_through(Stage last, Progress& progress) {
   Impl& m = *impl_;
   using clock = std::chrono::steady_clock;
   for (auto& r : m.reports) r.ran_last_update = false;
@@ -553,7 +565,7 @@ Status Pipeline::update(Progress& progress) {
       }
   }
 #endif
-  for (int i = 0; i < int(Stage::Render); ++i) {
+  for (int i = 0; i < int(Stage::Render) && i <= int(last); ++i) {
     const Stage s = Stage(i);
     if (!project::has_stage(m.dirty, s)) continue;
     if (progress.cancelled()) return cancelled();
@@ -574,7 +586,7 @@ Status Pipeline::update(Progress& progress) {
     r.ran_last_update = true;
     m.dirty &= ~project::stage_bit(s);
   }
-  m.dirty &= ~project::stage_bit(Stage::Render);
+  if (last >= Stage::Styling) m.dirty &= ~project::stage_bit(Stage::Render);
   return {};
 }
 

@@ -39,13 +39,13 @@ std::optional<Stage> first_dirty_stage(const Command& command) {
                          std::is_same_v<T, SetTemplateParams> ||
                          std::is_same_v<T, RemoveTemplate>) {
       return Stage::Surfaces;
-    } else if constexpr (std::is_same_v<T, SetVolumeSettings> || std::is_same_v<T, AddVolumeEdit> ||
-                         std::is_same_v<T, SetHull>) {
+    } else if constexpr (std::is_same_v<T, SetVolumeSettings> || std::is_same_v<T, AddVolumeEdit>) {
       return Stage::Volume;
-    } else if constexpr (std::is_same_v<T, SetViewMask>) {
-      // The mask is computed from the photo in the volume stage (cached per photo there); its
-      // edits change only the carve, never the orientation fields or the sketch.
-      return Stage::Volume;
+    } else if constexpr (std::is_same_v<T, SetViewMask> || std::is_same_v<T, SetHull>) {
+      // The masks (cached per photo, pipeline/photo_masks.h) carve the volume and are the hull
+      // that strokes off the head are lifted onto (sketch/lift.h), so they re-lift the sketch;
+      // they never change the orientation fields.
+      return Stage::Sketch;
     } else if constexpr (std::is_same_v<T, SetParameters>) {
       return std::visit([](const auto& p) -> Stage {
         using P = std::decay_t<decltype(p)>;

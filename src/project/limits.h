@@ -36,6 +36,7 @@ inline constexpr RealRange kTemplateScale{0.0, 1e3, true, false, "a scale factor
 inline constexpr RealRange kWindow{0.0, 100.0, true, false, "a window", " px"};
 inline constexpr RealRange kImageScale{0.0, 64.0, true, false, "a scale", " px"};
 inline constexpr RealRange kTolerance{0.0, 1.0, true, true, "a tolerance", ""};
+inline constexpr RealRange kThickness{0.0, 20.0, false, false, "a hair layer thickness", " cm"};
 inline constexpr RealRange kLength{0.0, 500.0, true, false, "a length", " cm"};
 inline constexpr RealRange kStrandRadius{0.0, 1.0, true, false, "a radius", " cm"};
 inline constexpr RealRange kLengthJitter{0.0, 1.0, false, true, "a length jitter fraction", ""};
@@ -48,8 +49,8 @@ inline constexpr RealRange kUv{0.0, 1.0, false, false, "a scalp uv coordinate", 
 inline constexpr RealRange kUvRadius{0.0, 2.0, true, false, "a uv radius", ""};
 inline constexpr RealRange kBrushRadius{0.0, 2000.0, true, false, "a brush radius", " px"};
 inline constexpr RealRange kHullMargin{0.0, 50.0, false, false, "a hull margin", " cm"};
-inline constexpr RealRange kYaw{-360.0, 360.0, false, false, "a yaw angle", " degrees"};
 inline constexpr RealRange kPhotoWeight{0.0, 20.0, false, false, "a photo weight", ""};
+inline constexpr RealRange kYaw{-360.0, 360.0, false, false, "a yaw angle", " degrees"};
 
 inline constexpr int kMaxStrokePoints = 10000;
 inline constexpr int kMaxMaskEditPoints = 100000;

@@ -641,6 +641,13 @@ void read_field(Reader& r, const Json& j, const std::string& path, FieldParams& 
   out.extras = o.finish();
 }
 
+void read_sketch(Reader& r, const Json& j, const std::string& path, SketchParams& out) {
+  Obj o(r, j, path);
+  if (!o) return;
+  o.number("thickness", out.thickness);
+  out.extras = o.finish();
+}
+
 void read_growth(Reader& r, const Json& j, const std::string& path, GrowthParams& out) {
   Obj o(r, j, path);
   if (!o) return;
@@ -678,6 +685,7 @@ void read_parameters(Reader& r, const Json& j, const std::string& path, Paramete
   Obj o(r, j, path);
   if (!o) return;
   o.object("imaging", out.imaging, read_imaging);
+  o.object("sketch", out.sketch, read_sketch);
   o.object("field", out.field, read_field);
   o.object("growth", out.growth, read_growth);
   o.object("render", out.render, read_render);

@@ -108,10 +108,10 @@ Json write(const View& v) {
   j["photo"] = v.photo;
   j["side"] = name(v.side);
   if (v.side == ViewSide::Other) j["yaw"] = v.yaw;
-  j["alignment"] = write(v.alignment);
-  Json strokes = Json::array();
   // Written only when set, so files saved before the photo weight existed round-trip unchanged.
   if (v.photo_weight != kDefaultPhotoWeight) j["photo_weight"] = v.photo_weight;
+  j["alignment"] = write(v.alignment);
+  Json strokes = Json::array();
   for (const Stroke& s : v.strokes) strokes.push_back(write(s));
   j["strokes"] = std::move(strokes);
   Json mask = Json::object();
@@ -231,6 +231,10 @@ Json write(const Light& l) {
 
 Json write(const Parameters& p) {
   Json j = Json::object();
+  Json sk = Json::object();
+  sk["thickness"] = p.sketch.thickness;
+  put_extras(sk, p.sketch.extras);
+  j["sketch"] = std::move(sk);
   Json im = Json::object();
   im["window"] = p.imaging.window;
   im["scales"] = p.imaging.scales;

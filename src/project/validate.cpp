@@ -306,6 +306,7 @@ void check_parameters(Checker& c, const Parameters& p) {
   for (std::size_t i = 0; i < scales.size(); ++i)
     c.real(idx("parameters.imaging.scales", i), scales[i], limits::kImageScale);
 
+  c.real("parameters.sketch.thickness", p.sketch.thickness, limits::kThickness);
   c.real("parameters.field.tolerance", p.field.tolerance, limits::kTolerance);
   c.integer("parameters.field.max_iterations", p.field.max_iterations, limits::kMaxIterations);
 

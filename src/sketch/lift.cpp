@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -12,6 +13,8 @@ std::string_view to_string(DepthSource s) {
   switch (s) {
     case DepthSource::Override: return "override";
     case DepthSource::Head: return "head";
+    case DepthSource::Hull: return "hull";
+    case DepthSource::Strokes: return "strokes";
     case DepthSource::Interpolated: return "interpolated";
     case DepthSource::Plane: return "plane";
   }
@@ -44,6 +47,9 @@ Result<LiftedStroke> lift_spline(const Spline2& s2, const ViewFrame& frame,
   if (!is_finite(s2))
     return bad_input(fmt::format("{}: the 2D spline has non-finite points", where));
 
+  if (options.hair && !(options.hull_step > 0))
+    return bad_input(fmt::format("hull step: expected a value > 0 cm, found {}", options.hull_step));
+
   LiftedStroke out;
   out.depth.assign(n, 0.0);
   out.source.assign(n, DepthSource::Plane);
@@ -51,6 +57,13 @@ Result<LiftedStroke> lift_spline(const Spline2& s2, const ViewFrame& frame,
   std::vector<bool> placed(n, false);
   std::vector<glm::dvec2> normal_uv(n, glm::dvec2(0.0));  // head normal at hits, in the view
   std::vector<double> normal_depth(n, 0.0);
+  // The lowest depth a guessed point may take: in front of the body where its ray meets it.
+  std::vector<double> floor(n, -std::numeric_limits<double>::infinity());
+  // The hull's front-most interval [back, front] along the ray, where it has one.
+  std::vector<std::optional<glm::dvec2>> hull(n);
+  const glm::dvec3 lo = head.bounds_min(), hi = head.bounds_max();
+  const double radius = 0.5 * glm::length(hi - lo);
+  const double centre_depth = glm::dot(0.5 * (lo + hi), frame.toward);
   for (std::size_t i = 0; i < n; ++i) {
     const int src = source_index.empty() ? static_cast<int>(i) : source_index[i];
     const project::DepthOverride* ov = nullptr;
@@ -62,15 +75,47 @@ Result<LiftedStroke> lift_spline(const Spline2& s2, const ViewFrame& frame,
       pos[i] = to_world(frame, s2.points[i], ov->depth);
       out.source[i] = DepthSource::Override;
       placed[i] = true;
-    } else if (auto hit = cast_onto_head(head, frame, s2.points[i])) {
+      out.depth[i] = glm::dot(pos[i], frame.toward);
+      continue;
+    }
+    const auto hit = cast_onto_head(head, frame, s2.points[i]);
+    if (hit && (hit->part == head::BodyPart::Scalp || hit->part == head::BodyPart::Face)) {
       pos[i] = hit->point + options.thickness * hit->normal;
       normal_uv[i] = project_direction(frame, hit->normal);
       normal_depth[i] = glm::dot(hit->normal, frame.toward);
       out.source[i] = DepthSource::Head;
       placed[i] = true;
+      out.depth[i] = glm::dot(pos[i], frame.toward);
+      continue;
     }
-    if (placed[i]) out.depth[i] = glm::dot(pos[i], frame.toward);
+    if (hit) floor[i] = glm::dot(hit->point, frame.toward) + options.thickness;
+    // Off the head: the front-most run of ray samples the other views' masks call hair, no
+    // deeper than the body allows.
+    if (options.hair) {
+      const double front = centre_depth + radius + 1.0;
+      const double back = std::max(centre_depth - radius - 1.0, floor[i]);
+      for (double d = front; d >= back; d -= options.hull_step)
+        if (options.hair(to_world(frame, s2.points[i], d))) {
+          double e = d;
+          while (e - options.hull_step >= back &&
+                 options.hair(to_world(frame, s2.points[i], e - options.hull_step)))
+            e -= options.hull_step;
+          hull[i] = {e, d};
+          break;
+        }
+    }
+    // Another view's stroke only where the masks say nothing along the ray (a side view's
+    // stroke crossing the ray's level may be hair at another place along it).
+    if (options.strokes && !hull[i])
+      if (const std::optional<double> d = options.strokes(s2.points[i])) {
+        out.depth[i] = std::max(*d, floor[i]);
+        out.source[i] = DepthSource::Strokes;
+        placed[i] = true;
+      }
   }
+  for (std::size_t i = 0; i < n; ++i)
+    if (placed[i] && out.source[i] != DepthSource::Head)
+      pos[i] = to_world(frame, s2.points[i], out.depth[i]);
 
   // Arc length (2D, cm) at each knot, for interpolating depths and their rates.
   const std::vector<double> seg = segment_lengths(s2);
@@ -97,9 +142,17 @@ Result<LiftedStroke> lift_spline(const Spline2& s2, const ViewFrame& frame,
         d = (1 - w) * out.depth[a] + w * out.depth[b];
       }
     }
-    out.depth[i] = d;
     out.source[i] = any ? DepthSource::Interpolated : DepthSource::Plane;
-    pos[i] = to_world(frame, s2.points[i], d);
+    // The guess kept inside the photo hull: the hull of one side view is a slab as deep as
+    // all the hair at that height, so its outer surface is a bound, not the place (measured on
+    // the fidelity suite, docs/benchmarks.md); a guess outside it moves onto it.
+    if (hull[i]) {
+      const double c = std::clamp(d, hull[i]->x, hull[i]->y);
+      if (c != d) out.source[i] = DepthSource::Hull;
+      d = c;
+    }
+    out.depth[i] = std::max(d, floor[i]);
+    pos[i] = to_world(frame, s2.points[i], out.depth[i]);
   }
 
   // Depth rate per cm of 2D arc length at each knot.

@@ -20,6 +20,8 @@ cv::Scalar source_colour(DepthSource s) {
   switch (s) {
     case DepthSource::Head: return bgr(0.2, 0.9, 0.3);
     case DepthSource::Override: return bgr(1.0, 0.55, 0.1);
+    case DepthSource::Hull: return bgr(0.2, 0.85, 0.9);
+    case DepthSource::Strokes: return bgr(0.75, 0.4, 1.0);
     case DepthSource::Interpolated: return bgr(0.3, 0.5, 1.0);
     case DepthSource::Plane: return bgr(1.0, 0.2, 0.2);
   }

@@ -88,9 +88,12 @@ Result<GuideSurface> weave_surface(std::span<const sketch::Spline3> splines,
       if (glm::length(n) <= 1e-6 * std::max(glm::length(a), eps)) continue;
       if (glm::length(prev_n) > 0 && glm::dot(glm::normalize(n), prev_n) < -0.5)
         return bad_input(fmt::format(
-            "{}: {} and {} cross near {:.0f}% of their length, so the surface would fold over "
-            "itself; redraw one of them so they do not cross, or make two surfaces",
-            where, name(k), name(k + 1), 100.0 * j / (N - 1)));
+            "{}: {} and {} cross near {:.0f}% of their length, at ({:.1f}, {:.1f}, {:.1f}) cm, "
+            "so the surface would fold over itself; redraw one of them so they do not cross "
+            "there, set a depth on one of their points so the lifted curves stay side by side, "
+            "or make two surfaces",
+            where, name(k), name(k + 1), 100.0 * j / (N - 1), rows[k].points[j].x,
+            rows[k].points[j].y, rows[k].points[j].z));
       prev_n = glm::normalize(n);
     }
     if (widest <= 1e-6)

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -125,6 +126,22 @@ TEST(Cli, CheckAcceptsAValidProject) {
   fs::remove_all(dir);
 }
 
+// Strokes act only through surfaces: one in no surface is named, with the fix, and the project
+// still passes (a warning); once a surface uses it the warning goes.
+TEST(Cli, CheckWarnsForAStrokeInNoSurface) {
+  const fs::path dir = temp_dir("check-unused");
+  // A real photo: check reads image headers.
+  fs::copy_file(fs::path(COIF_SOURCE_DIR) / "assets/examples/long_straight/front.png",
+                dir / "front.png");
+  write_file(dir / "p.coif", minimal_project("front.png"));
+  const CommandResult r = run_coif({"check", (dir / "p.coif").string()});
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find("warning: views[0].strokes[0]: this stroke belongs to no guide surface"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("ok (1 warning(s))"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
 TEST(Cli, CheckReportsTheBadFieldByItsPath) {
   const fs::path dir = temp_dir("check-bad");
   write_file(dir / "front.png", "x");
@@ -241,6 +258,23 @@ TEST(Cli, BuildWritesTheRequestedStrandsAndRefusesBadInput) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(read_file(dir / "r.json").find("growth"), std::string::npos);
   EXPECT_NE(r.out.find("700 strands"), std::string::npos) << r.out;
+  // Every strand asked for is accounted for: the summary's losses and the grown strands' ends
+  // add up (issue #18: no silent drops).
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"((\d+) of 700 strands)"))) << r.out;
+  const long exported = std::stol(m[1].str());
+  long lost = 0, ended = 0;
+  for (const char* reason : {R"((\d+) roots not placed)", R"((\d+) roots dropped)",
+                             R"((\d+) roots bald)", R"((\d+) removed by styling)"})
+    if (std::regex_search(r.out, m, std::regex(reason))) lost += std::stol(m[1].str());
+  for (const char* end : {R"(at their length (\d+))", R"(at the volume's edge (\d+))",
+                          R"(stuck at a wall (\d+))", R"(stuck on the body (\d+))"})
+    if (std::regex_search(r.out, m, std::regex(end))) ended += std::stol(m[1].str());
+  EXPECT_EQ(exported + lost, 700) << r.out;
+  long styled_away = 0;
+  if (std::regex_search(r.out, m, std::regex(R"((\d+) removed by styling)")))
+    styled_away = std::stol(m[1].str());
+  EXPECT_EQ(ended, exported + styled_away) << r.out;  // every grown strand ended for a reason
   EXPECT_EQ(run_coif({"build", example_project().string(), "--out", (dir / "h.obj").string()})
                 .status, 1);
   write_file(dir / "bad.coif", "{\"format\": \"coif-project\", \"version\": \"9.0\"}");

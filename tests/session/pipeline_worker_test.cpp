@@ -265,7 +265,8 @@ TEST_F(ExampleWorker, MaskEditPublishesTheViewMasksAfterTheEdits) {
   ASSERT_TRUE(after->status) << after->status.error().message;
   for (int i = 0; i < pipeline::kPipelineStageCount; ++i) {
     const PipelineStage st = PipelineStage(i);
-    EXPECT_EQ(runs(*after, st), runs(*before, st) + (st >= PipelineStage::Volume ? 1 : 0)) << pipeline::to_string(st);
+    // The mask re-lifts the strokes (the hull, sketch/lift.h), never the photos' fields.
+    EXPECT_EQ(runs(*after, st), runs(*before, st) + (st >= PipelineStage::Sketch ? 1 : 0)) << pipeline::to_string(st);
   }
   EXPECT_EQ(after->view_fields, before->view_fields);
   ASSERT_NE(after->view_masks, before->view_masks);

@@ -116,5 +116,58 @@ TEST(Lift, RefusesBadInput) {
   EXPECT_FALSE(lift_spline(nan, view_frame(ViewSide::Front), head, {}, {}, {}));
 }
 
+// Off the head, the guess (held from the last head point) is kept inside the other views' hull:
+// a slab of hair z in [-2, 2] pulls a point beside the head (held at the face's depth, far in
+// front of the slab) onto its front, and a point whose guess is already inside stays.
+TEST(Lift, OffTheHeadPointsAreKeptInsideTheHull) {
+  const auto& head = canonical_head();
+  const ViewFrame f = view_frame(ViewSide::Front);
+  const Spline2 s = line_through({{-4, 4}, {30, 4}});
+  LiftOptions o;
+  o.hair = [](const glm::dvec3& p) { return std::abs(p.z) <= 2.0; };
+  auto lifted = lift_spline(s, f, head, {}, {}, o);
+  ASSERT_TRUE(lifted) << lifted.error().message;
+  ASSERT_EQ(lifted->source[0], DepthSource::Head);
+  ASSERT_GT(lifted->depth[0], 2.5);  // the face is in front of the slab
+  EXPECT_EQ(lifted->source[1], DepthSource::Hull);
+  EXPECT_NEAR(lifted->depth[1], 2.0, o.hull_step + 1e-9);
+  // A slab around the held depth changes nothing.
+  const double held = lifted->depth[0];
+  o.hair = [held](const glm::dvec3& p) { return std::abs(p.z - held) <= 3.0; };
+  lifted = lift_spline(s, f, head, {}, {}, o);
+  ASSERT_TRUE(lifted);
+  EXPECT_EQ(lifted->source[1], DepthSource::Interpolated);
+  EXPECT_NEAR(lifted->depth[1], held, 1e-9);
+}
+
+// Only the head proper (scalp, face) takes points onto its skin; hair drawn over the neck or the
+// chest is guessed, and never lands inside the body: every guessed point lies in front of what
+// its ray hits first, whatever the evidence says (here a hull that claims hair deep inside).
+TEST(Lift, GuessedPointsNeverLieInsideTheBody) {
+  const auto& head = canonical_head();
+  for (ViewSide side : {ViewSide::Front, ViewSide::Back, ViewSide::Left, ViewSide::Right}) {
+    const ViewFrame f = view_frame(side);
+    for (bool with_hull : {false, true}) {
+      LiftOptions o;
+      if (with_hull) o.hair = [](const glm::dvec3& p) { return glm::length(p) < 12.0; };
+      for (double u : {-14.0, -6.0, 0.0, 6.0, 14.0}) {
+        const Spline2 s = line_through({{u, 12}, {u, 0}, {u, -12}, {u, -24}, {u, -36}});
+        auto lifted = lift_spline(s, f, head, {}, {}, o);
+        ASSERT_TRUE(lifted) << lifted.error().message;
+        for (std::size_t i = 0; i < s.points.size(); ++i) {
+          const glm::dvec3 p = lifted->curve.points[i];
+          const auto hit = cast_onto_head(head, f, s.points[i]);
+          if (hit && (hit->part == head::BodyPart::Neck || hit->part == head::BodyPart::Torso))
+            EXPECT_NE(lifted->source[i], DepthSource::Head) << u << " " << i;
+          if (lifted->source[i] == DepthSource::Head) continue;
+          EXPECT_FALSE(head.inside(p)) << project::to_string(side) << " u " << u << " point " << i;
+          EXPECT_FALSE(head.ray_cast(p, f.toward).has_value())
+              << project::to_string(side) << " u " << u << " point " << i;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace coif::sketch

@@ -189,5 +189,73 @@ TEST(Sketch, SplinesCommandWritesTheOverlay) {
   EXPECT_FALSE(run_splines_command(args));
 }
 
+// A stroke seen in the side view fixes the depth of the hair it crosses in the front view: the
+// left view's stroke lies at z = 3 (its u = -z), lifted at x = 6; the front ray through x = 6.5
+// meets it at depth 3; a ray far from the stroke's lifted point, or from a view looking along
+// the stroke's own, gets nothing.
+TEST(Sketch, AStrokeOfAnotherViewFixesTheDepthItCrosses) {
+  Sketch sk;
+  sk.views.resize(2);
+  sk.views[0].frame = view_frame(project::ViewSide::Front);
+  sk.views[1].frame = view_frame(project::ViewSide::Left);
+  SketchedStroke side;
+  const std::vector<glm::dvec3> line{{6, 0, 3}, {6, -10, 3.5}, {6, -20, 4}};
+  side.lifted.curve = catmull_rom<glm::dvec3>(line);
+  sk.views[1].strokes.push_back(side);
+  const ViewFrame front = sk.views[0].frame;
+  auto d = stroke_crossing_depth(sk, 0, front, {6.5, -10});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(*d, 3.5, 1e-6);
+  d = stroke_crossing_depth(sk, 0, front, {6.5, -5});
+  ASSERT_TRUE(d.has_value());
+  EXPECT_GT(*d, 3.0);
+  EXPECT_LT(*d, 3.5);
+  EXPECT_FALSE(stroke_crossing_depth(sk, 0, front, {12.0, -10}).has_value());  // 6 cm across
+  EXPECT_FALSE(stroke_crossing_depth(sk, 0, front, {6.5, 5}).has_value());     // above it
+  // The left view itself, and a view whose rays run along the left view's (the right view),
+  // learn nothing from it.
+  EXPECT_FALSE(stroke_crossing_depth(sk, 1, sk.views[1].frame, {-3.5, -10}).has_value());
+  EXPECT_FALSE(stroke_crossing_depth(sk, 0, view_frame(project::ViewSide::Right), {3.5, -10})
+                   .has_value());
+}
+
+// One thickness: the project's parameters.sketch.thickness, saved and read back, checked, and
+// what sketch_options (the build's and the previews' lifting) uses.
+TEST(Sketch, TheHairLayerThicknessComesFromTheProject) {
+  test::TempDir dir;
+  project::Document doc = make_project(dir);
+  doc.parameters.sketch.thickness = 2.75;
+  ASSERT_TRUE(project::save_project(doc, dir / "t.coif"));
+  auto loaded = project::load_project(dir / "t.coif");
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  EXPECT_EQ(loaded->parameters.sketch.thickness, 2.75);
+  EXPECT_EQ(sketch_options(*loaded).lift.thickness, 2.75);
+  loaded->parameters.sketch.thickness = 25;
+  const Status bad = project::validate(*loaded);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("parameters.sketch.thickness"), std::string::npos)
+      << bad.error().message;
+  // Lifted onto the head, the points lie the project's thickness off the skin.
+  auto head_doc = make_project(dir);
+  head_doc.parameters.sketch.thickness = 2.0;
+  auto fields = compute_view_fields(head_doc);
+  ASSERT_TRUE(fields) << fields.error().message;
+  auto sk = build_sketch(head_doc, test::canonical_head(), *fields, sketch_options(head_doc));
+  ASSERT_TRUE(sk) << sk.error().message;
+  int on_head = 0;
+  for (const auto& v : sk->views)
+    for (const auto& s : v.strokes)
+      for (std::size_t i = 0; i < s.lifted.source.size(); ++i)
+        if (s.lifted.source[i] == DepthSource::Head) {
+          ++on_head;
+          // 2 cm along the normal: no farther than that from the skin, and farther than the
+          // default 1 cm could put it (a curved head brings other skin a little nearer).
+          const double d = test::canonical_head().closest(s.lifted.curve.points[i]).distance;
+          EXPECT_LE(d, 2.05);
+          EXPECT_GT(d, 1.1);
+        }
+  EXPECT_GT(on_head, 0);
+}
+
 }  // namespace
 }  // namespace coif::sketch

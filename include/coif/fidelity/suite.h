@@ -17,6 +17,7 @@
 
 #include "coif/core/progress.h"
 #include "coif/core/result.h"
+#include "coif/fidelity/lift_error.h"
 #include "coif/fidelity/metrics.h"
 #include "coif/fidelity/photos.h"
 #include "coif/fidelity/trace.h"
@@ -48,6 +49,10 @@ struct GroomResult {
   int surfaces = 0;
   std::array<ViewMetrics, 3> views{};  ///< kSuiteSides order
   VolumeMetrics volume{};
+  /// The sketch stage's lifted depths against the truth (fidelity/lift_error.h), on the strokes
+  /// as first traced (before any redraw: a redraw is what a failed lift costs the artist).
+  LiftError lift{};
+  int redraws = 0;                ///< surfaces redrawn because the surfaces stage refused them
   double truth_length_cm = 0;     ///< median
   double build_seconds = 0;       ///< the pipeline's update
   std::filesystem::path picture;  ///< the side-by-side PNG, or empty

@@ -17,6 +17,7 @@
 #include "coif/core/progress.h"
 #include "coif/core/result.h"
 #include "coif/pipeline/pipeline.h"
+#include "coif/pipeline/strand_accounting.h"
 
 namespace coif::pipeline {
 
@@ -32,6 +33,9 @@ struct BuildSummary {
   double export_seconds = 0;
   double total_seconds = 0;
   std::size_t strands = 0, points = 0;
+  /// The strand count asked for (--strands or parameters.growth.strand_count); with the
+  /// stages' reports it says where the others went (strand_accounting.h).
+  std::int64_t asked = 0;
 };
 
 /// Checks the arguments (output extension, report folder, strand count) before any work, then

@@ -72,7 +72,8 @@ struct StageReport {
   /// "levels", "converged", "warm"; growth "follicles", "strands", "points", "steps",
   /// "stopped_length", "stopped_edge", "stopped_wall", "stopped_body" (stuck at a wall or the
   /// body), "slid_body", "slid_wall" (strands deflected by them at least once), "dropped",
-  /// "body_tests", "follicle_seconds", "grow_seconds", "mean_length_cm"; styling "steps",
+  /// "body_tests", "follicle_seconds", "grow_seconds", "mean_length_cm", "bald" (of
+  /// "dropped", the roots the length map made bald); styling "steps",
   /// "strands", "points".
   std::vector<std::pair<std::string, double>> sizes;
 };
@@ -113,6 +114,9 @@ class Pipeline {
   /// failed and the ones after it stay dirty (their previous outputs are dropped), the ones
   /// before it keep their new outputs; the error names the stage's input.
   Status update(Progress& progress = null_progress());
+  /// Like update(), but stops after stage `last` (the stages after it stay dirty): `coif
+  /// check` weaves the guide surfaces without growing hair.
+  Status update_through(project::Stage last, Progress& progress = null_progress());
 
   // Outputs; each is valid once update() has computed it (asserts otherwise).
   const head::HeadModel& head() const;

@@ -303,7 +303,7 @@ struct Volume {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Per-stage parameters (JSON "parameters": {"imaging", "field", "growth", "render"})
+// Per-stage parameters (JSON "parameters": {"sketch", "imaging", "field", "growth", "render"})
 
 /// 2D orientation field of the photos (structure tensor, paper Sec. 3).
 struct ImagingParams {
@@ -366,7 +366,16 @@ struct RenderParams {
   bool operator==(const RenderParams&) const = default;
 };
 
+/// Lifting strokes into 3D (sketch/lift.h); `build`, `coif splines` and `coif surfaces` all
+/// read it, so the previews lift like the build.
+struct SketchParams {
+  double thickness = 1.0;  ///< "thickness": hair layer above the skin, cm, [0, 20]
+  Extras extras;
+  bool operator==(const SketchParams&) const = default;
+};
+
 struct Parameters {
+  SketchParams sketch;    ///< "sketch"
   ImagingParams imaging;  ///< "imaging"
   FieldParams field;      ///< "field"
   GrowthParams growth;    ///< "growth"

@@ -24,8 +24,19 @@ namespace coif::sketch {
 
 struct SketchOptions {
   StrokeSplineOptions spline;
-  LiftOptions lift;
+  LiftOptions lift;  ///< its `hair` and `strokes` are set per view from the two below
+  /// Per view (indexed like Document::views; missing or empty = none): where the OTHER views'
+  /// photos show hair (lift.h rule 3). The pipeline makes them from the photo hull's masks.
+  std::vector<HairProbe> hair;
+  /// Lift off-head points with no hull evidence where another view's stroke crosses their ray
+  /// (lift.h rule 4): build_sketch lifts every view once, then lifts again the strokes with
+  /// such points, from the other views' first lift.
+  bool cross_views = true;
 };
+
+/// The options the project asks for: parameters.sketch.thickness (one thickness for build,
+/// `coif splines` and `coif surfaces`).
+SketchOptions sketch_options(const project::Document& doc);
 
 struct SketchedStroke {
   StrokeSpline photo;    ///< control points and curve in photo pixels
@@ -42,6 +53,14 @@ struct ViewSketch {
 struct Sketch {
   std::vector<ViewSketch> views;  ///< one per Document::views, same order
 };
+
+/// Where, along the ray through head-view `uv` of view `frame`, a stroke of another view of
+/// `sketch` crosses it: the crossing whose lifted point lies nearest the ray (within
+/// `tolerance_cm` of it across the ray), as a depth along frame.toward; views looking along
+/// (or against) the ray say nothing. `skip_view` is the ray's own view.
+std::optional<double> stroke_crossing_depth(const Sketch& sketch, std::size_t skip_view,
+                                            const ViewFrame& frame, glm::dvec2 uv,
+                                            double tolerance_cm = 3.0);
 
 /// The head the document names: the canonical head, or the user's mesh with its scalp.
 Result<head::HeadModel> load_project_head(const project::Document& doc);
