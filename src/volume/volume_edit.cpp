@@ -106,7 +106,9 @@ void apply_one(Volume& v, const VolumeEdit& edit) {
           },
           [&](const Undo&) {},   // resolved by effective_edits
           [&](const Reset&) {
-            for_all(v, [](std::int64_t, std::uint8_t& m) { m = 0; });
+            // The hull's carve is not a pruning edit: Reset brings back what the artist
+            // deleted, never what the photos carved.
+            for_all(v, [](std::int64_t, std::uint8_t& m) { m = std::uint8_t(m & kCarved); });
           },
       },
       edit);
@@ -153,7 +155,8 @@ std::vector<VolumeEdit> effective_edits(std::span<const VolumeEdit> edits) {
 
 Status apply_edits(Volume& volume, std::span<const VolumeEdit> edits) {
   for (size_t i = 0; i < edits.size(); ++i) COIF_TRY(validate(edits[i], i));
-  std::fill(volume.marks.begin(), volume.marks.end(), std::uint8_t(0));
+  // Replayed from no pruning marks; the hull's carve (kCarved) is kept whichever runs first.
+  for (std::uint8_t& m : volume.marks) m = std::uint8_t(m & kCarved);
   for (const VolumeEdit& e : effective_edits(edits)) apply_one(volume, e);
   return {};
 }

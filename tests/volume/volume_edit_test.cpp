@@ -121,6 +121,24 @@ TEST(VolumeEdit, UndoStepsBackAndResetRestoresTheOriginalVolume) {
   EXPECT_EQ(describe(eff[0]), "select box");
 }
 
+// The photo hull's carve is not an artist's edit: replaying edits, and Reset among them,
+// leave it as it was, whether the carve ran before or after them.
+TEST(VolumeEdit, ReplayAndResetKeepTheHullsCarve) {
+  Volume v = cube();
+  for (std::int64_t i = 0; i < 100; ++i) v.marks[i] = kCarved;
+  const VolumeEdit sel = SelectBox{{0, 0, 0}, {10, 10, 10}, SelectMode::Add};
+  ASSERT_TRUE(apply_edits(v, std::vector<VolumeEdit>{sel, DeleteCells{Target::Selected}}).has_value());
+  EXPECT_EQ(count_mark(v, kCarved), 100);
+  ASSERT_TRUE(apply_edits(v, std::vector<VolumeEdit>{sel, DeleteCells{Target::Selected}, Reset{}})
+                  .has_value());
+  EXPECT_EQ(count_mark(v, kCarved), 100);
+  EXPECT_EQ(count_mark(v, kDeleted | kSelected | kHidden), 0);
+  EXPECT_TRUE(v.removed(0));
+  EXPECT_TRUE(v.wall(0));
+  EXPECT_FALSE(v.unknown(0));
+  EXPECT_TRUE(v.unknown(100));
+}
+
 TEST(VolumeEdit, ResetKeepsBodyCellsAndBringsBackConstraints) {
   Volume v = cube();
   v.kind[0] = CellKind::Body;
