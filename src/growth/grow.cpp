@@ -35,8 +35,8 @@ Status check_options(const GrowOptions& o) {
     return bad_input(fmt::format("slide offset {} must be a positive number of cm",
                                  o.slide_offset));
   if (!(std::isfinite(o.root_lift) && o.root_lift >= 0))
-    return bad_input(fmt::format("root lift {} must be a finite number >= 0 (0.3 = the first "
-                                 "step rises 17 degrees off the scalp)", o.root_lift));
+    return bad_input(fmt::format("root lift {} must be a finite number >= 0 (0.6 = the first "
+                                 "step rises 31 degrees off the scalp)", o.root_lift));
   if (!(o.length_jitter >= 0 && o.length_jitter < 1))
     return bad_input(fmt::format("length jitter {} must be a fraction in [0, 1) (0.12 = strands "
                                  "up to 12% shorter)", o.length_jitter));

@@ -93,7 +93,7 @@ Result<BodyConstraintStats> apply_body_constraints(Volume& volume, const BodyQue
   const ScalpFlowOptions& so = options.scalp;
   if (!(std::isfinite(so.lift) && so.lift >= 0))
     return bad_input(fmt::format("body constraints: scalp lift {} must be a finite number >= 0 "
-                                 "(0.3 lifts hair 17 degrees off the scalp)", so.lift));
+                                 "(0.6 lifts hair 31 degrees off the scalp)", so.lift));
   if (!(so.top_degrees >= 0 && so.top_degrees < 90))
     return bad_input(fmt::format("body constraints: scalp top_degrees {} is outside [0, 90); use "
                                  "about 25", so.top_degrees));

@@ -250,7 +250,7 @@ TEST(Constraints, RefusesBadOptions) {
   r = apply_body_constraints(*v, body, o);
   ASSERT_FALSE(r.has_value());
   EXPECT_NE(r.error().message.find("lift"), std::string::npos) << r.error().message;
-  o.scalp.lift = 0.3;
+  o.scalp.lift = 0.6;
   o.scalp.top_degrees = 90;
   EXPECT_FALSE(apply_body_constraints(*v, body, o).has_value());
 }

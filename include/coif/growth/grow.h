@@ -103,7 +103,7 @@ struct GrowOptions {
   /// The first step is normalize(t + root_lift * n): t the field at the root projected onto
   /// the scalp's tangent plane (else the downhill tangent, else n), n the normal. >= 0; the
   /// pipeline passes the scalp constraint's lift (volume::ScalpFlowOptions::lift).
-  double root_lift = 0.3;
+  double root_lift = 0.6;
   /// The paper's first step along the bare normal instead (baselines and tests).
   bool first_step_normal = false;
   /// Height above the skin a point that slid along the body is kept at, cm, > 0 (a strand

@@ -49,8 +49,11 @@ enum class SkinFallback : std::uint8_t {
 /// How scalp cells are constrained (see above).
 struct ScalpFlowOptions {
   /// The lift off the scalp: direction = normalize(t + lift * n), so hair rises atan(lift) from
-  /// the tangent plane (0.3: 17 degrees). >= 0 and finite.
-  double lift = 0.3;
+  /// the tangent plane (0.6: 31 degrees, enough for hair to lie over the hair rooted below it).
+  /// >= 0 and finite. Chosen on the fidelity suite (chin bob, short crop, long layered; lifts
+  /// 0.1, 0.3, 0.6, 1.0): 0.6 kept the 3D direction error of 0.3 and recovered most of the
+  /// short crop's silhouette; 1.0 puffed the bob up.
+  double lift = 0.6;
   /// Scalp cells whose normal is within this many degrees of straight up (against gravity) are
   /// left free: downhill is undefined or nearly so there. [0, 90).
   double top_degrees = 25.0;
