@@ -119,7 +119,9 @@ TEST(Cli, HeadRefusesBadOutputPaths) {
 
 TEST(Cli, CheckAcceptsAValidProject) {
   const fs::path dir = temp_dir("check-ok");
-  write_file(dir / "front.png", "not decoded by check, only looked for");
+  // A real photo: check reads each photo's header as build would (a fake one is an error).
+  fs::copy_file(fs::path(COIF_SOURCE_DIR) / "assets/examples/long_straight/front.png",
+                dir / "front.png");
   write_file(dir / "ok.coif", minimal_project("front.png"));
   const CommandResult r = run_coif({"check", (dir / "ok.coif").string()});
   EXPECT_EQ(r.status, 0) << r.out << r.err;
@@ -144,7 +146,9 @@ TEST(Cli, CheckWarnsForAStrokeInNoSurface) {
 
 TEST(Cli, CheckReportsTheBadFieldByItsPath) {
   const fs::path dir = temp_dir("check-bad");
-  write_file(dir / "front.png", "x");
+  // A real photo: check reads each photo's header as build would (a fake one is an error).
+  fs::copy_file(fs::path(COIF_SOURCE_DIR) / "assets/examples/long_straight/front.png",
+                dir / "front.png");
   std::string text = minimal_project("front.png");
   text.replace(text.find("[500, 300]"), 10, "[500]");
   write_file(dir / "bad.coif", text);
@@ -171,7 +175,9 @@ TEST(Cli, CheckReportsTheBadFieldByItsPath) {
 // `build` accepts: an unknown tool and an out-of-range parameter are errors naming the step.
 TEST(Cli, CheckReportsABadStylingStep) {
   const fs::path dir = temp_dir("check-styling");
-  write_file(dir / "front.png", "x");
+  // A real photo: check reads each photo's header as build would (a fake one is an error).
+  fs::copy_file(fs::path(COIF_SOURCE_DIR) / "assets/examples/long_straight/front.png",
+                dir / "front.png");
   std::string text = minimal_project("front.png");
   const std::string steps = R"(,
   "styling": [
