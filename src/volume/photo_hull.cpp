@@ -1,5 +1,6 @@
 #include "coif/volume/photo_hull.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -11,12 +12,18 @@ namespace coif::volume {
 
 namespace {
 
-// What one view says about a world point: outside its hull (true) or no objection.
+// What one view says about a world point: outside its hull (true) or no objection. Beyond the
+// photo's frame the nearest border pixel speaks: hair that reaches the border may go on past
+// it (long hair cut by the frame keeps its lengths), but where the border is background the
+// hair does not cross it (the volume's box reaches above a tightly framed photo, and uncarved
+// cells there let strands rise to the top of the box).
 bool outside(const HullView& v, const glm::dvec3& p, double margin_px) {
   const double x = glm::dot(v.to_x, p) + v.offset.x;
   const double y = glm::dot(v.to_y, p) + v.offset.y;
-  if (!(x >= 0.0 && y >= 0.0 && x < double(v.width) && y < double(v.height))) return false;
-  const std::size_t i = std::size_t(int(y)) * std::size_t(v.width) + std::size_t(int(x));
+  if (!(std::isfinite(x) && std::isfinite(y))) return false;
+  const int xi = std::clamp(int(std::floor(x)), 0, v.width - 1);
+  const int yi = std::clamp(int(std::floor(y)), 0, v.height - 1);
+  const std::size_t i = std::size_t(yi) * std::size_t(v.width) + std::size_t(xi);
   return double(v.distance_px[i]) > margin_px;
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -54,15 +55,19 @@ const nlohmann::json* view_by_side(const nlohmann::json& report, const std::stri
   return nullptr;
 }
 
-// A copy of the example in `dir` whose front strokes do not use the photo's field, with
+// A copy of the example in `dir` whose front strokes and hair do not use the photos, with
 // `front_photo` (a photo of the example) as the front view's photo.
-fs::path field_free_copy(const fs::path& dir, const std::string& front_photo) {
+fs::path field_free_copy(const fs::path& dir, const fs::path& front_photo) {
   fs::create_directories(dir);
   for (const char* name : {"left.png", "back.png"}) fs::copy_file(kExample / name, dir / name);
   fs::copy_file(kExample / front_photo, dir / "front.png");
   nlohmann::json project = read_json(kExample / "long_straight.coif");
   EXPECT_FALSE(project.is_discarded());
+  // Photos now also shape the hair (the hull carves the volume from each photo's hair region and
+  // the photo's field guides the solve): both copies turn that off, so the hair is the same.
+  project["volume"]["hull"]["enabled"] = false;
   for (auto& view : project["views"]) {
+    view["photo_weight"] = 0;
     if (view["side"] != "front") continue;
     for (auto& stroke : view["strokes"]) {
       stroke["kind"] = "catmull-rom";
@@ -78,7 +83,10 @@ TEST(Score, ExampleMatchesItsPhotosAndAWrongPhotoScoresWorse) {
   const nlohmann::json good = score(kExample / "long_straight.coif", dir / "good.json");
   ASSERT_FALSE(good.is_discarded());
   ASSERT_EQ(good["views"].size(), 3u) << good.dump(2);
-  EXPECT_EQ(good["strands"], 4000);
+  // A few roots lie in cells the photo hull carves (no hair there in some photo) and grow no
+  // strand; `coif build` accounts for them by reason.
+  EXPECT_LE(good["strands"].get<int>(), 4000);
+  EXPECT_GE(good["strands"].get<int>(), 3960);
   for (const auto& v : good["views"]) {
     SCOPED_TRACE(v.dump());
     ASSERT_TRUE(v["angle_error_deg"].is_number());
@@ -87,7 +95,11 @@ TEST(Score, ExampleMatchesItsPhotosAndAWrongPhotoScoresWorse) {
     EXPECT_TRUE(std::isfinite(angle));
     EXPECT_GE(angle, 0.0);
     EXPECT_LT(angle, 25.0);
-    EXPECT_GT(iou, 0.4);
+    // The example's photos were rendered from its reference groom by an earlier Coif whose hair
+    // veiled the face and lay flat across the shoulders; hair that now parts around the face and
+    // drapes covers less of those photos. Fidelity is measured against ground truth by
+    // `coif fidelity`; here the score must only be sane and tell right from wrong (below).
+    EXPECT_GT(iou, 0.3);
     EXPECT_LE(iou, 1.0);
     EXPECT_GT(v["compared"].get<long>(), 1000);
     // The region sizes add up: intersection within each, and the IoU is what they say.
@@ -96,12 +108,18 @@ TEST(Score, ExampleMatchesItsPhotosAndAWrongPhotoScoresWorse) {
     EXPECT_NEAR(iou, inter / (photo + rendered - inter), 1e-9);
   }
 
-  // The negative control: the same hair scored against the left photo in place of the front
+  // The negative control: the same hair scored against a wrong photo in place of the front
   // one. The front strokes snap to their photo's field, so a wrong photo would change (here:
   // break) the hair itself; both copies make those strokes field-free (Catmull-Rom, no snap) so
   // that only the photo being scored differs.
   const nlohmann::json right = score(field_free_copy(dir / "right", "front.png"), dir / "right.json");
-  const nlohmann::json wrong = score(field_free_copy(dir / "wrong", "left.png"), dir / "wrong.json");
+  // The wrong photo: the front photo turned a quarter (its strands run across, its hair region
+  // lies elsewhere), made with ImageMagick (a dependency in scripts/install-deps.sh).
+  const fs::path turned = dir / "front_turned.png";
+  ASSERT_EQ(std::system(("convert '" + (kExample / "front.png").string() + "' -rotate 90 '" +
+                         turned.string() + "'").c_str()),
+            0);
+  const nlohmann::json wrong = score(field_free_copy(dir / "wrong", turned), dir / "wrong.json");
   ASSERT_FALSE(right.is_discarded() || wrong.is_discarded());
   const nlohmann::json* right_front = view_by_side(right, "front");
   const nlohmann::json* wrong_front = view_by_side(wrong, "front");
@@ -110,7 +128,7 @@ TEST(Score, ExampleMatchesItsPhotosAndAWrongPhotoScoresWorse) {
   const double wrong_angle = (*wrong_front)["angle_error_deg"];
   const double right_iou = (*right_front)["iou"], wrong_iou = (*wrong_front)["iou"];
   EXPECT_LT(right_angle, 25.0);
-  EXPECT_GT(right_iou, 0.4);
+  EXPECT_GT(right_iou, 0.3);
   EXPECT_GT(wrong_angle, right_angle + 5.0) << "a wrong photo must raise the direction error clearly";
   EXPECT_LT(wrong_iou, right_iou - 0.1) << "a wrong photo must lower the overlap clearly";
   // The other views are untouched, so they score as in the field-free copy with the right photo.

@@ -70,7 +70,9 @@ TEST(PhotoHullPipeline, CarvesTheCellsOutsideTheMatteAndSparesSurfaces) {
       continue;
     }
     if (!on_photo) {
-      ASSERT_FALSE(is_carved) << "a cell outside the photo was carved";
+      // Beyond the frame the photo's border decides (volume/photo_hull.h); this matte's border
+      // is background all round, so nothing crosses it.
+      ASSERT_TRUE(is_carved) << "a cell beyond a background border was kept";
       continue;
     }
     // A pixel is 0.5 cm: away from the dilated outline by more than that, the answer is sure.

@@ -1,3 +1,4 @@
+#include <algorithm>
 // The Pipeline recomputes exactly the stages an edit dirties.
 #include "coif/pipeline/pipeline.h"
 
@@ -145,8 +146,10 @@ TEST_F(PipelineTest, StrokeEditRecomputesFromSketchWithoutReloadingPhotos) {
   EXPECT_NE(p.sketch()->views.at(0).strokes.at(0).photo.control, control_before);
   // The field re-solve started from the previous solution (same grid).
   const auto& sizes = p.report(PipelineStage::Field).sizes;
-  EXPECT_EQ(sizes.back().first, "warm");
-  EXPECT_EQ(sizes.back().second, 1.0);
+  const auto warm = std::find_if(sizes.begin(), sizes.end(),
+                                 [](const auto& kv) { return kv.first == "warm"; });
+  ASSERT_NE(warm, sizes.end()) << "the field report has no \"warm\" size";
+  EXPECT_EQ(warm->second, 1.0);
 }
 
 TEST_F(PipelineTest, TemplateEditRecomputesFromSurfaces) {
@@ -215,7 +218,9 @@ TEST_F(PipelineTest, StylingStepEditRecomputesStylingOnly) {
     const auto pts = p.strands().strand_positions(i);
     double len = 0;
     for (std::size_t k = 1; k < pts.size(); ++k) len += glm::length(glm::dvec3(pts[k] - pts[k - 1]));
-    ASSERT_LE(len, 4.0 + 1e-3) << "strand " << i;
+    // Points the cut leaves under the skin of hair lying on it are put back on the skin after
+    // the step (styling/body_collision.h), which may lengthen a strand by a hair's breadth.
+    ASSERT_LE(len, 4.0 * 1.0025) << "strand " << i;
   }
   ASSERT_TRUE(p.apply(project::RemoveStylingStep{0}));
   ASSERT_TRUE(p.update());

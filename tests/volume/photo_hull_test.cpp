@@ -1,3 +1,4 @@
+#include <algorithm>
 // photo_hull.h: the carve removes exactly the cells whose centres project outside a known
 // silhouette (discs seen from the front and the side), never surface cells, nothing outside the
 // photo, and refuses a carve that would leave no hair.
@@ -51,8 +52,9 @@ HullView disc_view(glm::dvec3 right, glm::dvec2 center_uv, double radius_cm, dou
 // the pixel under the projected centre, its distance against the margin.
 bool view_rejects(const HullView& v, glm::dvec3 p, double margin_cm) {
   const double x = glm::dot(v.to_x, p) + v.offset.x, y = glm::dot(v.to_y, p) + v.offset.y;
-  if (x < 0 || y < 0 || x >= v.width || y >= v.height) return false;
-  return v.distance_px[std::size_t(std::floor(y)) * v.width + std::size_t(std::floor(x))] >
+  const int xi = std::clamp(int(std::floor(x)), 0, v.width - 1);   // beyond the frame: its border
+  const int yi = std::clamp(int(std::floor(y)), 0, v.height - 1);
+  return v.distance_px[std::size_t(yi) * v.width + std::size_t(xi)] >
          margin_cm / v.cm_per_pixel;
 }
 
@@ -105,19 +107,25 @@ TEST(PhotoHull, CarvesExactlyTheCellsOutsideTwoDiscs) {
     }
 }
 
-TEST(PhotoHull, OutsideThePhotoIsNotJudged) {
-  // A 10 x 10 px map at 1 cm per px covers u, v in [-5, 5): cells beyond it are kept even
-  // though the view's only hair is its four central pixels.
+TEST(PhotoHull, BeyondThePhotoItsBorderDecides) {
+  // A 10 x 10 px map at 1 cm per px covers u, v in [-5, 5). Its hair is a central square and a
+  // band that runs down to the bottom edge (long hair cut by the frame). Beyond the frame the
+  // nearest border pixel decides: below the band hair goes on; elsewhere the border is
+  // background, so nothing crosses it (hair cannot rise above a tightly framed photo).
   Volume v = empty_volume({30, 30, 1}, 1.0, {-15.0, -15.0, -0.5});
   HullView view = disc_view({1, 0, 0}, {0.0, 0.0}, 1.0, 1.0, 10);
+  for (int y = 5; y < 10; ++y)
+    for (int x = 4; x < 6; ++x) view.distance_px[std::size_t(y) * 10 + x] = 0.0f;
   const HullResult r = carve_photo_hull(v, std::span(&view, 1), 0.0);
   ASSERT_TRUE(r.applied);
   for (int j = 0; j < 30; ++j)
     for (int i = 0; i < 30; ++i) {
       const glm::dvec3 p = v.grid.center({i, j, 0});
-      const bool on_photo = std::abs(p.x) < 5.0 && std::abs(p.y) < 5.0;
-      const bool hair = std::abs(p.x) < 1.0 && std::abs(p.y) < 1.0;
-      EXPECT_EQ((v.marks[v.grid.index(i, j, 0)] & kCarved) != 0, on_photo && !hair) << i << "," << j;
+      const bool square = std::abs(p.x) < 1.0 && std::abs(p.y) < 1.0;
+      const bool band = std::abs(p.x) < 1.0 && p.y < 0.0;   // rows 5..9 and everything below
+      EXPECT_EQ((v.marks[v.grid.index(i, j, 0)] & kCarved) != 0, !(square || band))
+          << i << "," << j;
+      EXPECT_EQ((v.marks[v.grid.index(i, j, 0)] & kCarved) != 0, view_rejects(view, p, 0.0));
     }
 }
 

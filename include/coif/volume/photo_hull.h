@@ -6,8 +6,9 @@
 // replayed on top of it and never bring carved cells back.
 //
 // Rules that keep the carve safe:
-//   - a cell whose centre projects outside a view's photo is not judged by that view (the photo
-//     says nothing there: long hair cut by the frame keeps its lengths);
+//   - a cell whose centre projects outside a view's photo is judged by the photo's nearest
+//     border pixel: where the hair reaches the frame it may go on past it (long hair cut by the
+//     frame keeps its lengths), where the border is background nothing crosses it;
 //   - guide-surface cells (CellKind::Surface, from the artist's strokes) are never carved: the
 //     strokes are the strongest evidence of where hair is;
 //   - body cells are already removed and are left alone;
