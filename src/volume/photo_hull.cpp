@@ -15,16 +15,22 @@ namespace {
 // What one view says about a world point: outside its hull (true) or no objection. Beyond the
 // photo's frame the nearest border pixel speaks: hair that reaches the border may go on past
 // it (long hair cut by the frame keeps its lengths), but where the border is background the
-// hair does not cross it (the volume's box reaches above a tightly framed photo, and uncarved
-// cells there let strands rise to the top of the box).
+// hair ends within the margin of the frame (the volume's box reaches above a tightly framed
+// photo, and uncarved cells there let strands rise to the top of the box).
 bool outside(const HullView& v, const glm::dvec3& p, double margin_px) {
   const double x = glm::dot(v.to_x, p) + v.offset.x;
   const double y = glm::dot(v.to_y, p) + v.offset.y;
   if (!(std::isfinite(x) && std::isfinite(y))) return false;
   const int xi = std::clamp(int(std::floor(x)), 0, v.width - 1);
   const int yi = std::clamp(int(std::floor(y)), 0, v.height - 1);
-  const std::size_t i = std::size_t(yi) * std::size_t(v.width) + std::size_t(xi);
-  return double(v.distance_px[i]) > margin_px;
+  const double border = v.distance_px[std::size_t(yi) * std::size_t(v.width) + std::size_t(xi)];
+  // How far beyond the frame, px (0 inside it).
+  const double dx = x - std::clamp(x, 0.0, double(v.width)), dy = y - std::clamp(y, 0.0, double(v.height));
+  if (dx == 0.0 && dy == 0.0) return border > margin_px;
+  if (border <= 0.0) return false;   // the hair reaches the frame here: it may go on past it
+  // The border pixel's distance to the hair and the way out of the frame, as the two legs of a
+  // right angle: hair a little below the frame's edge still bounds the cells far above it.
+  return std::sqrt(border * border + dx * dx + dy * dy) > margin_px;
 }
 
 bool usable(const HullView& v) {

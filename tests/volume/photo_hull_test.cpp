@@ -54,8 +54,11 @@ bool view_rejects(const HullView& v, glm::dvec3 p, double margin_cm) {
   const double x = glm::dot(v.to_x, p) + v.offset.x, y = glm::dot(v.to_y, p) + v.offset.y;
   const int xi = std::clamp(int(std::floor(x)), 0, v.width - 1);   // beyond the frame: its border
   const int yi = std::clamp(int(std::floor(y)), 0, v.height - 1);
-  return v.distance_px[std::size_t(yi) * v.width + std::size_t(xi)] >
-         margin_cm / v.cm_per_pixel;
+  const double border = v.distance_px[std::size_t(yi) * v.width + std::size_t(xi)];
+  const double out = glm::length(glm::dvec2(x, y) - glm::clamp(glm::dvec2(x, y), glm::dvec2(0.0),
+                                                               glm::dvec2(v.width, v.height)));
+  if (out > 0 && border <= 0) return false;   // hair reaching the frame goes on past it
+  return std::sqrt(border * border + out * out) > margin_cm / v.cm_per_pixel;
 }
 
 TEST(PhotoHull, CarvesExactlyTheCellsOutsideTwoDiscs) {
@@ -127,6 +130,15 @@ TEST(PhotoHull, BeyondThePhotoItsBorderDecides) {
           << i << "," << j;
       EXPECT_EQ((v.marks[v.grid.index(i, j, 0)] & kCarved) != 0, view_rejects(view, p, 0.0));
     }
+  // With a margin wider than the gap between the hair and the top edge (the square's top is 4 px
+  // below it, the margin 6 px), the cells just above the frame stay and those far above go.
+  Volume w = empty_volume({30, 30, 1}, 1.0, {-15.0, -15.0, -0.5});
+  ASSERT_TRUE(carve_photo_hull(w, std::span(&view, 1), 6.0).applied);
+  EXPECT_EQ(w.marks[w.grid.index(15, 20, 0)] & kCarved, 0);   // (0.5, 5.5): 0.5 cm above the edge
+  EXPECT_NE(w.marks[w.grid.index(15, 29, 0)] & kCarved, 0);   // (0.5, 14.5): far above it
+  for (std::int64_t c = 0; c < w.grid.count(); ++c)
+    EXPECT_EQ((w.marks[c] & kCarved) != 0, view_rejects(view, w.grid.center(w.grid.coords(c)), 6.0))
+        << c;
 }
 
 TEST(PhotoHull, ACarveThatLeavesNoHairIsRefusedAndRerunsClearTheOldOne) {
