@@ -70,15 +70,12 @@ int run_fidelity(const FidelityOptions& o) {
 
   fmt::print("{:16} {:>8} {:>7} {:>7} {:>8} {:>9} {:>9} {:>8}  targets\n", "groom", "2D deg",
              "IoU", "3D IoU", "3D deg", "t->r cm", "r->t cm", "lift>1.5");
-  bool all_ok = true;
   for (const auto& r : run->grooms) {
     if (!r.error.empty()) {
       fmt::print("{:16} error: {}\n", r.name, r.error);
-      all_ok = false;
       continue;
     }
     const bool ok = fidelity::meets_targets(r);
-    all_ok = all_ok && ok;
     fmt::print("{:16} {:8.1f} {:7.3f} {:7.3f} {:8.1f} {:9.2f} {:9.2f} {:7.1f}%  {}\n", r.name,
                fidelity::mean_direction_error(r), fidelity::mean_iou(r), r.volume.occupancy_iou,
                r.volume.direction_error_deg, r.volume.truth_to_rebuilt_cm,
@@ -93,7 +90,6 @@ int run_fidelity(const FidelityOptions& o) {
   // built is.
   for (const auto& r : run->grooms)
     if (!r.error.empty()) return kExitBadInput;
-  (void)all_ok;
   return kExitOk;
 }
 

@@ -12,18 +12,13 @@
 #include "coif/fidelity/groom.h"
 #include "coif/fidelity/metrics.h"
 #include "coif/head/head_model.h"
+#include "head/test_support.h"
 
 namespace coif::fidelity {
 namespace {
 
-const head::HeadModel& canonical_head() {
-  static const head::HeadModel head = [] {
-    auto h = head::HeadModel::canonical();
-    EXPECT_TRUE(h) << h.error().message;
-    return std::move(*h);
-  }();
-  return head;
-}
+// One canonical head per test program (the head tests' fixture).
+const head::HeadModel& canonical_head() { return head::testing::canonical_model(); }
 
 constexpr int kStrands = 600;
 

@@ -13,20 +13,15 @@
 #include "coif/fidelity/photos.h"
 #include "coif/fidelity/trace.h"
 #include "coif/head/head_model.h"
+#include "head/test_support.h"
 #include "coif/project/validate.h"
 #include "coif/sketch/view_frame.h"
 
 namespace coif::fidelity {
 namespace {
 
-const head::HeadModel& canonical_head() {
-  static const head::HeadModel head = [] {
-    auto h = head::HeadModel::canonical();
-    EXPECT_TRUE(h) << h.error().message;
-    return std::move(*h);
-  }();
-  return head;
-}
+// One canonical head per test program (the head tests' fixture).
+const head::HeadModel& canonical_head() { return head::testing::canonical_model(); }
 
 TEST(Photos, CameraAndAlignmentAgreeOnEveryPixel) {
   PhotoFraming framing;
