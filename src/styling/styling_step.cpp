@@ -14,8 +14,8 @@ namespace coif::styling {
 
 namespace {
 
-constexpr std::array<std::string_view, 7> kTools = {"cut", "extend", "density", "resample",
-                                                    "wisps", "perturb", "curl"};
+constexpr std::array<std::string_view, 8> kTools = {"cut", "extend", "density", "resample",
+                                                    "wisps", "perturb", "curl", "wave"};
 
 std::string type_name(const project::ParamValue& v) {
   switch (v.index()) {
@@ -211,6 +211,20 @@ Result<PreparedStep> prepare_step(const project::StylingStep& step, std::size_t 
     r.integer("max_points", p.max_points, 2, 100000);
     COIF_TRY(r.finish());
     out.call = p;
+  } else if (step.tool == "wave") {
+    WaveParams p;
+    p.seed = seed;
+    r.number("period", p.period, 0.0, kInf, true);
+    r.number("amplitude", p.amplitude, 0.0, kInf);
+    r.number("spread", p.spread, 0.0, 1.0);
+    r.vec<3>("band_axis", p.band_axis);
+    r.number("root_blend", p.root_blend, 0.0, kInf);
+    r.boolean("preserve_length", p.preserve_length);
+    r.integer("samples_per_period", p.samples_per_period, 4, 1000);
+    r.integer("max_points", p.max_points, 2, 100000);
+    COIF_TRY(r.finish());
+    if (auto s = check(p); !s) return tool_error(s.error());
+    out.call = p;
   } else {
     std::string list;
     for (std::string_view t : kTools) list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", t);
@@ -241,6 +255,7 @@ Status run(Strands& strands, const PreparedStep& prep, std::size_t index, const 
         if constexpr (std::is_same_v<P, ExtendParams>) return prefix(extend(strands, *mask, p, ctx));
         if constexpr (std::is_same_v<P, ResampleParams>) return prefix(resample(strands, *mask, p));
         if constexpr (std::is_same_v<P, CurlParams>) return prefix(curl(strands, *mask, p));
+        if constexpr (std::is_same_v<P, WaveParams>) return prefix(wave(strands, *mask, p));
         if constexpr (std::is_same_v<P, DensityParams>) {
           auto r = adjust_density(strands, *mask, p, ctx);
           return r ? Status{} : prefix(r.error());

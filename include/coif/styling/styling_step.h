@@ -18,6 +18,8 @@
 //   "curl"     model: "constant" | "random" | "gravity"; radius; period; radius_jitter;
 //              period_jitter; roller_radius; stiffness; min_period; root_blend;
 //              preserve_length (bool); samples_per_turn; max_points
+//   "wave"     period; amplitude; spread (waves, [0, 1]); band_axis [x,y,z]; root_blend;
+//              preserve_length (bool); samples_per_period; max_points (coherent waves, wave.h)
 // The step's seed (or the seed derived for its index) is the tool's seed.
 #include <cstddef>
 #include <cstdint>
@@ -36,13 +38,14 @@
 #include "coif/styling/perturb.h"
 #include "coif/styling/resample.h"
 #include "coif/styling/selection.h"
+#include "coif/styling/wave.h"
 #include "coif/styling/wisps.h"
 
 namespace coif::styling {
 
 /// One tool's validated parameters.
 using ToolCall = std::variant<CutParams, ExtendParams, DensityParams, ResampleParams, WispParams,
-                              PerturbParams, CurlParams>;
+                              PerturbParams, CurlParams, WaveParams>;
 
 struct PreparedStep {
   ToolCall call;
