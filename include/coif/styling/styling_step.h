@@ -4,22 +4,9 @@
 // selection evaluated to a mask, and the tool run. Errors name the step and the parameter as
 // their JSON path: `styling[2].params.k: expected an integer >= 1, found 0.5`.
 //
-// Tools and their params (JSON numbers, booleans, strings, arrays of numbers; defaults are the
-// parameter structs' in the tool headers):
-//   "cut"      mode: "length" | "plane" | "sphere"; length; plane_point [x,y,z];
-//              plane_normal [x,y,z]; center [x,y,z]; radius; feather (cm >= 0, seeded)
-//   "extend"   length; follow_field (bool); max_step
-//   "density"  region: "rect" | "circle"; uv_min [u,v]; uv_max [u,v]; uv_center [u,v];
-//              uv_radius; density; length; points; root_radius; tip_radius
-//   "resample" points
-//   "wisps"    k; strength; exponent; feature_points; iterations
-//   "perturb"  force: "wind" | "noise"; wind [x,y,z]; amplitude; noise_scale; noise_terms;
-//              stiffness; max_angle (degrees)
-//   "curl"     model: "constant" | "random" | "gravity"; radius; period; radius_jitter;
-//              period_jitter; roller_radius; stiffness; min_period; root_blend;
-//              preserve_length (bool); samples_per_turn; max_points
-//   "wave"     period; amplitude; spread (waves, [0, 1]); band_axis [x,y,z]; root_blend;
-//              preserve_length (bool); samples_per_period; max_points (coherent waves, wave.h)
+// Tools and their params: declared once in tool_schema.h (name, type, default, range, unit,
+// help, bound member); `coif params --markdown` prints them. A key a step leaves out takes the
+// default of the tool's parameter struct.
 // The step's seed (or the seed derived for its index) is the tool's seed.
 #include <cstddef>
 #include <cstdint>
