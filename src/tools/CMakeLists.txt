@@ -5,5 +5,6 @@
 coif_add_stage(tools
   SOURCES screen.cpp orbit_camera.cpp navigation.cpp view2d.cpp stroke_tool.cpp depth_drag.cpp
           align_tool.cpp volume_tool.cpp template_tool.cpp mask_brush.cpp
-  PUBLIC_DEPS coif::core coif::project coif::render glm::glm
-  PRIVATE_DEPS coif::sketch)
+          selection_set.cpp selection_tool.cpp
+  PUBLIC_DEPS coif::core coif::project coif::render coif::styling glm::glm
+  PRIVATE_DEPS coif::sketch fmt::fmt)

@@ -5,8 +5,9 @@ coif_add_test(tools_tests
     mask_brush_test.cpp
     navigation_test.cpp
     orbit_camera_test.cpp
+    selection_tool_test.cpp
     stroke_tool_test.cpp
     template_tool_test.cpp
     view2d_test.cpp
     volume_tool_test.cpp
-  LIBS coif::tools coif::sketch coif::project)
+  LIBS coif::tools coif::sketch coif::project coif::styling)

@@ -29,7 +29,7 @@ inline constexpr Modifiers kAlt{false, false, true};
 enum class Key {
   None,
   Delete, Backspace, Enter, Escape, Home, Tab,
-  A, C, F, G, H, K, R, S, X,
+  A, C, F, G, H, I, K, R, S, X,
   LeftBracket, RightBracket,  ///< [ and ] (the mask brush's radius)
   Numpad0, Numpad1, Numpad2, Numpad3, Numpad4, Numpad5, Numpad6, Numpad7, Numpad8, Numpad9,
 };
