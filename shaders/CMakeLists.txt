@@ -8,4 +8,9 @@ coif_add_shader_library(coif_shaders SHADERS
   head.vert
   head.frag
   hair_resolve.comp
+  preview_lines.comp
+  preview_triangles.comp
+  preview_shadow_filter.comp
+  preview_shade.comp
+  preview_resolve.comp
 )

@@ -15,6 +15,10 @@ coif_add_test(render_regression_tests
   LIBS coif::render fmt::fmt)
 target_compile_definitions(render_regression_tests PRIVATE
   COIF_RENDER_REGRESSION_OUT="${CMAKE_CURRENT_BINARY_DIR}/render_regression_out")
+coif_add_test(render_preview_tests
+  SOURCES vulkan_test_env.cpp hair_test_scenes.cpp preview_renderer_test.cpp
+  LIBS coif::render
+  LABELS gpu)
 coif_add_test(render_lod_tests
   SOURCES vulkan_test_env.cpp hair_test_scenes.cpp level_of_detail_test.cpp
   LIBS coif::render)
