@@ -39,6 +39,10 @@ std::optional<Stage> first_dirty_stage(const Command& command) {
                          std::is_same_v<T, SetTemplateParams> ||
                          std::is_same_v<T, RemoveTemplate>) {
       return Stage::Surfaces;
+    } else if constexpr (std::is_same_v<T, AddStrokes>) {
+      return Stage::Sketch;
+    } else if constexpr (std::is_same_v<T, SetViewPhotoWeight>) {
+      return Stage::Field;  // it weights the photo's targets in the solve, nothing before it
     } else if constexpr (std::is_same_v<T, SetVolumeSettings> || std::is_same_v<T, AddVolumeEdit>) {
       return Stage::Volume;
     } else if constexpr (std::is_same_v<T, SetViewMask> || std::is_same_v<T, SetHull>) {

@@ -55,6 +55,8 @@ Touch touched(const Command& command) {
       [](const SetViewSide&) { return Touch{kViews}; },
       [](const SetAlignment&) { return Touch{kViews}; },
       [](const SetViewMask&) { return Touch{kViews}; },
+      [](const SetViewPhotoWeight&) { return Touch{kViews}; },
+      [](const AddStrokes&) { return Touch{kViews | kSurfaces}; },
       [](const AddSurface&) { return Touch{kSurfaces}; },
       [](const RemoveSurface&) { return Touch{kSurfaces}; },
       [](const SetSurface&) { return Touch{kSurfaces}; },
@@ -136,6 +138,8 @@ Status check(const Document& d, const Command& command) {
       [&](const SetViewSide& c) { return check_view(d, c.view); },
       [&](const SetAlignment& c) { return check_view(d, c.view); },
       [&](const SetViewMask& c) { return check_view(d, c.view); },
+      [&](const SetViewPhotoWeight& c) { return check_view(d, c.view); },
+      [&](const AddStrokes& c) { return check_view(d, c.view); },
       [&](const AddStroke& c) -> Status {
         COIF_TRY(check_view(d, c.view));
         return check_insert(c.index, d.views[c.view].strokes.size(), "a stroke");
@@ -238,6 +242,12 @@ void mutate(Document& d, const Command& command) {
       },
       [&](const SetAlignment& c) { d.views[c.view].alignment = c.alignment; },
       [&](const SetViewMask& c) { d.views[c.view].mask = c.mask; },
+      [&](const SetViewPhotoWeight& c) { d.views[c.view].photo_weight = c.weight; },
+      [&](const AddStrokes& c) {
+        auto& strokes = d.views[c.view].strokes;
+        strokes.insert(strokes.end(), c.strokes.begin(), c.strokes.end());
+        d.surfaces.insert(d.surfaces.end(), c.surfaces.begin(), c.surfaces.end());
+      },
       [&](const AddStroke& c) {
         auto& strokes = d.views[c.view].strokes;
         const int at = c.index < 0 ? static_cast<int>(strokes.size()) : c.index;
@@ -395,6 +405,11 @@ std::string describe(const Command& command, const Document& d) {
       },
       [&](const SetAlignment& c) { return "Align " + view_name(d, c.view); },
       [&](const SetViewMask& c) { return "Edit the hair mask of " + view_name(d, c.view); },
+      [&](const SetViewPhotoWeight& c) { return "Set the photo weight of " + view_name(d, c.view); },
+      [&](const AddStrokes& c) {
+        return fmt::format("Add {} suggested stroke{} to {}", c.strokes.size(),
+                           c.strokes.size() == 1 ? "" : "s", view_name(d, c.view));
+      },
       [&](const AddStroke& c) { return "Add a stroke to " + view_name(d, c.view); },
       [&](const RemoveStroke& c) { return "Remove " + stroke_name(d, c.view, c.stroke); },
       [&](const SetStrokePoints& c) {
@@ -455,6 +470,7 @@ std::string merge_key(const Command& command) {
       [](const SetAlignment& c) { return fmt::format("alignment/{}", c.view); },
       // A brush stroke grows while dragged; the app seals on release, so one stroke = one step.
       [](const SetViewMask& c) { return fmt::format("mask/{}", c.view); },
+      [](const SetViewPhotoWeight& c) { return fmt::format("photo-weight/{}", c.view); },
       [](const SetPointDepth& c) {
         return c.depth ? fmt::format("depth/{}/{}/{}", c.view, c.stroke, c.point) : std::string();
       },

@@ -9,6 +9,8 @@ coif_add_stage(sketch
     splines_command.cpp
     spline.cpp
     stroke_spline.cpp
+    suggest_strokes.cpp
+    suggest_view.cpp
     view_frame.cpp
   PUBLIC_DEPS coif::core coif::project coif::imaging coif::head glm::glm
   PRIVATE_DEPS ${OpenCV_LIBS} fmt::fmt)

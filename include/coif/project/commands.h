@@ -25,12 +25,19 @@ struct SetAlignment { int view = 0; Alignment alignment; };
 /// carves the volume, so it dirties the volume stage, not imaging: the app's add/remove brush
 /// sends the whole edit list after each stroke.
 struct SetViewMask { int view = 0; HairMask mask; };
+/// Sets a view's photo weight (View::photo_weight, limits::kPhotoWeight): it only weights the
+/// photo's targets in the field solve, so it dirties the field stage. A slider's drag merges
+/// into one step (the app seals on release).
+struct SetViewPhotoWeight { int view = 0; double weight = kDefaultPhotoWeight; };
 
 /// Inserts a stroke at `index` (-1 = append); surface references to later strokes shift up.
 struct AddStroke { int view = 0; Stroke stroke; int index = -1; };
 /// Removes a stroke; surfaces referring to it lose the reference (and are removed when fewer
 /// than two strokes remain), later stroke indices shift down.
 struct RemoveStroke { int view = 0; int stroke = 0; };
+/// Appends strokes to a view and guide surfaces through them, as one step (suggested strokes,
+/// sketch/suggest_view.h): the surfaces' references are to the document after the append.
+struct AddStrokes { int view = 0; std::vector<Stroke> strokes; std::vector<Surface> surfaces; };
 
 /// What a SetStrokePoints did, for the label, for merging and to keep depth overrides attached
 /// to the right control points.
@@ -94,7 +101,7 @@ using Command = std::variant<AddView, RemoveView, SetViewPhoto, SetViewSide, Set
                              AddTemplate, SetTemplateTransform, SetTemplateParams, RemoveTemplate,
                              SetHead, SetVolumeSettings, AddVolumeEdit, SetHull, AddStylingStep,
                              RemoveStylingStep, SetStylingStep, MoveStylingStep, SetParameters,
-                             SetSeeds, SetName>;
+                             SetSeeds, SetName, SetViewPhotoWeight, AddStrokes>;
 
 /// Label for the Edit menu, e.g. "Move point 3 of stroke 2 (front view)"; `doc` is the document
 /// the command applies to (for view names), indices out of range are shown as given.
