@@ -23,6 +23,17 @@ if(COIF_FUZZ)
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (gcc or clang), in its own
+# build folder (scripts/sanitize.sh makes build-asan). UB aborts (no recover) so ctest sees it.
+option(COIF_SANITIZE "Build everything with -fsanitize=address,undefined (use scripts/sanitize.sh)" OFF)
+if(COIF_SANITIZE)
+  if(COIF_FUZZ)
+    message(FATAL_ERROR "COIF_SANITIZE and COIF_FUZZ are separate builds; turn one off")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CoifWarnings)

@@ -7,9 +7,20 @@ include(GoogleTest)
 # scripts/env.sh exports OMP_WAIT_POLICY=passive for the whole run.
 set(COIF_TEST_ENV "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json")
 
-# coif_add_test(NAME SOURCES... LIBS...): one GoogleTest executable, its tests discovered by ctest.
+# ctest labels (every test has at least one; `ctest -L unit` is scripts/test.sh --quick):
+#   unit     in-process, CPU only, seconds at most
+#   gpu      creates a Vulkan device (lavapipe, validation layer)
+#   e2e      runs the `coif` binary, the app under Xvfb or an external validator
+#   slow     a test (or executable) whose tests take several seconds each
+#   blender  drives Blender (tests/blender)
+# coif_add_test(NAME SOURCES... LIBS... [LABELS...]): one GoogleTest executable, its tests
+# discovered by ctest with LABELS (default: unit).
 function(coif_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  list(GET ARG_LABELS 0 first_label)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -17,7 +28,15 @@ function(coif_add_test name)
   coif_target_warnings(${name})
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${COIF_TEST_ENV}")
+    PROPERTIES ENVIRONMENT "${COIF_TEST_ENV}" LABELS ${first_label})
+  # Like ENVIRONMENT, PROPERTIES passes only a list's first entry on, so a second label is set
+  # by a script ctest includes after the discovered tests (they are listed in ${name}_TESTS).
+  list(LENGTH ARG_LABELS label_count)
+  if(label_count GREATER 1)
+    set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+    file(WRITE ${label_file} "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
+  endif()
 endfunction()
 
 foreach(stage ${COIF_STAGES})
@@ -38,3 +57,4 @@ add_subdirectory(hardening)
 # an include path): no compile command may mention it.
 add_test(NAME build.no_eigen
   COMMAND sh -c "! grep -qi 'eigen3' '${CMAKE_BINARY_DIR}/compile_commands.json'")
+set_tests_properties(build.no_eigen PROPERTIES LABELS unit)

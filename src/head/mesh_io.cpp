@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <mutex>
 #include <sstream>
 #include <system_error>
@@ -29,17 +30,20 @@ std::string lower_extension(const std::filesystem::path& path) {
 // OpenMesh reports through its own global streams (omerr, omlog) straight to stderr; while a
 // file is read or written they go to a string instead, so problems reach the user in one
 // message. The streams are process-wide, hence the lock.
+// OpenMesh's multiplex_streambuf::disconnect() forgets a target without deleting it (16 bytes
+// lost per connect/disconnect pair; LeakSanitizer found it fuzzing read_mesh), so omerr is
+// rewired once per process: std::cerr off, one stream of ours on, and that stream's buffer is
+// pointed at this read's text or back at stderr.
 class CaptureOpenMeshMessages {
  public:
   CaptureOpenMeshMessages() : lock_(mutex()) {
-    had_cerr_ = omerr().disconnect(std::cerr);
-    omerr().connect(text_);
+    sink().rdbuf(text_.rdbuf());
     log_enabled_ = omlog().is_enabled();
     omlog().disable();  // "[OBJWriter] : write file" and the like
   }
   ~CaptureOpenMeshMessages() {
-    omerr().disconnect(text_);
-    if (had_cerr_) omerr().connect(std::cerr);
+    omerr().flush();
+    sink().rdbuf(std::cerr.rdbuf());
     if (log_enabled_) omlog().enable();
   }
   std::string errors() {
@@ -54,9 +58,19 @@ class CaptureOpenMeshMessages {
     static std::mutex m;
     return m;
   }
+  // Called with the lock held. Never destroyed: omerr() keeps a reference to it until exit.
+  static std::ostream& sink() {
+    static std::ostream* s = [] {
+      auto* out = new std::ostream(std::cerr.rdbuf());
+      omerr().disconnect(std::cerr);
+      omerr().connect(*out);
+      return out;
+    }();
+    return *s;
+  }
   std::lock_guard<std::mutex> lock_;
   std::ostringstream text_;
-  bool had_cerr_ = false, log_enabled_ = false;
+  bool log_enabled_ = false;
 };
 
 // OpenMesh's OBJ reader silently drops a vertex line it cannot parse ("v nan 0 0"), which shifts

@@ -1,10 +1,16 @@
 # The desktop app end to end under Xvfb, driven by xdotool (issue 7). The tool state machines
 # are unit-tested apart from the window in tests/tools.
+# The 3D view's frame selection (which frame for which camera and hair), apart from the window.
+coif_add_test(app_frame_choice_tests
+  SOURCES frame_choice_test.cpp
+  LIBS coif::app)
 add_test(NAME app.e2e_sketch_grow_save
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_sketch_grow_save.sh $<TARGET_FILE:coif>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e)
-set_tests_properties(app.e2e_sketch_grow_save PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(app.e2e_sketch_grow_save PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+  LABELS "e2e;gpu;slow")
 add_test(NAME app.e2e_mask_brush
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_mask_brush.sh $<TARGET_FILE:coif>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_mask)
-set_tests_properties(app.e2e_mask_brush PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(app.e2e_mask_brush PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+  LABELS "e2e;gpu;slow")

@@ -5,4 +5,4 @@ coif_add_test(fidelity_tests
 coif_add_test(fidelity_suite_tests
   SOURCES drape_test.cpp groom_test.cpp trace_test.cpp suite_test.cpp examples_test.cpp
           ../render/vulkan_test_env.cpp
-  LIBS coif::fidelity coif::sketch coif::pipeline OpenImageIO::OpenImageIO)
+  LIBS coif::fidelity coif::sketch coif::pipeline OpenImageIO::OpenImageIO LABELS gpu slow)

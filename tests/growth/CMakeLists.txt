@@ -5,4 +5,4 @@ target_include_directories(growth_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Long hair on the body and around the face, grown through the long_straight template.
 coif_add_test(growth_drape_tests
   SOURCES drape_test.cpp
-  LIBS coif::growth coif::surfaces)
+  LIBS coif::growth coif::surfaces LABELS slow)

@@ -16,10 +16,10 @@ set(COIF_GLTF_SAMPLES ${CMAKE_CURRENT_BINARY_DIR}/gltf-samples)
 add_test(NAME io.install_gltf_validator
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_validator.sh ${COIF_GLTF_VALIDATOR_PREFIX})
 set_tests_properties(io.install_gltf_validator PROPERTIES
-  FIXTURES_SETUP io_gltf_validator SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK npm)
+  FIXTURES_SETUP io_gltf_validator SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK npm LABELS e2e)
 
 add_test(NAME io.write_gltf_samples COMMAND io_write_gltf_samples ${COIF_GLTF_SAMPLES})
-set_tests_properties(io.write_gltf_samples PROPERTIES FIXTURES_SETUP io_gltf_samples)
+set_tests_properties(io.write_gltf_samples PROPERTIES FIXTURES_SETUP io_gltf_samples LABELS e2e)
 
 find_program(COIF_NODE node)
 if(COIF_NODE)
@@ -30,4 +30,4 @@ else()
   add_test(NAME io.gltf_validator COMMAND bash -c "echo 'node not found: glTF validation skipped'; exit 77")
 endif()
 set_tests_properties(io.gltf_validator PROPERTIES
-  FIXTURES_REQUIRED "io_gltf_validator;io_gltf_samples" SKIP_RETURN_CODE 77 TIMEOUT 120)
+  FIXTURES_REQUIRED "io_gltf_validator;io_gltf_samples" SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS e2e)
