@@ -58,6 +58,8 @@ std::optional<Stage> first_dirty_stage(const Command& command) {
         else if constexpr (std::is_same_v<P, GrowthParams>) return Stage::Growth;
         else return Stage::Render;
       }, c.params);
+    } else if constexpr (std::is_same_v<T, SetTies>) {
+      return Stage::Volume;  // the ring holds the field inside it, and growth routes through it
     } else if constexpr (std::is_same_v<T, SetSeeds>) {
       return Stage::Growth;  // follicle sampling is the first random step
     } else if constexpr (std::is_same_v<T, AddStylingStep> || std::is_same_v<T, RemoveStylingStep> ||

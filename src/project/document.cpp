@@ -29,6 +29,8 @@ constexpr EnumNames<ViewSide, 5> kViewSide{{{{ViewSide::Front, "front"}, {ViewSi
     {ViewSide::Left, "left"}, {ViewSide::Right, "right"}, {ViewSide::Other, "other"}}}};
 constexpr EnumNames<SplineKind, 2> kSplineKind{
     {{{SplineKind::Hermite, "hermite"}, {SplineKind::CatmullRom, "catmull-rom"}}}};
+constexpr EnumNames<StrokeRole, 2> kStrokeRole{
+    {{{StrokeRole::Guide, "guide"}, {StrokeRole::Part, "part"}}}};
 constexpr EnumNames<HeadKind, 2> kHeadKind{
     {{{HeadKind::Canonical, "canonical"}, {HeadKind::Mesh, "mesh"}}}};
 constexpr EnumNames<BoundsMode, 2> kBoundsMode{
@@ -71,6 +73,7 @@ glm::dvec2 rotate(glm::dvec2 p, double degrees) {
 
 std::string_view to_string(ViewSide v) { return kViewSide.get(v); }
 std::string_view to_string(SplineKind v) { return kSplineKind.get(v); }
+std::string_view to_string(StrokeRole v) { return kStrokeRole.get(v); }
 std::string_view to_string(HeadKind v) { return kHeadKind.get(v); }
 std::string_view to_string(BoundsMode v) { return kBoundsMode.get(v); }
 std::string_view to_string(VolumeOp v) { return kVolumeOp.get(v); }
@@ -84,6 +87,7 @@ std::string_view to_string(MaskSource v) { return kMaskSource.get(v); }
 std::string_view to_string(MaskEditMode v) { return kMaskEditMode.get(v); }
 bool parse_enum(std::string_view t, ViewSide& r) { return kViewSide.parse(t, r); }
 bool parse_enum(std::string_view t, SplineKind& r) { return kSplineKind.parse(t, r); }
+bool parse_enum(std::string_view t, StrokeRole& r) { return kStrokeRole.parse(t, r); }
 bool parse_enum(std::string_view t, HeadKind& r) { return kHeadKind.parse(t, r); }
 bool parse_enum(std::string_view t, BoundsMode& r) { return kBoundsMode.parse(t, r); }
 bool parse_enum(std::string_view t, VolumeOp& r) { return kVolumeOp.parse(t, r); }
@@ -117,7 +121,7 @@ glm::dvec2 head_to_photo(const Alignment& a, glm::dvec2 head_cm) {
 bool Document::operator==(const Document& o) const {
   return name == o.name && head == o.head && views == o.views && surfaces == o.surfaces &&
          templates == o.templates && volume == o.volume && parameters == o.parameters &&
-         seeds == o.seeds && styling == o.styling && extras == o.extras;
+         seeds == o.seeds && styling == o.styling && ties == o.ties && extras == o.extras;
 }
 
 std::filesystem::path resolve_path(const Document& doc, std::string_view relative) {

@@ -33,6 +33,7 @@ enum Section : unsigned {
   kSeeds = 1u << 6,
   kStyling = 1u << 7,
   kName = 1u << 8,
+  kTies = 1u << 9,
 };
 
 struct Touch {
@@ -75,6 +76,7 @@ Touch touched(const Command& command) {
       [](const SetParameters&) { return Touch{kParameters}; },
       [](const SetSeeds&) { return Touch{kSeeds}; },
       [](const SetName&) { return Touch{kName}; },
+      [](const SetTies&) { return Touch{kTies}; },
   }, command);
 }
 
@@ -94,6 +96,7 @@ detail::Snapshot capture(const Document& d, const Touch& t) {
   if (t.sections & kSeeds) s.seeds = d.seeds;
   if (t.sections & kStyling) s.styling = d.styling;
   if (t.sections & kName) s.name = d.name;
+  if (t.sections & kTies) s.ties = d.ties;
   return s;
 }
 
@@ -108,6 +111,7 @@ void restore(Document& d, const detail::Snapshot& s) {
   if (s.seeds) d.seeds = *s.seeds;
   if (s.styling) d.styling = *s.styling;
   if (s.name) d.name = *s.name;
+  if (s.ties) d.ties = *s.ties;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -204,6 +208,7 @@ Status check(const Document& d, const Command& command) {
       [&](const SetParameters&) -> Status { return {}; },
       [&](const SetSeeds&) -> Status { return {}; },
       [&](const SetName&) -> Status { return {}; },
+      [&](const SetTies&) -> Status { return {}; },
   }, command);
 }
 
@@ -334,6 +339,7 @@ void mutate(Document& d, const Command& command) {
       },
       [&](const SetSeeds& c) { d.seeds = c.seeds; },
       [&](const SetName& c) { d.name = c.name; },
+      [&](const SetTies& c) { d.ties = c.ties; },
   }, command);
 }
 
@@ -457,6 +463,7 @@ std::string describe(const Command& command, const Document& d) {
       },
       [&](const SetSeeds&) { return std::string("Change the seeds"); },
       [&](const SetName&) { return std::string("Rename the project"); },
+      [&](const SetTies&) { return std::string("Edit the ties"); },
   }, command);
 }
 
@@ -482,6 +489,7 @@ std::string merge_key(const Command& command) {
       [](const SetHull&) { return std::string("hull"); },
       [](const SetParameters& c) { return "parameters/" + stage_params_name(c.params); },
       [](const SetName&) { return std::string("name"); },
+      [](const SetTies&) { return std::string("ties"); },
       [](const auto&) { return std::string(); },
   }, command);
 }

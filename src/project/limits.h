@@ -36,6 +36,7 @@ inline constexpr RealRange kTemplateScale{0.0, 1e3, true, false, "a scale factor
 inline constexpr RealRange kWindow{0.0, 100.0, true, false, "a window", " px"};
 inline constexpr RealRange kImageScale{0.0, 64.0, true, false, "a scale", " px"};
 inline constexpr RealRange kTolerance{0.0, 1.0, true, true, "a tolerance", ""};
+inline constexpr RealRange kTieRadius{0.0, 20.0, true, false, "a tie radius", " cm"};
 inline constexpr RealRange kThickness{0.0, 20.0, false, false, "a hair layer thickness", " cm"};
 inline constexpr RealRange kLength{0.0, 500.0, true, false, "a length", " cm"};
 inline constexpr RealRange kStrandRadius{0.0, 1.0, true, false, "a radius", " cm"};

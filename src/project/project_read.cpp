@@ -473,6 +473,7 @@ void read_stroke(Reader& r, const Json& j, const std::string& path, Stroke& out)
   o.array("points", out.points, read_point, Required,
           "an array of [x, y] control points in photo pixels");
   o.enumeration("kind", out.kind, 2);
+  o.enumeration("role", out.role, 2);
   o.boolean("snap", out.snap);
   o.array("depths", out.depths, read_depth, Optional,
           "an array of {\"point\", \"view\", \"depth\"} overrides");
@@ -766,6 +767,16 @@ void read_step(Reader& r, const Json& j, const std::string& path, StylingStep& o
   out.extras = o.finish();
 }
 
+void read_tie(Reader& r, const Json& j, const std::string& path, Tie& out) {
+  Obj o(r, j, path);
+  if (!o) return;
+  o.vec3("center", out.center, Required);
+  o.vec3("normal", out.normal);
+  o.number("radius", out.radius);
+  o.object("region", out.region, read_selection);
+  out.extras = o.finish();
+}
+
 void read_document(Reader& r, const Json& j, Document& out) {
   Obj o(r, j, "");
   if (!o) return;
@@ -780,6 +791,8 @@ void read_document(Reader& r, const Json& j, Document& out) {
   o.object("parameters", out.parameters, read_parameters);
   o.object("seeds", out.seeds, read_seeds);
   o.array("styling", out.styling, read_step, Optional, "an array of styling steps");
+  o.array("ties", out.ties, read_tie, Optional,
+          "an array of ties {\"center\", \"normal\", \"radius\", \"region\"}");
   out.extras = o.finish();
 }
 

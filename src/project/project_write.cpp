@@ -89,6 +89,7 @@ Json write(const Stroke& s) {
   j["points"] = std::move(pts);
   j["kind"] = name(s.kind);
   j["snap"] = s.snap;
+  if (s.role != StrokeRole::Guide) j["role"] = name(s.role);
   Json depths = Json::array();
   for (const DepthOverride& d : s.depths) {
     Json e = Json::object();
@@ -272,12 +273,7 @@ Json write(const Parameters& p) {
   return j;
 }
 
-Json write(const StylingStep& s) {
-  Json j = Json::object();
-  j["tool"] = s.tool;
-  j["params"] = params(s.params);
-  if (s.seed) j["seed"] = *s.seed;
-  const Selection& sel = s.selection;
+Json write(const Selection& sel) {
   Json js = Json::object();
   js["kind"] = name(sel.kind);
   if (sel.kind == SelectionKind::Box) {
@@ -317,8 +313,26 @@ Json write(const StylingStep& s) {
   if (sel.test) js["test"] = name(*sel.test);
   js["invert"] = sel.invert;
   put_extras(js, sel.extras);
-  j["selection"] = std::move(js);
+  return js;
+}
+
+Json write(const StylingStep& s) {
+  Json j = Json::object();
+  j["tool"] = s.tool;
+  j["params"] = params(s.params);
+  if (s.seed) j["seed"] = *s.seed;
+  j["selection"] = write(s.selection);
   put_extras(j, s.extras);
+  return j;
+}
+
+Json write(const Tie& t) {
+  Json j = Json::object();
+  j["center"] = vec(t.center);
+  j["normal"] = vec(t.normal);
+  j["radius"] = t.radius;
+  j["region"] = write(t.region);
+  put_extras(j, t.extras);
   return j;
 }
 
@@ -347,6 +361,11 @@ Json write(const Document& d) {
   Json styling = Json::array();
   for (const StylingStep& s : d.styling) styling.push_back(write(s));
   j["styling"] = std::move(styling);
+  if (!d.ties.empty()) {  // only when there are any, so files without ties round-trip unchanged
+    Json ties = Json::array();
+    for (const Tie& t : d.ties) ties.push_back(write(t));
+    j["ties"] = std::move(ties);
+  }
   put_extras(j, d.extras);
   return j;
 }

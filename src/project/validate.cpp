@@ -239,6 +239,12 @@ void check_surfaces(Checker& c, const Document& d) {
                                               r.stroke));
         continue;
       }
+      if (d.views[r.view].strokes[r.stroke].role == StrokeRole::Part) {
+        c.fail(rp, fmt::format("stroke {} of view {} is a part line (\"role\": \"part\"), which acts "
+                               "on the scalp, not through a surface; remove it from this surface",
+                               r.stroke, r.view));
+        continue;
+      }
       if (!seen.insert({r.view, r.stroke}).second)
         c.fail(rp, fmt::format("stroke {} of view {} is listed twice; remove the duplicate",
                                r.stroke, r.view));
@@ -397,6 +403,22 @@ void check_selection(Checker& c, const std::string& selp, const Selection& sel) 
                                           to_string(sel.kind)));
 }
 
+// Every kind of selection, for styling steps and ties.
+void check_any_selection(Checker& c, const std::string& selp, const Selection& sel) {
+  if (sel.kind == SelectionKind::Box) c.box(selp, sel.min, sel.max, false);
+  if (sel.kind == SelectionKind::Sphere) c.sphere(selp, sel.center, sel.radius);
+  check_selection(c, selp, sel);
+  if (sel.kind == SelectionKind::Strands) {
+    if (sel.strands.empty())
+      c.fail(key(selp, "strands"), "expected at least one strand index, found an empty list; "
+                                   "use \"kind\": \"all\" to select every strand");
+    for (std::size_t k = 0; k < sel.strands.size(); ++k)
+      if (sel.strands[k] < 0)
+        c.fail(idx(key(selp, "strands"), k),
+               fmt::format("expected a strand index >= 0, found {}", sel.strands[k]));
+  }
+}
+
 void check_styling(Checker& c, const Document& d) {
   for (std::size_t i = 0; i < d.styling.size(); ++i) {
     const StylingStep& s = d.styling[i];
@@ -408,20 +430,21 @@ void check_styling(Checker& c, const Document& d) {
       c.fail(key(sp, "tool"), fmt::format("expected a tool name of lower-case letters, digits, "
                                           "'_' or '-', e.g. \"cut\", found \"{}\"", s.tool));
     c.params(key(sp, "params"), s.params);
-    const Selection& sel = s.selection;
-    const std::string selp = key(sp, "selection");
-    if (sel.kind == SelectionKind::Box) c.box(selp, sel.min, sel.max, false);
-    if (sel.kind == SelectionKind::Sphere) c.sphere(selp, sel.center, sel.radius);
-    check_selection(c, selp, sel);
-    if (sel.kind == SelectionKind::Strands) {
-      if (sel.strands.empty())
-        c.fail(key(selp, "strands"), "expected at least one strand index, found an empty list; "
-                                     "use \"kind\": \"all\" to select every strand");
-      for (std::size_t k = 0; k < sel.strands.size(); ++k)
-        if (sel.strands[k] < 0)
-          c.fail(idx(key(selp, "strands"), k),
-                 fmt::format("expected a strand index >= 0, found {}", sel.strands[k]));
-    }
+    check_any_selection(c, key(sp, "selection"), s.selection);
+  }
+}
+
+void check_ties(Checker& c, const Document& d) {
+  for (std::size_t i = 0; i < d.ties.size(); ++i) {
+    const Tie& t = d.ties[i];
+    const std::string tp = idx("ties", i);
+    c.vec(key(tp, "center"), t.center, limits::kWorld, "[x, y, z]");
+    if (c.vec(key(tp, "normal"), t.normal, limits::kWorld, "[x, y, z]") &&
+        !(t.normal.x * t.normal.x + t.normal.y * t.normal.y + t.normal.z * t.normal.z > 1e-12))
+      c.fail(key(tp, "normal"), "expected the direction the hair passes through the tie, found a "
+                                "zero vector; e.g. [0, -0.5, -1] for a ponytail at the back");
+    c.real(key(tp, "radius"), t.radius, limits::kTieRadius);
+    check_any_selection(c, key(tp, "region"), t.region);
   }
 }
 
@@ -436,6 +459,7 @@ std::vector<Problem> validate_all(const Document& doc) {
   check_volume(c, doc.volume);
   check_parameters(c, doc.parameters);
   check_styling(c, doc);
+  check_ties(c, doc);
   return std::move(c.out);
 }
 

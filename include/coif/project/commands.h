@@ -94,6 +94,9 @@ using StageParams = std::variant<ImagingParams, FieldParams, GrowthParams, Rende
 struct SetParameters { StageParams params; };
 struct SetSeeds { Seeds seeds; };
 struct SetName { std::string name; };
+/// Replaces the hair ties (Document::ties): the tie tool's move and scale drags merge into one
+/// step (the app seals on release); adding and removing one is the list with or without it.
+struct SetTies { std::vector<Tie> ties; };
 
 using Command = std::variant<AddView, RemoveView, SetViewPhoto, SetViewSide, SetAlignment,
                              SetViewMask, AddStroke, RemoveStroke, SetStrokePoints, SetStrokeKind,
@@ -101,7 +104,7 @@ using Command = std::variant<AddView, RemoveView, SetViewPhoto, SetViewSide, Set
                              AddTemplate, SetTemplateTransform, SetTemplateParams, RemoveTemplate,
                              SetHead, SetVolumeSettings, AddVolumeEdit, SetHull, AddStylingStep,
                              RemoveStylingStep, SetStylingStep, MoveStylingStep, SetParameters,
-                             SetSeeds, SetName, SetViewPhotoWeight, AddStrokes>;
+                             SetSeeds, SetName, SetViewPhotoWeight, AddStrokes, SetTies>;
 
 /// Label for the Edit menu, e.g. "Move point 3 of stroke 2 (front view)"; `doc` is the document
 /// the command applies to (for view names), indices out of range are shown as given.

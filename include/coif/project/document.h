@@ -26,7 +26,7 @@
 //                 "alignment": {"scale": 1, "rotation": 0, "translation": [0, 0],
 //                               "landmarks": [{"photo": [x, y], "head": [u, v]}, ...]},
 //                 "strokes": [ {"points": [[x, y], ...] (req), "kind": "hermite",
-//                               "snap": true,
+//                               "snap": true, "role": "guide" | "part",
 //                               "depths": [{"point": i, "view": j, "depth": d}, ...]} ],
 //                 "mask": {"source": "auto", "edits": [{"mode": "add", "radius": 10,
 //                                                       "points": [[x, y], ...] (req)}]}} ],
@@ -39,7 +39,9 @@
 //     "parameters": {"imaging": {...}, "field": {...}, "growth": {...}, "render": {...}},
 //     "seeds": {"project": 1, "growth": n (optional)},
 //     "styling": [ {"tool": "cut" (req), "params": {}, "seed": n (optional),
-//                   "selection": {"kind": "all"}} ]  (every selection kind: see Selection)
+//                   "selection": {"kind": "all"}} ]  (every selection kind: see Selection),
+//     "ties": [ {"center": [x, y, z] (req), "normal": [x, y, z], "radius": 1.5,
+//                "region": {"kind": "all"}} ]
 //   }
 // Every object may carry keys this build does not know; they are kept (see Extras).
 //
@@ -128,9 +130,18 @@ struct DepthOverride {
   bool operator==(const DepthOverride&) const = default;
 };
 
+/// What a stroke says about the hair (issue #18). A guide stroke acts only through the guide
+/// surfaces that name it; a part line is drawn on the scalp and makes the hair fall away from it
+/// on either side (volume/part_line.h), and belongs to no surface.
+enum class StrokeRole {
+  Guide,  ///< "guide": the hair's flow, woven into guide surfaces
+  Part,   ///< "part": a part line on the scalp
+};
+
 struct Stroke {
   std::vector<glm::dvec2> points;      ///< "points": #P >= 2 control points, photo pixels [x, y]
   SplineKind kind = SplineKind::Hermite;  ///< "kind"
+  StrokeRole role = StrokeRole::Guide;    ///< "role": written only when not "guide"
   bool snap = true;                    ///< "snap": snap the curve to the hair flow in the photo
   std::vector<DepthOverride> depths;   ///< "depths": at most one per point, sorted by point
   Extras extras;
@@ -478,6 +489,18 @@ struct StylingStep {
   bool operator==(const StylingStep&) const = default;
 };
 
+/// A tie (a hair band, issue #18): a ring placed in 3D through which the hair of `region`
+/// passes: the field is held along `normal` inside the ring, strands of the region are drawn
+/// through it and grow on along the field beyond it (growth/tie_routing.h).
+struct Tie {
+  glm::dvec3 center{0.0};              ///< "center" (req): cm
+  glm::dvec3 normal{0.0, 0.0, -1.0};   ///< "normal": the way hair passes through, non-zero
+  double radius = 1.5;                 ///< "radius": cm, (0, 20]
+  Selection region;                    ///< "region": whose hair is tied (at the roots; all)
+  Extras extras;
+  bool operator==(const Tie&) const = default;
+};
+
 // ---------------------------------------------------------------------------------------------
 
 struct Document {
@@ -490,6 +513,7 @@ struct Document {
   Parameters parameters;            ///< "parameters"
   Seeds seeds;                      ///< "seeds"
   std::vector<StylingStep> styling; ///< "styling": applied in order
+  std::vector<Tie> ties;            ///< "ties": hair bands (written only when there are any)
   Extras extras;                    ///< unknown top-level keys
 
   /// Not saved: the folder relative paths are resolved against (the project file's folder when
@@ -505,6 +529,7 @@ struct Document {
 
 std::string_view to_string(ViewSide v);
 std::string_view to_string(SplineKind v);
+std::string_view to_string(StrokeRole v);
 std::string_view to_string(HeadKind v);
 std::string_view to_string(BoundsMode v);
 std::string_view to_string(VolumeOp v);
@@ -518,6 +543,7 @@ std::string_view to_string(MaskSource v);
 std::string_view to_string(MaskEditMode v);
 bool parse_enum(std::string_view text, ViewSide& r);
 bool parse_enum(std::string_view text, SplineKind& r);
+bool parse_enum(std::string_view text, StrokeRole& r);
 bool parse_enum(std::string_view text, HeadKind& r);
 bool parse_enum(std::string_view text, BoundsMode& r);
 bool parse_enum(std::string_view text, VolumeOp& r);

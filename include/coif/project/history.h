@@ -30,6 +30,7 @@ struct Snapshot {
   std::optional<Seeds> seeds;
   std::optional<std::vector<StylingStep>> styling;
   std::optional<std::string> name;
+  std::optional<std::vector<Tie>> ties;
 };
 }  // namespace detail
 
