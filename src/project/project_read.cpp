@@ -10,6 +10,7 @@
 
 #include "coif/core/json_depth.h"
 #include "coif/core/log.h"
+#include "coif/project/param_schema.h"
 #include "coif/project/project_io.h"
 #include "json_util.h"
 #include "limits.h"
@@ -431,6 +432,129 @@ class Obj {
 };
 
 // ---------------------------------------------------------------------------------------------
+// Described parameters (param_schema.h): one reader for every field of every stage's table.
+
+/// What a missing required key should hold, for "required key missing: expected ...".
+std::string expected_text(const ParamDesc& d) {
+  switch (d.type) {
+    case ParamType::Enum: {
+      std::string list;
+      for (std::size_t i = 0; i < d.options.size(); ++i)
+        list += (i ? ", \"" : "\"") + std::string(d.options[i]) + "\"";
+      return "one of " + list;
+    }
+    case ParamType::Vec2: return "[x, y]";
+    case ParamType::Vec3: return "[x, y, z]";
+    case ParamType::Color: return "[r, g, b]";
+    case ParamType::Int: return std::string(d.what);
+    case ParamType::Bool: return "true or false";
+    case ParamType::FloatList: return "an array of numbers";
+    case ParamType::String:
+    case ParamType::Path: return "a string";
+    default: return "a number";
+  }
+}
+
+/// One JSON value as the description's type (no range check but for integers, which must fit
+/// before they are narrowed; validate.cpp checks the rest).
+bool read_described(Reader& r, const Json& j, const std::string& path, const ParamDesc& d,
+                    ParamValue& out) {
+  switch (d.type) {
+    case ParamType::Bool: {
+      bool b = false;
+      if (!read_bool(r, j, path, b)) return false;
+      out = b;
+      return true;
+    }
+    case ParamType::Int: {
+      int i = 0;
+      const limits::IntRange range{static_cast<long long>(d.min), static_cast<long long>(d.max),
+                                   d.what.data()};
+      if (!read_int(r, j, path, i, range)) return false;
+      out = static_cast<double>(i);
+      return true;
+    }
+    case ParamType::Float: {
+      double x = 0;
+      if (!read_number(r, j, path, x)) return false;
+      out = x;
+      return true;
+    }
+    case ParamType::Enum: {
+      std::string list;
+      for (std::size_t i = 0; i < d.options.size(); ++i)
+        list += (i ? (i + 1 == d.options.size() ? " or \"" : ", \"") : "\"") +
+                std::string(d.options[i]) + "\"";
+      const std::string text = j.is_string() ? j.get<std::string>() : std::string();
+      for (std::string_view o : d.options)
+        if (j.is_string() && text == o) {
+          out = text;
+          return true;
+        }
+      std::string msg = "expected " + list + found(j);
+      if (j.is_string()) {
+        const std::string near = closest_of(text, d.options);
+        if (!near.empty()) msg += "; did you mean \"" + near + "\"?";
+      }
+      r.fail(path, msg);
+      return false;
+    }
+    case ParamType::String:
+    case ParamType::Path: {
+      std::string s;
+      if (!read_string(r, j, path, s)) return false;
+      out = std::move(s);
+      return true;
+    }
+    case ParamType::Vec2:
+    case ParamType::Vec3:
+    case ParamType::Color: {
+      double v[3] = {0, 0, 0};
+      const bool ok = d.type == ParamType::Vec2
+                          ? read_numbers<2>(r, j, path, v, "[x, y]")
+                          : read_numbers<3>(r, j, path, v, d.type == ParamType::Color ? "[r, g, b]"
+                                                                                      : "[x, y, z]");
+      if (!ok) return false;
+      out = std::vector<double>(v, v + (d.type == ParamType::Vec2 ? 2 : 3));
+      return true;
+    }
+    case ParamType::FloatList: {
+      if (!j.is_array()) {
+        r.fail(path, "expected an array of numbers" + found(j));
+        return false;
+      }
+      std::vector<double> values(j.size(), 0.0);
+      for (std::size_t i = 0; i < j.size(); ++i) read_number(r, j[i], index_path(path, i), values[i]);
+      out = std::move(values);
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Reads every relevant described key of `o` into the bound struct `object`. Keys are read in
+/// table order, so a when_key (bounds' "mode") is read before the keys that depend on it; an
+/// irrelevant key is left unread and kept as an unknown key, as the hand-written readers did.
+void read_fields(Obj& o, std::span<const ParamDesc> descs, void* object) {
+  for (const ParamDesc& d : descs) {
+    if (!relevant_in(d, descs, object)) continue;
+    const Json* v = o.take(d.name, d.required ? Required : Optional, expected_text(d));
+    ParamValue value;
+    if (v && read_described(o.reader(), *v, o.at(d.name), d, value)) set_bound(d, object, value);
+  }
+}
+
+/// A whole object that holds only the described keys of group `group` (and unknown ones).
+template <class T>
+void read_group(Reader& r, const Json& j, const std::string& path, std::string_view group,
+                T& out) {
+  Obj o(r, j, path);
+  if (!o) return;
+  read_fields(o, find_group(group)->params, &out);
+  out.extras = o.finish();
+}
+
+// ---------------------------------------------------------------------------------------------
 // One function per struct of document.h.
 
 void read_landmark(Reader& r, const Json& j, const std::string& path, Landmark& out) {
@@ -573,16 +697,7 @@ void read_head(Reader& r, const Json& j, const std::string& path, Head& out) {
 }
 
 void read_bounds(Reader& r, const Json& j, const std::string& path, Bounds& out) {
-  Obj o(r, j, path);
-  if (!o) return;
-  o.enumeration("mode", out.mode, 2, Required);
-  if (out.mode == BoundsMode::Auto) {
-    o.number("margin", out.margin);
-  } else {
-    o.vec3("min", out.min, Required);
-    o.vec3("max", out.max, Required);
-  }
-  out.extras = o.finish();
+  read_group(r, j, path, "volume.bounds", out);
 }
 
 void read_volume_edit(Reader& r, const Json& j, const std::string& path, VolumeEdit& out) {
@@ -608,17 +723,13 @@ void read_volume_edit(Reader& r, const Json& j, const std::string& path, VolumeE
 }
 
 void read_hull(Reader& r, const Json& j, const std::string& path, Hull& out) {
-  Obj o(r, j, path);
-  if (!o) return;
-  o.boolean("enabled", out.enabled);
-  o.number("margin", out.margin);
-  out.extras = o.finish();
+  read_group(r, j, path, "volume.hull", out);
 }
 
 void read_volume(Reader& r, const Json& j, const std::string& path, Volume& out) {
   Obj o(r, j, path);
   if (!o) return;
-  o.number("cell_size", out.cell_size);
+  read_fields(o, find_group("volume")->params, &out);
   o.object("bounds", out.bounds, read_bounds);
   o.object("hull", out.hull, read_hull);
   o.array("edits", out.edits, read_volume_edit, Optional, "an array of volume edits");
@@ -626,51 +737,24 @@ void read_volume(Reader& r, const Json& j, const std::string& path, Volume& out)
 }
 
 void read_imaging(Reader& r, const Json& j, const std::string& path, ImagingParams& out) {
-  Obj o(r, j, path);
-  if (!o) return;
-  o.number("window", out.window);
-  o.numbers("scales", out.scales);
-  out.extras = o.finish();
+  read_group(r, j, path, "parameters.imaging", out);
 }
 
 void read_field(Reader& r, const Json& j, const std::string& path, FieldParams& out) {
-  Obj o(r, j, path);
-  if (!o) return;
-  o.enumeration("solver", out.solver, 2);
-  o.number("tolerance", out.tolerance);
-  o.integer("max_iterations", out.max_iterations, limits::kMaxIterations);
-  out.extras = o.finish();
+  read_group(r, j, path, "parameters.field", out);
 }
 
 void read_sketch(Reader& r, const Json& j, const std::string& path, SketchParams& out) {
-  Obj o(r, j, path);
-  if (!o) return;
-  o.number("thickness", out.thickness);
-  out.extras = o.finish();
+  read_group(r, j, path, "parameters.sketch", out);
 }
 
 void read_growth(Reader& r, const Json& j, const std::string& path, GrowthParams& out) {
-  Obj o(r, j, path);
-  if (!o) return;
-  o.integer("strand_count", out.strand_count, limits::kStrandCount);
-  o.enumeration("sampling", out.sampling, 3);
-  o.number("length", out.length);
-  o.string("length_map", out.length_map);
-  o.string("density_map", out.density_map);
-  o.integer("points_per_strand", out.points_per_strand, limits::kPointsPerStrand);
-  o.number("root_radius", out.root_radius);
-  o.number("tip_radius", out.tip_radius);
-  o.number("length_jitter", out.length_jitter);
-  out.extras = o.finish();
+  read_group(r, j, path, "parameters.growth", out);
 }
 
+// Both lights share one table (their defaults differ, their keys and ranges do not).
 void read_light(Reader& r, const Json& j, const std::string& path, Light& out) {
-  Obj o(r, j, path);
-  if (!o) return;
-  o.vec3("position", out.position);
-  o.rgb("color", out.color);
-  o.number("intensity", out.intensity);
-  out.extras = o.finish();
+  read_group(r, j, path, "parameters.render.key_light", out);
 }
 
 void read_render(Reader& r, const Json& j, const std::string& path, RenderParams& out) {
@@ -678,7 +762,7 @@ void read_render(Reader& r, const Json& j, const std::string& path, RenderParams
   if (!o) return;
   o.object("key_light", out.key_light, read_light);
   o.object("fill_light", out.fill_light, read_light);
-  o.rgb("hair_color", out.hair_color);
+  read_fields(o, find_group("parameters.render")->params, &out);
   out.extras = o.finish();
 }
 

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "coif/project/param_schema.h"
 #include "coif/project/project_io.h"
 #include "json_util.h"
 
@@ -135,6 +136,34 @@ Json write(const View& v) {
   return j;
 }
 
+/// The described keys of a group (param_schema.h) in table order; irrelevant ones (bounds'
+/// margin in explicit mode) and omit_default ones at their default are left out.
+void put_fields(Json& j, std::span<const ParamDesc> descs, const void* object) {
+  for (const ParamDesc& d : descs) {
+    if (!relevant_in(d, descs, object)) continue;
+    const ParamValue v = get_bound(d, object);
+    if (d.omit_default && v == d.default_value) continue;
+    const std::string key(d.name);
+    switch (d.type) {
+      case ParamType::Int: j[key] = static_cast<std::int64_t>(std::get<double>(v)); break;
+      case ParamType::Float: j[key] = std::get<double>(v); break;
+      case ParamType::Bool: j[key] = std::get<bool>(v); break;
+      case ParamType::Enum:
+      case ParamType::String:
+      case ParamType::Path: j[key] = std::get<std::string>(v); break;
+      default: j[key] = std::get<std::vector<double>>(v); break;
+    }
+  }
+}
+
+template <class T>
+Json write_group(std::string_view group, const T& object) {
+  Json j = Json::object();
+  put_fields(j, find_group(group)->params, &object);
+  put_extras(j, object.extras);
+  return j;
+}
+
 Json write(const Surface& s) {
   Json j = Json::object();
   Json refs = Json::array();
@@ -198,22 +227,9 @@ Json write(const VolumeEdit& e) {
 
 Json write(const Volume& v) {
   Json j = Json::object();
-  j["cell_size"] = v.cell_size;
-  Json b = Json::object();
-  b["mode"] = name(v.bounds.mode);
-  if (v.bounds.mode == BoundsMode::Auto) {
-    b["margin"] = v.bounds.margin;
-  } else {
-    b["min"] = vec(v.bounds.min);
-    b["max"] = vec(v.bounds.max);
-  }
-  put_extras(b, v.bounds.extras);
-  j["bounds"] = std::move(b);
-  Json hull = Json::object();
-  hull["enabled"] = v.hull.enabled;
-  hull["margin"] = v.hull.margin;
-  put_extras(hull, v.hull.extras);
-  j["hull"] = std::move(hull);
+  put_fields(j, find_group("volume")->params, &v);
+  j["bounds"] = write_group("volume.bounds", v.bounds);
+  j["hull"] = write_group("volume.hull", v.hull);
   Json edits = Json::array();
   for (const VolumeEdit& e : v.edits) edits.push_back(write(e));
   j["edits"] = std::move(edits);
@@ -221,52 +237,16 @@ Json write(const Volume& v) {
   return j;
 }
 
-Json write(const Light& l) {
-  Json j = Json::object();
-  j["position"] = vec(l.position);
-  j["color"] = vec(l.color);
-  j["intensity"] = l.intensity;
-  put_extras(j, l.extras);
-  return j;
-}
-
 Json write(const Parameters& p) {
   Json j = Json::object();
-  Json sk = Json::object();
-  sk["thickness"] = p.sketch.thickness;
-  put_extras(sk, p.sketch.extras);
-  j["sketch"] = std::move(sk);
-  Json im = Json::object();
-  im["window"] = p.imaging.window;
-  im["scales"] = p.imaging.scales;
-  put_extras(im, p.imaging.extras);
-  j["imaging"] = std::move(im);
-
-  Json f = Json::object();
-  f["solver"] = name(p.field.solver);
-  f["tolerance"] = p.field.tolerance;
-  f["max_iterations"] = p.field.max_iterations;
-  put_extras(f, p.field.extras);
-  j["field"] = std::move(f);
-
-  const GrowthParams& g = p.growth;
-  Json gr = Json::object();
-  gr["strand_count"] = g.strand_count;
-  gr["sampling"] = name(g.sampling);
-  gr["length"] = g.length;
-  gr["length_map"] = g.length_map;
-  gr["density_map"] = g.density_map;
-  gr["points_per_strand"] = g.points_per_strand;
-  gr["root_radius"] = g.root_radius;
-  gr["tip_radius"] = g.tip_radius;
-  gr["length_jitter"] = g.length_jitter;
-  put_extras(gr, g.extras);
-  j["growth"] = std::move(gr);
-
+  j["sketch"] = write_group("parameters.sketch", p.sketch);
+  j["imaging"] = write_group("parameters.imaging", p.imaging);
+  j["field"] = write_group("parameters.field", p.field);
+  j["growth"] = write_group("parameters.growth", p.growth);
   Json r = Json::object();
-  r["key_light"] = write(p.render.key_light);
-  r["fill_light"] = write(p.render.fill_light);
-  r["hair_color"] = vec(p.render.hair_color);
+  r["key_light"] = write_group("parameters.render.key_light", p.render.key_light);
+  r["fill_light"] = write_group("parameters.render.fill_light", p.render.fill_light);
+  put_fields(r, find_group("parameters.render")->params, &p.render);
   put_extras(r, p.render.extras);
   j["render"] = std::move(r);
   put_extras(j, p.extras);

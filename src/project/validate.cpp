@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "coif/project/param_schema.h"
 #include "limits.h"
 
 namespace coif::project {
@@ -96,6 +97,35 @@ class Checker {
     }
   }
 };
+
+/// Every relevant described field of a group's struct (param_schema.h), in table order.
+void check_fields(Checker& c, const std::string& path, std::span<const ParamDesc> descs,
+                  const void* object) {
+  for (const ParamDesc& d : descs) {
+    if (!relevant_in(d, descs, object)) continue;
+    const std::string p = key(path, d.name);
+    const ParamValue v = get_bound(d, object);
+    if (d.type == ParamType::FloatList) {
+      // Count at the list, each element at its index (the element is what to fix).
+      const auto& a = std::get<std::vector<double>>(v);
+      if (static_cast<int>(a.size()) < d.min_count || static_cast<int>(a.size()) > d.max_count)
+        c.fail(p, fmt::format("expected {} to {} {}, found {}", d.min_count, d.max_count, d.items,
+                              a.size()));
+      ParamDesc element = d;
+      element.type = ParamType::Float;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::string m = check_value(element, a[i], MessageStyle::Document); !m.empty())
+          c.fail(idx(p, i), std::move(m));
+      continue;
+    }
+    if (std::string m = check_value(d, v, MessageStyle::Document); !m.empty()) c.fail(p, std::move(m));
+  }
+}
+
+void check_group(Checker& c, std::string_view group, const void* object) {
+  const ParamGroup* g = find_group(group);
+  check_fields(c, std::string(g->path), g->params, object);
+}
 
 void check_head(Checker& c, const Head& h) {
   if (h.kind == HeadKind::Canonical) {
@@ -268,12 +298,21 @@ void check_templates(Checker& c, const Document& d) {
 }
 
 void check_volume(Checker& c, const Volume& v) {
-  const bool cell_ok = c.real("volume.cell_size", v.cell_size, limits::kCellSize);
-  if (v.bounds.mode == BoundsMode::Auto) {
-    c.real("volume.bounds.margin", v.bounds.margin, limits::kMargin);
-  } else {
-    const std::size_t before = c.out.size();
-    c.box("volume.bounds", v.bounds.min, v.bounds.max, true);
+  const std::size_t at_start = c.out.size();
+  check_group(c, "volume", &v);
+  const bool cell_ok = c.out.size() == at_start;
+  const std::size_t before = c.out.size();
+  check_group(c, "volume.bounds", &v.bounds);  // margin (auto) or min and max (explicit)
+  if (v.bounds.mode == BoundsMode::Explicit && c.out.size() == before) {
+    const glm::dvec3 &lo = v.bounds.min, &hi = v.bounds.max;
+    for (int i = 0; i < 3; ++i)
+      if (!(lo[i] < hi[i])) {
+        c.fail("volume.bounds.max",
+               fmt::format("expected max > min on every axis, found min [{}, {}, {}] and max "
+                           "[{}, {}, {}]; swap the values that are the wrong way round",
+                           lo.x, lo.y, lo.z, hi.x, hi.y, hi.z));
+        break;
+      }
     if (cell_ok && c.out.size() == before) {
       // The grid must fit in memory: refuse absurd resolutions here, with the numbers.
       const glm::dvec3 e = (v.bounds.max - v.bounds.min) / v.cell_size;
@@ -286,7 +325,7 @@ void check_volume(Checker& c, const Volume& v) {
                            v.cell_size, n.x, n.y, n.z, cells, limits::kMaxCells));
     }
   }
-  c.real("volume.hull.margin", v.hull.margin, limits::kHullMargin);
+  check_group(c, "volume.hull", &v.hull);
   for (std::size_t i = 0; i < v.edits.size(); ++i) {
     const VolumeEdit& e = v.edits[i];
     const std::string ep = idx("volume.edits", i);
@@ -304,35 +343,13 @@ void check_volume(Checker& c, const Volume& v) {
 }
 
 void check_parameters(Checker& c, const Parameters& p) {
-  c.real("parameters.imaging.window", p.imaging.window, limits::kWindow);
-  const auto& scales = p.imaging.scales;
-  if (scales.empty() || scales.size() > limits::kMaxImageScales)
-    c.fail("parameters.imaging.scales", fmt::format("expected 1 to {} scales, found {}",
-                                                    limits::kMaxImageScales, scales.size()));
-  for (std::size_t i = 0; i < scales.size(); ++i)
-    c.real(idx("parameters.imaging.scales", i), scales[i], limits::kImageScale);
-
-  c.real("parameters.sketch.thickness", p.sketch.thickness, limits::kThickness);
-  c.real("parameters.field.tolerance", p.field.tolerance, limits::kTolerance);
-  c.integer("parameters.field.max_iterations", p.field.max_iterations, limits::kMaxIterations);
-
-  const GrowthParams& g = p.growth;
-  c.integer("parameters.growth.strand_count", g.strand_count, limits::kStrandCount);
-  c.real("parameters.growth.length", g.length, limits::kLength);
-  c.integer("parameters.growth.points_per_strand", g.points_per_strand,
-            limits::kPointsPerStrand);
-  c.real("parameters.growth.root_radius", g.root_radius, limits::kStrandRadius);
-  c.real("parameters.growth.tip_radius", g.tip_radius, limits::kStrandRadius);
-  c.real("parameters.growth.length_jitter", g.length_jitter, limits::kLengthJitter);
-
-  auto light = [&](const std::string& lp, const Light& l) {
-    c.vec(key(lp, "position"), l.position, limits::kWorld, "[x, y, z]");
-    c.vec(key(lp, "color"), l.color, limits::kColor, "[r, g, b]");
-    c.real(key(lp, "intensity"), l.intensity, limits::kIntensity);
-  };
-  light("parameters.render.key_light", p.render.key_light);
-  light("parameters.render.fill_light", p.render.fill_light);
-  c.vec("parameters.render.hair_color", p.render.hair_color, limits::kColor, "[r, g, b]");
+  check_group(c, "parameters.sketch", &p.sketch);
+  check_group(c, "parameters.imaging", &p.imaging);
+  check_group(c, "parameters.field", &p.field);
+  check_group(c, "parameters.growth", &p.growth);
+  check_group(c, "parameters.render.key_light", &p.render.key_light);
+  check_group(c, "parameters.render.fill_light", &p.render.fill_light);
+  check_group(c, "parameters.render", &p.render);
 }
 
 /// The screen and uv kinds of a selection (box, sphere and strands are checked by the caller).
