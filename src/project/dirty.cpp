@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "coif/project/param_schema.h"
+
 namespace coif::project {
 
 std::string_view to_string(Stage s) {
@@ -58,6 +60,9 @@ std::optional<Stage> first_dirty_stage(const Command& command) {
         else if constexpr (std::is_same_v<P, GrowthParams>) return Stage::Growth;
         else return Stage::Render;
       }, c.params);
+    } else if constexpr (std::is_same_v<T, SetParameter>) {
+      const ParamRef r = find_document_param(c.path);
+      return r.group ? r.group->stage : Stage::Imaging;  // unknown paths are refused anyway
     } else if constexpr (std::is_same_v<T, SetTies>) {
       return Stage::Volume;  // the ring holds the field inside it, and growth routes through it
     } else if constexpr (std::is_same_v<T, SetSeeds>) {

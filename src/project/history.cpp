@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "coif/project/param_schema.h"
 #include "coif/project/validate.h"
 
 namespace coif::project {
@@ -74,6 +75,9 @@ Touch touched(const Command& command) {
       [](const SetStylingStep&) { return Touch{kStyling}; },
       [](const MoveStylingStep&) { return Touch{kStyling}; },
       [](const SetParameters&) { return Touch{kParameters}; },
+      [](const SetParameter& c) {
+        return Touch{c.path.rfind("volume", 0) == 0 ? kVolume : kParameters};
+      },
       [](const SetSeeds&) { return Touch{kSeeds}; },
       [](const SetName&) { return Touch{kName}; },
       [](const SetTies&) { return Touch{kTies}; },
@@ -206,6 +210,14 @@ Status check(const Document& d, const Command& command) {
         return check_index(c.to, d.styling.size(), "styling step");
       },
       [&](const SetParameters&) -> Status { return {}; },
+      [&](const SetParameter& c) -> Status {
+        const ParamRef r = find_document_param(c.path);
+        if (!r.desc)
+          return bad_input(fmt::format("{}: no such parameter (see `coif params`)", c.path));
+        const std::string problem = check_value(*r.desc, c.value, MessageStyle::Document);
+        if (!problem.empty()) return bad_input(fmt::format("{}: {}", c.path, problem));
+        return {};
+      },
       [&](const SetSeeds&) -> Status { return {}; },
       [&](const SetName&) -> Status { return {}; },
       [&](const SetTies&) -> Status { return {}; },
@@ -337,6 +349,7 @@ void mutate(Document& d, const Command& command) {
             [&](const RenderParams& p) { d.parameters.render = p; },
         }, c.params);
       },
+      [&](const SetParameter& c) { (void)set_param(d, c.path, c.value); },
       [&](const SetSeeds& c) { d.seeds = c.seeds; },
       [&](const SetName& c) { d.name = c.name; },
       [&](const SetTies& c) { d.ties = c.ties; },
@@ -461,6 +474,9 @@ std::string describe(const Command& command, const Document& d) {
       [&](const SetParameters& c) {
         return fmt::format("Change the {} parameters", stage_params_name(c.params));
       },
+      [&](const SetParameter& c) {
+        return fmt::format("Set {} to {}", c.path, format_value(c.value));
+      },
       [&](const SetSeeds&) { return std::string("Change the seeds"); },
       [&](const SetName&) { return std::string("Rename the project"); },
       [&](const SetTies&) { return std::string("Edit the ties"); },
@@ -490,6 +506,7 @@ std::string merge_key(const Command& command) {
       [](const SetParameters& c) { return "parameters/" + stage_params_name(c.params); },
       [](const SetName&) { return std::string("name"); },
       [](const SetTies&) { return std::string("ties"); },
+      [](const SetParameter& c) { return "parameter/" + c.path; },
       [](const auto&) { return std::string(); },
   }, command);
 }

@@ -92,6 +92,10 @@ struct MoveStylingStep { int from = 0; int to = 0; };
 /// The parameters of one stage.
 using StageParams = std::variant<ImagingParams, FieldParams, GrowthParams, RenderParams>;
 struct SetParameters { StageParams params; };
+/// Sets one described parameter (param_schema.h) by its JSON path, e.g.
+/// {"parameters.growth.length", 30.0} or {"volume.hull.margin", 1.5}: the panel's generic field
+/// widgets send it; it dirties the stage its group names.
+struct SetParameter { std::string path; ParamValue value; };
 struct SetSeeds { Seeds seeds; };
 struct SetName { std::string name; };
 /// Replaces the hair ties (Document::ties): the tie tool's move and scale drags merge into one
@@ -104,7 +108,8 @@ using Command = std::variant<AddView, RemoveView, SetViewPhoto, SetViewSide, Set
                              AddTemplate, SetTemplateTransform, SetTemplateParams, RemoveTemplate,
                              SetHead, SetVolumeSettings, AddVolumeEdit, SetHull, AddStylingStep,
                              RemoveStylingStep, SetStylingStep, MoveStylingStep, SetParameters,
-                             SetSeeds, SetName, SetViewPhotoWeight, AddStrokes, SetTies>;
+                             SetSeeds, SetName, SetViewPhotoWeight, AddStrokes, SetTies,
+                             SetParameter>;
 
 /// Label for the Edit menu, e.g. "Move point 3 of stroke 2 (front view)"; `doc` is the document
 /// the command applies to (for view names), indices out of range are shown as given.
