@@ -4,5 +4,5 @@ coif_add_test(growth_tests
 target_include_directories(growth_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Long hair on the body and around the face, grown through the long_straight template.
 coif_add_test(growth_drape_tests
-  SOURCES drape_test.cpp
+  SOURCES drape_test.cpp tie_routing_test.cpp
   LIBS coif::growth coif::surfaces LABELS slow)
