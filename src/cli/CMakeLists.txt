@@ -10,6 +10,7 @@ add_executable(coif
   command_splines.cpp
   command_score.cpp score.cpp
   command_fidelity.cpp
+  command_suggest.cpp
   command_open.cpp
   camera_option.cpp
   view_camera.cpp)

@@ -40,6 +40,7 @@ int run(int argc, char** argv) {
   add_splines_command(app, action);
   add_score_command(app, action);
   add_fidelity_command(app, action);
+  add_suggest_command(app, action);
   add_open_command(app, action);
 
   try {

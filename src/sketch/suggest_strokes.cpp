@@ -13,6 +13,8 @@ namespace coif::sketch {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Shortest chord of a candidate, as a fraction of its length.
+constexpr double kMinChordRatio = 0.3;
 
 struct Candidate {
   std::vector<glm::dvec2> points;  // seed-independent order: back half reversed, then forward
@@ -20,6 +22,7 @@ struct Candidate {
   double mean_confidence = 0;
   double score = 0;
   bool taken = false;
+  bool apex_root = false;  // split at an apex: points.front() or back() (the higher) is the root
 };
 
 class Tracer {
@@ -130,6 +133,27 @@ int side_by_side(const std::vector<glm::dvec2>& a, const std::vector<glm::dvec2>
   return sign;
 }
 
+// A streamline that rises to an apex and falls again on both sides (over the crown seen from
+// the back, over a parting) is two strands meeting there, not one: hair that has fallen does
+// not climb back. Keeps the part holding the seed (index `seed`); true when it split.
+bool split_at_apex(std::vector<glm::dvec2>& p, std::size_t seed, glm::dvec2 down) {
+  if (p.size() < 3) return false;
+  std::size_t top = 0;
+  for (std::size_t i = 1; i < p.size(); ++i)
+    if (glm::dot(p[i], down) < glm::dot(p[top], down)) top = i;
+  if (top == 0 || top + 1 == p.size()) return false;
+  const double h = glm::dot(p[top], down);
+  const double length = arc_lengths(p).back();
+  // Both ends clearly below the apex (1/20 of the length): a gentle sway is not a parting.
+  if (glm::dot(p.front(), down) - h < 0.05 * length || glm::dot(p.back(), down) - h < 0.05 * length)
+    return false;
+  if (seed <= top)
+    p.erase(p.begin() + std::ptrdiff_t(top) + 1, p.end());
+  else
+    p.erase(p.begin(), p.begin() + std::ptrdiff_t(top));
+  return true;
+}
+
 // Root first: down the photo where the chord is clearly vertical, else away from the scalp.
 void orient_root_to_tip(std::vector<glm::dvec2>& p, glm::dvec2 down,
                         const std::optional<glm::dvec2>& scalp, double vertical_cos) {
@@ -221,12 +245,19 @@ Result<SuggestResult> suggest_strokes(const SuggestInput& in, const SuggestOptio
       tracer.trace(seed, -d, back, conf, n, len_b);
       tracer.trace(seed, d, fwd, conf, n, len_f);
       Candidate c;
-      c.length = len_b + len_f;
-      if (c.length < min_length) continue;
+      if (len_b + len_f < min_length) continue;
       c.points.assign(back.rbegin(), back.rend());
       c.points.push_back(seed);
       c.points.insert(c.points.end(), fwd.begin(), fwd.end());
       c.mean_confidence = conf / n;
+      c.length = len_b + len_f;
+      if (split_at_apex(c.points, back.size(), down)) {
+        c.apex_root = true;
+        c.length = arc_lengths(c.points).back();
+        if (c.length < min_length) continue;
+      }
+      // A loop (a curl seen end on, a vortex of the field) is no strand an artist would trace.
+      if (glm::distance(c.points.front(), c.points.back()) < kMinChordRatio * c.length) continue;
       c.score = c.length * c.mean_confidence;
       cands.push_back(std::move(c));
     }
@@ -273,11 +304,13 @@ Result<SuggestResult> suggest_strokes(const SuggestInput& in, const SuggestOptio
       if (before > 0) tracer.trace(seed, -t, back, conf, cn, len_b, before);
       if (after > 0) tracer.trace(seed, t, fwd, conf, cn, len_f, after);
       Candidate c;
-      c.length = len_b + len_f;
-      if (c.length < 0.75 * (before + after)) continue;
       c.points.assign(back.rbegin(), back.rend());
       c.points.push_back(seed);
       c.points.insert(c.points.end(), fwd.begin(), fwd.end());
+      split_at_apex(c.points, back.size(), down);
+      c.length = arc_lengths(c.points).back();
+      if (c.length < 0.75 * (before + after)) continue;
+      if (glm::distance(c.points.front(), c.points.back()) < kMinChordRatio * c.length) continue;
       if (side_by_side(anchor, c.points, 0.25 * g) != which) continue;
       if (distance_to_chosen(c.points) < 2 * step) continue;
       c.mean_confidence = conf / cn;
@@ -330,7 +363,12 @@ Result<SuggestResult> suggest_strokes(const SuggestInput& in, const SuggestOptio
     Candidate& c = cands[std::size_t(best)];
     c.taken = true;
     std::vector<glm::dvec2> anchor = c.points;
-    orient_root_to_tip(anchor, down, in.scalp_px, o.vertical_cos);
+    if (c.apex_root) {  // hair parts at the apex: it is the root
+      if (glm::dot(anchor.back(), down) < glm::dot(anchor.front(), down))
+        std::reverse(anchor.begin(), anchor.end());
+    } else {
+      orient_root_to_tip(anchor, down, in.scalp_px, o.vertical_cos);
+    }
     if (remaining == 1) {  // k = 1: a lone stroke
       result.groups.push_back({add_stroke(anchor, c.length, c.mean_confidence, best_d)});
       result.min_spacing_px = min_spacing;

@@ -32,3 +32,12 @@ if(TARGET coif)
       FIXTURES_REQUIRED "io_gltf_validator;example_hair" SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 endif()
+
+# `coif suggest` on the chin bob example (issue #13): its own binary, since it reads the
+# projects it writes back through coif::project.
+if(TARGET coif)
+  coif_add_test(cli_suggest_tests SOURCES suggest_test.cpp run_command.cpp
+                LIBS coif::core coif::project glm::glm LABELS e2e)
+  add_dependencies(cli_suggest_tests coif)
+  target_compile_definitions(cli_suggest_tests PRIVATE COIF_BINARY_PATH="$<TARGET_FILE:coif>")
+endif()

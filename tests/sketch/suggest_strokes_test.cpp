@@ -204,6 +204,30 @@ TEST(SuggestStrokes, RootsAreUpAndAwayFromTheScalp) {
     EXPECT_LT(st.stroke.points.back().y, st.stroke.points.front().y);
 }
 
+TEST(SuggestStrokes, ArchesSplitAtTheirApex) {
+  // Streamlines are circles about a point low in the image: over the top they form arches, the
+  // way the flow runs over the crown seen from the back. Hair parts there; no stroke may rise
+  // to an apex and fall again.
+  const glm::dvec2 c(0.5 * kW, 0.8 * kH);
+  Scene s;
+  s.field = make_field(kW, kH, [&](double x, double y) {
+    return std::atan2(y - c.y, x - c.x) + std::numbers::pi / 2;  // tangent of the circle
+  });
+  auto r = suggest_strokes(s.input(), {});
+  ASSERT_TRUE(r);
+  ASSERT_FALSE(r->strokes.empty());
+  for (const SuggestedStroke& st : r->strokes) {
+    double top = std::numeric_limits<double>::infinity();
+    for (const glm::dvec2& p : st.trace) top = std::min(top, p.y);
+    const double ends = std::min(st.trace.front().y, st.trace.back().y);
+    EXPECT_LT(ends - top, 0.05 * st.length_px + 1.0);
+    // The root is the upper end where the stroke is split at the apex or clearly vertical.
+    const glm::dvec2 chord = st.trace.back() - st.trace.front();
+    if (ends - top < 1e-9 || std::abs(chord.y) >= 0.5 * glm::length(chord))
+      EXPECT_LE(st.trace.front().y, st.trace.back().y + 1e-9);
+  }
+}
+
 TEST(SuggestStrokes, IsDeterministic) {
   Scene s;
   auto a = suggest_strokes(s.input(), {});

@@ -8,7 +8,8 @@
 // the field's confidence drops below min_confidence, it turns more than `max_turn_deg` in one
 // step, comes back within a step of its own start (a closed loop), or reaches max_length_px.
 // The two halves joined are one candidate, scored by length * mean confidence; candidates
-// shorter than min_length_px are dropped.
+// shorter than min_length_px, and loops (a chord under 0.3 of the length: a curl seen end on,
+// a vortex of the field), are dropped.
 //
 // Strokes act on the hair only through guide surfaces (pipeline/stroke_use.h), so strokes are
 // suggested in groups a surface can be woven through: an anchor and a partner beside it (three
@@ -28,10 +29,12 @@
 // halved (down to 2 steps), so k is honoured whenever the region holds enough streamlines.
 // Deterministic: no randomness, candidates in lattice order, ties kept in that order.
 //
-// Root to tip: a stroke's first point is its root. The chord (last point - first point) is
-// turned to point down the photo's gravity `down` where it is clearly vertical
-// (|cos| >= vertical_cos), else away from the scalp's projected centre `scalp_px` (hair leaves
-// the parting and the crown outwards), else down.
+// Root to tip: a stroke's first point is its root. A streamline that rises to an apex and falls
+// on both sides by more than 1/20 of its length (over the crown seen from the back, over a
+// parting) is two strands: it is split there, keeping the seed's part, whose apex is its root.
+// Otherwise the chord (last point - first point) is turned to point down the photo's gravity
+// `down` where it is clearly vertical (|cos| >= vertical_cos), else away from the scalp's
+// projected centre `scalp_px` (hair leaves the parting and the crown outwards), else down.
 //
 // Coordinates are continuous photo pixels as everywhere in the sketch stage (pixel (x, y)
 // covers [x, x+1) x [y, y+1), x right, y down); the strokes are the project's own
