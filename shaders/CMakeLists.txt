@@ -8,9 +8,12 @@ coif_add_shader_library(coif_shaders SHADERS
   head.vert
   head.frag
   hair_resolve.comp
-  preview_lines.comp
-  preview_triangles.comp
+  preview_lines_light.comp
+  preview_lines_view.comp
+  preview_triangles_light.comp
+  preview_triangles_view.comp
   preview_shadow_filter.comp
+  preview_visibility.comp
   preview_shade.comp
   preview_resolve.comp
 )

@@ -37,13 +37,18 @@ layout(std430, set = 0, binding = 4) readonly buffer HeadIndices { uint head_ind
 layout(std430, set = 0, binding = 5) buffer ShadowKeys { uint shadow_keys[]; };
 // The view's key per pixel (see above); 0xffffffff: nothing.
 layout(std430, set = 0, binding = 6) buffer Keys { uint keys[]; };
-// Shaded colour (packed sRGB RGBA8) per hair point, then per head vertex.
-layout(std430, set = 0, binding = 7) buffer Colors { uint colors[]; };
+// Per hair point, then per head vertex, as the view sees it this frame: xy pixel coordinates
+// (centres at +0.5), z depth in [0, 1] (-1: behind the eye), w the bits of its shaded colour
+// (packed sRGB RGBA8).
+layout(std430, set = 0, binding = 7) buffer Screen { vec4 screen[]; };
 // The image, packed sRGB RGBA8 per pixel, rows top to bottom.
 layout(std430, set = 0, binding = 8) writeonly buffer Out { uint out_pixels[]; };
 // shadow_keys' minimum over each texel's 3x3 neighbourhood: a 1-texel line leaves gaps between
 // fibres sparser than a texel, and the light would leak through them.
 layout(std430, set = 0, binding = 9) buffer ShadowNear { uint shadow_near[]; };
+// The key light's visibility per hair point, then per head vertex: it depends on the hair and
+// the light but not on the camera, so it is computed once per scene and light, not per frame.
+layout(std430, set = 0, binding = 10) buffer Visibility { float visibility[]; };
 
 const uint kFirst = 0x40000000u;
 const uint kLast = 0x80000000u;
@@ -70,38 +75,49 @@ Projected project(uint mode, vec3 p) {
   return r;
 }
 
-uint make_key(uint mode, float depth, uint id) {
-  if (mode == 0u) return floatBitsToUint(depth);
-  uint q = uint(depth * float(frame.extra.y) + 0.5);
-  return (q << frame.sizes.w) | id;
+// The raster shaders are compiled twice (preview_*_light.comp, preview_*_view.comp) with
+// PREVIEW_LIGHT 1 or 0, so their inner loops have no branch on the pass.
+#ifdef PREVIEW_LIGHT
+#if PREVIEW_LIGHT
+uint make_key(float depth, uint id) { return floatBitsToUint(depth); }
+// A plain read first: most fragments are behind what the pixel holds, and a read costs far
+// less than a locked read-modify-write on a CPU device. A stale read only costs an atomic.
+void write_key(ivec2 px, uint key) {
+  uint i = uint(px.y) * frame.sizes.z + uint(px.x);
+  if (shadow_keys[i] > key) atomicMin(shadow_keys[i], key);
 }
-
-void write_key(uint mode, ivec2 px, uint key) {
-  if (mode == 0u) atomicMin(shadow_keys[uint(px.y) * frame.sizes.z + uint(px.x)], key);
-  else atomicMin(keys[uint(px.y) * frame.sizes.x + uint(px.x)], key);
+vec2 raster_size() { return vec2(frame.sizes.z); }
+#else
+uint make_key(float depth, uint id) {
+  return (uint(depth * float(frame.extra.y) + 0.5) << frame.sizes.w) | id;
 }
+void write_key(ivec2 px, uint key) {
+  uint i = uint(px.y) * frame.sizes.x + uint(px.x);
+  if (keys[i] > key) atomicMin(keys[i], key);
+}
+vec2 raster_size() { return vec2(frame.sizes.xy); }
+#endif
+#endif
 
 uint pack_color(vec3 srgb, float a) { return packUnorm4x8(vec4(clamp(srgb, 0.0, 1.0), a)); }
-
-float srgb_encode(float v) {
-  v = clamp(v, 0.0, 1.0);
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
-}
 
 float srgb_decode(float v) {
   return v <= 0.04045 ? v / 12.92 : pow((v + 0.055) / 1.055, 2.4);
 }
 
-float aces(float x) {
-  x = max(x, 0.0);
-  return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);
+// The sRGB curve from square roots (Ian Taylor's fit, within 0.4% of it above 1/255): a pow
+// per channel and point was a fifth of the shading pass on lavapipe.
+vec3 srgb_encode_fast(vec3 v) {
+  v = clamp(v, 0.0, 1.0);
+  vec3 s1 = sqrt(v), s2 = sqrt(s1), s3 = sqrt(s2);
+  return clamp(0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, 0.0, 1.0);
 }
 
 // Linear colour to the image's packed sRGB (exposure, optional ACES, encoding).
 uint encode_color(vec3 linear) {
-  vec3 v = linear * frame.hair_params.w;
-  if (frame.shadow.w > 0.5) v = vec3(aces(v.r), aces(v.g), aces(v.b));
-  return pack_color(vec3(srgb_encode(v.r), srgb_encode(v.g), srgb_encode(v.b)), 1.0);
+  vec3 v = max(linear * frame.hair_params.w, vec3(0.0));
+  if (frame.shadow.w > 0.5) v = clamp((v * (2.51 * v + 0.03)) / (v * (2.43 * v + 0.59) + 0.14), 0.0, 1.0);
+  return pack_color(srgb_encode_fast(v), 1.0);
 }
 
 #endif

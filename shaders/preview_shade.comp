@@ -1,31 +1,11 @@
 #version 450
-// Preview pass: shades every hair point (Kajiya-Kay diffuse and two specular lobes, the key
-// light's visibility from the shadow map) and every head vertex (two-sided Lambert, shadowed),
-// to packed sRGB; the resolve interpolates these along the winning segment or triangle.
-// Shadow: the light depth below the first hair or head from the light (the nearest within a
-// texel, shadow_near), times an optical depth per unit of it, bilinear over the 2x2 texels
-// around the point.
+// Preview pass, every frame: projects every hair point and head vertex into the view and
+// shades it (hair: Kajiya-Kay diffuse and two specular lobes from the key light, diffuse from
+// the fill light; head: two-sided Lambert), the key light's visibility taken from
+// preview_visibility.comp, into `screen`; the raster reads the projection and the resolve
+// interpolates the colours along the winning segment or triangle.
 layout(local_size_x = 64) in;
 #include "preview_common.glsl"
-
-float key_visibility(vec3 p) {
-  if (frame.shadow.z < 0.5) return 1.0;
-  Projected l = project(0u, p);
-  vec2 f = l.px - 0.5;
-  ivec2 base = ivec2(floor(f));
-  vec2 w = f - vec2(base);
-  int hi = int(frame.sizes.z) - 1;
-  float vis = 0.0;
-  for (int dy = 0; dy <= 1; ++dy)
-    for (int dx = 0; dx <= 1; ++dx) {
-      ivec2 t = clamp(base + ivec2(dx, dy), ivec2(0), ivec2(hi));
-      uint k = shadow_near[uint(t.y) * frame.sizes.z + uint(t.x)];
-      float below = k == kEmpty ? 0.0 : max(0.0, l.depth - uintBitsToFloat(k) - frame.shadow.y);
-      float tap = exp(-below * frame.shadow.x);
-      vis += tap * (dx == 0 ? 1.0 - w.x : w.x) * (dy == 0 ? 1.0 - w.y : w.y);
-    }
-  return vis;
-}
 
 vec3 view_to_eye(vec3 p) {
   return frame.cam_eye.w > 0.5 ? -frame.cam_forward.xyz : normalize(frame.cam_eye.xyz - p);
@@ -34,7 +14,7 @@ vec3 view_to_eye(vec3 p) {
 float lobe(vec3 T, vec3 N, float shift, vec3 H, float exponent) {
   vec3 t = normalize(T + shift * N);
   float th = dot(t, H);
-  return pow(sqrt(max(0.0, 1.0 - th * th)), exponent);
+  return pow(max(1e-6, 1.0 - th * th), 0.5 * exponent);  // sin^e, without the sqrt
 }
 
 vec3 light_fibre(vec3 p, vec3 T, vec3 N, vec3 V, vec3 base, vec3 light_pos, vec3 light_color) {
@@ -47,6 +27,20 @@ vec3 light_fibre(vec3 p, vec3 T, vec3 N, vec3 V, vec3 base, vec3 light_pos, vec3
   vec3 spec = frame.spec1.rgb * lobe(T, N, frame.hair_params.x, H, frame.spec1.a) +
               frame.spec2.rgb * base * lobe(T, N, frame.hair_params.y, H, frame.spec2.a);
   return light_color * (diffuse + front * spec);
+}
+
+// The fill light without its highlights: it is dim, and the lobes' pow is most of the cost.
+vec3 fill_fibre(vec3 p, vec3 T, vec3 N, vec3 base) {
+  vec3 L = normalize(frame.fill_pos.xyz - p);
+  float tl = dot(T, L);
+  float facing = clamp(dot(N, L) * 0.5 + 0.5, 0.0, 1.0);
+  return frame.fill_color.rgb * base *
+         (frame.hair_params.z * sqrt(max(0.0, 1.0 - tl * tl)) * mix(0.3, 1.0, facing));
+}
+
+vec4 to_screen(vec3 p, uint color) {
+  Projected v = project(1u, p);
+  return vec4(v.px, v.valid ? v.depth : -1.0, uintBitsToFloat(color));
 }
 
 uint hash_u32(uint x) {
@@ -78,9 +72,9 @@ void main() {
     float h = float(hash_u32(meta & kStrandMask) & 0xffffu) / 65535.0;
     base *= 1.0 + frame.hair_color.a * (2.0 * h - 1.0);
     vec3 c = frame.ambient.rgb * base +
-             key_visibility(a.xyz) * light_fibre(a.xyz, T, N, V, base, frame.key_pos.xyz, frame.key_color.rgb) +
-             light_fibre(a.xyz, T, N, V, base, frame.fill_pos.xyz, frame.fill_color.rgb);
-    colors[i] = encode_color(c);
+             visibility[i] * light_fibre(a.xyz, T, N, V, base, frame.key_pos.xyz, frame.key_color.rgb) +
+             fill_fibre(a.xyz, T, N, base);
+    screen[i] = to_screen(a.xyz, encode_color(c));
   } else {
     uint v = i - n_points;
     vec3 p = head_vertices[2u * v].xyz, n = head_vertices[2u * v + 1u].xyz;
@@ -89,8 +83,8 @@ void main() {
     vec3 base = frame.skin.rgb;
     vec3 Lk = normalize(frame.key_pos.xyz - p), Lf = normalize(frame.fill_pos.xyz - p);
     vec3 c = frame.ambient.rgb * base +
-             key_visibility(p) * frame.key_color.rgb * base * max(dot(n, Lk), 0.0) +
+             visibility[i] * frame.key_color.rgb * base * max(dot(n, Lk), 0.0) +
              frame.fill_color.rgb * base * max(dot(n, Lf), 0.0);
-    colors[i] = encode_color(c);
+    screen[i] = to_screen(p, encode_color(c));
   }
 }

@@ -3,7 +3,8 @@
 # stages do the work, the hair renderer draws the 3D view on its own thread.
 coif_add_stage(app
   SOURCES
-    app.cpp panel.cpp photo_views.cpp photo_hair.cpp view3d.cpp render_service.cpp ui_backend.cpp
+    app.cpp panel.cpp photo_views.cpp photo_hair.cpp view3d.cpp render_service.cpp frame_choice.cpp
+    ui_backend.cpp
     window_context.cpp
   PUBLIC_DEPS coif::core
   PRIVATE_DEPS coif::session coif::tools coif::render coif::sketch coif::imaging coif::pipeline coif::project

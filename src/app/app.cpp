@@ -283,6 +283,7 @@ int App::run() {
   ro.validation_log = std::make_shared<render::ValidationLog>();
   const std::shared_ptr<render::ValidationLog> render_log = ro.validation_log;
   renderer = std::make_unique<RenderService>(ro);
+  previewer = std::make_unique<RenderService>(ro, RenderEngine::Preview);  // the 3D view's preview pass
 
 
   std::string last_title, last_layout;
@@ -293,7 +294,8 @@ int App::run() {
     // a drag is on, 15 while only background work runs (each frame costs the CPU that the
     // pipeline and the renderer share with lavapipe), 4 when idle.
     const bool interactive = navigation.moving(now_seconds()) || mouse_owner.has_value();
-    const bool busy = worker.busy() || renderer->busy() || (photo_renderer && photo_renderer->busy());
+    const bool busy = worker.busy() || renderer->busy() || previewer->busy() ||
+                      (photo_renderer && photo_renderer->busy());
     glfwWaitEventsTimeout(interactive ? 1.0 / 60.0 : busy ? 1.0 / 15.0 : 0.25);
     if (glfwWindowShouldClose(window->window()) && !quit_requested) {
       glfwSetWindowShouldClose(window->window(), GLFW_FALSE);
@@ -451,7 +453,7 @@ int App::run() {
     // The title tells the state (the end-to-end test reads it with xdotool).
     const session::WorkerProgress wp = worker.progress();
     std::string state = wp.busy ? fmt::format("updating {} {:.0f}%", wp.stage, 100 * wp.fraction)
-                      : renderer->busy() || (photo_renderer && photo_renderer->busy()) ? std::string("rendering")
+                      : renderer->busy() || previewer->busy() || (photo_renderer && photo_renderer->busy()) ? std::string("rendering")
                       : snapshot && snapshot->outcome == session::UpdateOutcome::Failed ? std::string("error")
                       : std::string("ready");
     const std::string title = fmt::format("Coif - {} - {}", session.title(), state);
@@ -464,6 +466,7 @@ int App::run() {
 
   worker.cancel();
   renderer->wait_idle();
+  previewer->wait_idle();
   if (photo_renderer) photo_renderer->wait_idle();
   if (!session.is_modified()) autosave.discard(session);
   window->wait_idle();

@@ -1,7 +1,7 @@
 #pragma once
 // The app's state, shared by its source files: app.cpp (main loop, input routing, document
 // actions), panel.cpp (the tool panel and menus), photo_views.cpp (photo views: the composed
-// photo and their overlays), view3d.cpp (the 3D view: renderer requests, level of detail,
+// photo and their overlays), view3d.cpp (the 3D view: preview and full-quality requests,
 // its overlays). Everything here lives on the UI thread; the pipeline worker and the render
 // service have their own threads and hand over immutable results.
 #include <array>
@@ -31,6 +31,7 @@
 #include "coif/tools/template_tool.h"
 #include "coif/tools/view2d.h"
 #include "coif/tools/volume_tool.h"
+#include "frame_choice.h"
 #include "render_service.h"
 #include "ui_backend.h"
 #include "window_context.h"
@@ -226,19 +227,26 @@ class App {
   std::shared_ptr<const Strands> shown_strands;
   /// Bounds of head and shown strands (frame all), kept with them: not recomputed per frame.
   glm::dvec3 scene_lo{1e30}, scene_hi{-1e30};
-  render::LodOrder lod_order;
-  render::LodController lod;
+  render::LodOrder lod_order;  ///< of shown_strands, for the photo views' thinned hair
   std::uint64_t next_request = 1;
-  std::string requested_key;     ///< camera + size + strands of the last request
-  bool last_request_full = true;
-  const Strands* requested_strands = nullptr;  ///< the hair of the last request
-  std::map<std::uint64_t, std::pair<bool, std::uint64_t>> request_info;  ///< id -> (full, revision)
-  render::Image view3d_image;
+  /// The 3D view's preview pass (the full-quality renderer is `renderer`), frame_choice.h.
+  std::unique_ptr<RenderService> previewer;
+  FrameChoice frame_choice;
+  std::string view_scene_text;        ///< hair, head and look of the 3D view, as text
+  std::uint64_t view_scene_version = 0;  ///< raised when view_scene_text changes
+  struct FrameRequest {
+    FrameKind kind = FrameKind::Preview;
+    FrameKey key;
+    tools::OrbitCamera camera;
+    std::uint64_t revision = 0;  ///< of the snapshot whose hair it draws
+  };
+  std::map<std::uint64_t, FrameRequest> request_info;  ///< 3D view request id -> what it draws
+  render::Image view3d_image;          ///< the shown frame
+  tools::OrbitCamera view3d_camera;    ///< its camera (the overlays are drawn with it)
   std::uint64_t view3d_revision = 0;
-  double last_frame_ms = 0;
   ComposedView view3d;
   render::RenderSettings render_settings;  ///< full-quality settings (project lights, colour)
-  bool first_frame_reported = false;
+  bool first_frame_reported = false, first_full_frame_reported = false;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::optional<PendingLatency> latency;
 

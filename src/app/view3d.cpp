@@ -1,7 +1,8 @@
-// The 3D view: the K-buffer hair renderer on its own thread (render_service.h) draws head and
-// hair; while the camera moves, the level of detail (render/level_of_detail.h) keeps frames
-// within 100 ms, and the full-quality frame follows when it stops. Guide surfaces, lifted
-// splines and volume cells are drawn over it as overlays.
+// The 3D view: two renderers on their own threads (render_service.h) draw head and hair: the
+// preview pass (render/preview_renderer.h) first, after opening, after every edit and on every
+// frame while the camera moves, and the full-quality K-buffer renderer when the camera stops.
+// Which frame is shown for which camera and hair is frame_choice.h's rule. Guide surfaces,
+// lifted splines and volume cells are drawn over it as overlays, with the shown image's camera.
 #include <algorithm>
 #include <cmath>
 
@@ -83,8 +84,8 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
   }
   if (new_strands) {
     shown_strands = snapshot->strands;
+    // The photo views' hair draws a thinned groom in this order (photo_hair.cpp).
     if (shown_strands) lod_order = render::lod_order(*shown_strands);
-    lod.reset();
   }
   if (new_head || new_strands) {
     scene_lo = glm::dvec3(1e30), scene_hi = glm::dvec3(-1e30);
@@ -97,63 +98,54 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
   }
 
   const render::RenderSettings full = full_render_settings(w, h);
-
-  const render::Camera cam = tools::to_render_camera(camera);
-  const double now = now_seconds();
-  const bool moving = navigation.moving(now);
-  const std::string key = fmt::format(
-      "{},{},{},{},{},{},{},{}|{}x{}|{}|{}|{},{},{}|{},{},{}", camera.target.x, camera.target.y,
-      camera.target.z, camera.yaw, camera.pitch, camera.distance, camera.fov_y, int(camera.projection), w, h,
-      static_cast<const void*>(shown_strands.get()), static_cast<const void*>(head_mesh.get()),
-      full.key.position.x, full.key.position.y, full.key.position.z, full.hair.base_color.r,
-      full.hair.base_color.g, full.hair.base_color.b);
-  const bool changed = key != requested_key;
-  if ((head_mesh || shown_strands) && (changed || (!moving && !last_request_full))) {
-    // New hair shows first as a level-of-detail frame (fast feedback after an edit), then at
-    // full quality; so does every frame while the camera moves.
-    const bool new_hair = shown_strands.get() != requested_strands;
-    const bool lod_frame = (moving || (new_hair && requested_strands)) && shown_strands &&
-                           shown_strands->strand_count() > 0;
-    // While moving, one frame at a time: the next one is sized by this one's time.
-    if (!(lod_frame && renderer->busy())) {
-      RenderRequest req;
-      req.id = next_request++;
-      req.camera = cam;
-      req.head = head_mesh;
-      req.strands = shown_strands;
-      if (lod_frame) {
-        const render::LodState st = lod.next(last_frame_ms);
-        auto subset = std::make_shared<std::vector<std::uint32_t>>(render::lod_subset(lod_order, st.strand_fraction));
-        req.settings = render::interactive_settings(full, st);
-        req.settings.strand_density = full.strand_density / st.strand_fraction;
-        req.subset = std::move(subset);
-      } else {
-        req.settings = full;
-        lod.reset();
-      }
-      request_info[req.id] = {!lod_frame, snapshot ? snapshot->revision : 0};
-      renderer->request(std::move(req));
-      requested_key = key;
-      requested_strands = shown_strands.get();
-      last_request_full = !lod_frame;
-    }
+  // Every frame is keyed by its camera (with the view's size) and the scene's version, raised
+  // whenever the hair, the head or the look changes (frame_choice.h).
+  const std::string scene_text = fmt::format(
+      "{}|{}|{},{},{}|{},{},{}|{},{},{}|{}|{}|{}|{}", static_cast<const void*>(shown_strands.get()),
+      static_cast<const void*>(head_mesh.get()), full.key.position.x, full.key.position.y,
+      full.key.position.z, full.fill.position.x, full.fill.position.y, full.fill.position.z,
+      full.hair.base_color.r, full.hair.base_color.g, full.hair.base_color.b, full.exposure,
+      int(full.shading_model), full.k_nearest, full.shadow.enabled);
+  if (scene_text != view_scene_text) {
+    view_scene_text = scene_text;
+    ++view_scene_version;
   }
-  if (auto res = renderer->take()) {
-    last_frame_ms = res->wall_ms;
-    const auto info = request_info[res->id];
-    request_info.erase(request_info.begin(), request_info.upper_bound(res->id));
-    view3d_image = std::move(res->image);
-    view3d_revision = info.second;
+  const FrameKey current{fmt::format("{},{},{},{},{},{},{},{}|{}x{}", camera.target.x, camera.target.y,
+                                     camera.target.z, camera.yaw, camera.pitch, camera.distance,
+                                     camera.fov_y, int(camera.projection), w, h),
+                         view_scene_version};
+  const bool moving = navigation.moving(now_seconds());
+
+  // A finished frame is shown only when it is of the current camera and scene.
+  auto receive = [&](RenderResult res) {
+    const auto it = request_info.find(res.id);
+    if (it == request_info.end()) return;
+    const FrameRequest info = it->second;
+    request_info.erase(it);
+    if (!frame_choice.arrived(info.kind, info.key, current)) return;
+    view3d_image = std::move(res.image);
+    view3d_camera = info.camera;
+    view3d_revision = info.revision;
+    view3d.key.clear();
+    const auto since = [](std::chrono::steady_clock::time_point t) {
+      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    };
+    const bool is_full = info.kind == FrameKind::Full;
     if (!first_frame_reported) {
       first_frame_reported = true;
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-      log::info("first 3D frame {:.0f} ms after start ({} strands, {:.0f} ms to render)", ms,
-                shown_strands ? shown_strands->strand_count() : 0, res->wall_ms);
+      log::info("first 3D frame {:.0f} ms after start ({}, {} strands, {:.0f} ms to render)", since(started),
+                is_full ? "full quality" : "preview", shown_strands ? shown_strands->strand_count() : 0,
+                res.wall_ms);
+    }
+    if (is_full && !first_full_frame_reported) {
+      first_full_frame_reported = true;
+      log::info("first full-quality 3D frame {:.0f} ms after start ({:.0f} ms to render)", since(started),
+                res.wall_ms);
     }
     if (latency && view3d_revision >= latency->revision && shown_strands) {
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - latency->released).count();
-      if (!info.first && !latency->preview_ms) latency->preview_ms = ms;
-      if (info.first) {
+      const double ms = since(latency->released);
+      if (!is_full && !latency->preview_ms) latency->preview_ms = ms;
+      if (is_full) {
         log::info("stroke edit to updated 3D view: {:.0f} ms at full quality, {:.0f} ms to the first "
                   "preview ({} strands; the pipeline update took {:.0f} ms)", ms,
                   latency->preview_ms.value_or(ms), shown_strands->strand_count(),
@@ -161,9 +153,49 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
         latency.reset();
       }
     }
-    view3d.key.clear();
+  };
+
+  if (head_mesh || shown_strands) {
+    const bool preview_works = previewer && !previewer->error();
+    const FrameChoice::Requests want = frame_choice.plan(current, moving, preview_works);
+    auto post = [&](RenderService& service, FrameKind kind) {
+      RenderRequest req;
+      req.id = next_request++;
+      req.camera = tools::to_render_camera(camera);
+      req.head = head_mesh;
+      req.strands = shown_strands;
+      req.settings = full;
+      const std::uint64_t id = req.id;
+      request_info[id] = {kind, current, camera, snapshot ? snapshot->revision : 0};
+      service.request(std::move(req));
+      return id;
+    };
+    if (want.full) post(*renderer, FrameKind::Full);
+    if (want.preview) {
+      const std::uint64_t id = post(*previewer, FrameKind::Preview);
+      // While the camera moves, this frame waits for the preview of the camera it shows (a
+      // bounded wait: a frame of the preview pass takes tens of milliseconds), so the hair and
+      // the overlays drawn over it show the same camera.
+      if (moving) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(400);
+        while (std::chrono::steady_clock::now() < deadline) {
+          auto res = previewer->take_waiting(std::chrono::duration_cast<std::chrono::milliseconds>(
+              deadline - std::chrono::steady_clock::now()));
+          if (!res) break;
+          const bool ours = res->id == id;
+          receive(std::move(*res));
+          if (ours) break;
+        }
+      }
+    }
   }
-  // The last image at the view's size (a reduced LOD frame, or one from before a resize).
+  if (previewer)
+    if (auto res = previewer->take()) receive(std::move(*res));
+  if (auto res = renderer->take()) receive(std::move(*res));
+  // Requests older than the newest answered one were superseded in their service.
+  while (request_info.size() > 64) request_info.erase(request_info.begin());
+
+  // The shown image at the view's size (one from before a resize is scaled).
   if (view3d.key.empty() || view3d.width != w || view3d.height != h) {
     view3d.key = "shown";
     view3d.width = w;
@@ -183,7 +215,10 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
 
 void App::draw_view3d_overlays(const Rect& r, ImDrawList* dl) {
   const glm::dvec2 viewport(r.width(), r.height());
-  const tools::ScreenProjection sp = tools::screen_projection(camera, viewport);
+  // Drawn with the camera of the image under them, so splines never sit on hair of another
+  // camera (while the camera moves the view waits for each new camera's preview).
+  const tools::ScreenProjection sp =
+      tools::screen_projection(view3d_image.width > 0 ? view3d_camera : camera, viewport);
   auto px = [&](const glm::vec3& p) -> std::optional<ImVec2> {
     const auto q = tools::to_pixel(sp, glm::dvec3(p));
     if (!q) return std::nullopt;
@@ -217,11 +252,13 @@ void App::draw_view3d_overlays(const Rect& r, ImDrawList* dl) {
         }
   }
   if (tool == ToolMode::Template) draw_template_handles(sp, r, dl);
-  if (renderer->busy())
+  if (renderer->busy() || (previewer && previewer->busy()))
     dl->AddText(ImVec2(r.max.x - 80, r.min.y + 4), IM_COL32(200, 200, 120, 255),
-                last_request_full ? "rendering" : "preview");
+                renderer->busy() ? "rendering" : "preview");
   if (auto e = renderer->error())
     dl->AddText(ImVec2(r.min.x + 6, r.min.y + 22), IM_COL32(255, 120, 100, 255), e->message.c_str());
+  else if (auto pe = previewer ? previewer->error() : std::nullopt)
+    dl->AddText(ImVec2(r.min.x + 6, r.min.y + 22), IM_COL32(255, 120, 100, 255), pe->message.c_str());
   if (auto band = volume_tool.rubber_band(); band && mouse_owner == Slot::Perspective) {
     const ImVec2 a(r.min.x + float(band->first.x), r.min.y + float(band->first.y));
     const ImVec2 b(r.min.x + float(band->second.x), r.min.y + float(band->second.y));

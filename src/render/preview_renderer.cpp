@@ -34,8 +34,7 @@ struct FrameLayout {
 static_assert(sizeof(FrameLayout) == 64 * 2 + 16 * 15 + 16 * 3);
 
 constexpr std::uint32_t kFirst = 0x40000000u, kLast = 0x80000000u, kStrandMask = 0x3fffffffu;
-constexpr std::uint32_t kBindings = 10;
-// Bindings 0..9 of every pipeline, in the order of Impl::bind() and preview_common.glsl.
+constexpr std::uint32_t kBindings = 11;  // of every pipeline, in the order of Impl::bind() and preview_common.glsl
 
 float aces(float x) {
   x = std::max(x, 0.0f);
@@ -62,10 +61,11 @@ glm::vec4 depth_row(const Camera& cam, float near_cm, float far_cm) {
 
 struct PreviewRenderer::Impl {
   const VulkanContext* ctx = nullptr;
-  ComputePipeline lines, triangles, shadow_filter, shade, resolve;
+  ComputePipeline lines_light, lines_view, triangles_light, triangles_view, shadow_filter, visibility,
+      shade, resolve;
   std::optional<TimestampQueries> timestamps;
-  Buffer frame, points, point_colors, head_vertices, head_indices, shadow_keys, keys, colors, out,
-      shadow_near;
+  Buffer frame, points, point_colors, head_vertices, head_indices, shadow_keys, keys, screen, out,
+      shadow_near, visible;
   bool bound = false;
 
   // The scene as uploaded.
@@ -74,6 +74,18 @@ struct PreviewRenderer::Impl {
   glm::vec3 centre{0.0f};
   float radius = 1.0f;
   PreviewStats stats;
+  // The key light's visibility per point depends on the scene and the light, not the camera:
+  // it is recomputed only when one of these changes.
+  std::uint64_t scene_version = 0;
+  struct ShadowInputs {
+    std::uint64_t scene_version;
+    glm::vec3 key;
+    std::uint32_t map_size;
+    float density, bias;
+    bool enabled;
+    bool operator==(const ShadowInputs&) const = default;
+  };
+  std::optional<ShadowInputs> shadow_inputs;
 
   Status ensure(Buffer& b, VkDeviceSize bytes, MemoryUse use) {
     bytes = std::max<VkDeviceSize>(bytes, 16);
@@ -93,9 +105,10 @@ struct PreviewRenderer::Impl {
     if (bound) return {};
     const std::array<VkBuffer, kBindings> all = {frame.buffer, points.buffer, point_colors.buffer,
                                                  head_vertices.buffer, head_indices.buffer,
-                                                 shadow_keys.buffer, keys.buffer, colors.buffer,
-                                                 out.buffer, shadow_near.buffer};
-    for (const ComputePipeline* p : {&lines, &triangles, &shadow_filter, &shade, &resolve})
+                                                 shadow_keys.buffer, keys.buffer, screen.buffer,
+                                                 out.buffer, shadow_near.buffer, visible.buffer};
+    for (const ComputePipeline* p : {&lines_light, &lines_view, &triangles_light, &triangles_view,
+                                     &shadow_filter, &visibility, &shade, &resolve})
       COIF_TRY(bind_storage_buffers(*ctx, *p, all));
     bound = true;
     return {};
@@ -213,7 +226,8 @@ Status PreviewRenderer::Impl::set_scene(const Scene& scene, const PreviewSetting
   COIF_TRY(ensure(point_colors, cols.size() * 4, MemoryUse::DeviceLocal));
   COIF_TRY(ensure(head_vertices, head.size() * sizeof(glm::vec4), MemoryUse::DeviceLocal));
   COIF_TRY(ensure(head_indices, scene.head_indices.size() * 4, MemoryUse::DeviceLocal));
-  COIF_TRY(ensure(colors, (pts.size() + scene.head_positions.size()) * 4, MemoryUse::DeviceLocal));
+  COIF_TRY(ensure(screen, (pts.size() + scene.head_positions.size()) * 16, MemoryUse::DeviceLocal));
+  COIF_TRY(ensure(visible, (pts.size() + scene.head_positions.size()) * 4, MemoryUse::DeviceLocal));
   if (!pts.empty()) COIF_TRY(upload(*ctx, points, std::as_bytes(std::span(pts))));
   if (!cols.empty()) COIF_TRY(upload(*ctx, point_colors, std::as_bytes(std::span(cols))));
   if (!head.empty()) COIF_TRY(upload(*ctx, head_vertices, std::as_bytes(std::span(head))));
@@ -223,6 +237,7 @@ Status PreviewRenderer::Impl::set_scene(const Scene& scene, const PreviewSetting
   n_head_vertices = std::uint32_t(scene.head_positions.size());
   n_triangles = std::uint32_t(n_tris);
   has_colors = colored;
+  ++scene_version;
   const bool empty = lo.x > hi.x;
   centre = empty ? glm::vec3(0.0f) : 0.5f * (lo + hi);
   radius = empty ? 1.0f : std::max(0.5f * glm::length(hi - lo), 1e-2f) * 1.02f;
@@ -316,49 +331,58 @@ Result<Image> PreviewRenderer::Impl::render(const Camera& camera, const RenderSe
   COIF_TRY(ensure(point_colors, 16, MemoryUse::DeviceLocal));
   COIF_TRY(ensure(head_vertices, 16, MemoryUse::DeviceLocal));
   COIF_TRY(ensure(head_indices, 16, MemoryUse::DeviceLocal));
-  COIF_TRY(ensure(colors, 16, MemoryUse::DeviceLocal));
+  COIF_TRY(ensure(screen, 16, MemoryUse::DeviceLocal));
+  COIF_TRY(ensure(visible, 16, MemoryUse::DeviceLocal));
   COIF_TRY(bind());
   std::memcpy(frame.mapped, &f, sizeof f);
 
-  const std::uint32_t mode_light = 0, mode_view = 1;
-  auto push = [](const std::uint32_t& m) { return std::as_bytes(std::span(&m, 1)); };
+  const ShadowInputs shadow_now{scene_version, settings.key.position, S, preview.shadow_density,
+                                preview.shadow_bias_cm, settings.shadow.enabled};
+  const bool new_shadow = shadow_inputs != shadow_now;
+  const std::uint32_t items = n_points + n_head_vertices;
   const VkPipelineStageFlags cs = VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
   const VkAccessFlags rw = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
   const bool timed = timestamps.has_value();
   auto stamp = [&](VkCommandBuffer cmd, std::uint32_t i) {
     if (timed) record_timestamp(cmd, *timestamps, i, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
   };
-  COIF_TRY(submit_one_shot(*ctx, [&](VkCommandBuffer cmd) {
+  // Dispatches that write one buffer (atomics included) are separated by barriers: for
+  // synchronization validation, and for devices that overlap dispatches.
+  auto dispatch = [&](VkCommandBuffer cmd, const ComputePipeline& p, std::uint32_t x, std::uint32_t y = 1) {
+    if (x == 0 || y == 0) return;
+    record_dispatch(cmd, p, {}, x, y);
+    record_barrier(cmd, cs, rw, cs, rw);
+  };
+  const auto status = submit_one_shot(*ctx, [&](VkCommandBuffer cmd) {
     if (timed) record_reset(cmd, *timestamps);
     stamp(cmd, 0);
-    vkCmdFillBuffer(cmd, shadow_keys.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
+    if (new_shadow && settings.shadow.enabled) vkCmdFillBuffer(cmd, shadow_keys.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
     vkCmdFillBuffer(cmd, keys.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
-    record_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT,
-                   VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_WRITE_BIT, cs, rw);
-    if (settings.shadow.enabled) {
-      // Atomics from two dispatches into one buffer still need a barrier between them for
-      // synchronization validation (and for drivers that run dispatches concurrently).
-      if (n_points) record_dispatch(cmd, lines, push(mode_light), group_count(n_points, 64));
-      record_barrier(cmd, cs, rw, cs, rw);
-      if (n_triangles) record_dispatch(cmd, triangles, push(mode_light), group_count(n_triangles, 64));
-      record_barrier(cmd, cs, rw, cs, rw);
-      record_dispatch(cmd, shadow_filter, {}, group_count(S, 8), group_count(S, 8));
-      record_barrier(cmd, cs, rw, cs, rw);
+    record_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, cs, rw);
+    if (new_shadow) {
+      if (settings.shadow.enabled) {
+        dispatch(cmd, lines_light, group_count(n_points, 64));
+        dispatch(cmd, triangles_light, group_count(n_triangles, 64));
+        dispatch(cmd, shadow_filter, group_count(S, 8), group_count(S, 8));
+      }
+      dispatch(cmd, visibility, group_count(items, 64));
     }
     stamp(cmd, 1);
-    if (n_points + n_head_vertices)
-      record_dispatch(cmd, shade, {}, group_count(n_points + n_head_vertices, 64));
+    dispatch(cmd, shade, group_count(items, 64));
     stamp(cmd, 2);
-    if (n_points) record_dispatch(cmd, lines, push(mode_view), group_count(n_points, 64));
-    record_barrier(cmd, cs, rw, cs, rw);
-    if (n_triangles) record_dispatch(cmd, triangles, push(mode_view), group_count(n_triangles, 64));
-    record_barrier(cmd, cs, rw, cs, rw);
+    dispatch(cmd, lines_view, group_count(n_points, 64));
+    dispatch(cmd, triangles_view, group_count(n_triangles, 64));
     stamp(cmd, 3);
     record_dispatch(cmd, resolve, {}, group_count(W, 8), group_count(H, 8));
     record_barrier(cmd, cs, VK_ACCESS_SHADER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,
                    VK_ACCESS_HOST_READ_BIT);
     stamp(cmd, 4);
-  }));
+  });
+  if (!status) {
+    shadow_inputs.reset();
+    return status.error();
+  }
+  shadow_inputs = shadow_now;
   if (timed) {
     auto ns = read_timestamps_ns(*ctx, *timestamps);
     if (ns) {
@@ -388,24 +412,23 @@ PreviewRenderer::~PreviewRenderer() = default;
 Result<PreviewRenderer> PreviewRenderer::create(const VulkanContext& ctx) {
   auto impl = std::make_unique<Impl>();
   impl->ctx = &ctx;
-  auto make = [&](const char* shader, std::uint32_t push) -> Result<ComputePipeline> {
-    return create_compute_pipeline(ctx, {shader, kBindings, push});
+  struct Named {
+    const char* shader;
+    ComputePipeline* pipeline;
   };
-  auto lines = make("preview_lines.comp", 4);
-  if (!lines) return lines.error();
-  auto triangles = make("preview_triangles.comp", 4);
-  if (!triangles) return triangles.error();
-  auto shadow_filter = make("preview_shadow_filter.comp", 0);
-  if (!shadow_filter) return shadow_filter.error();
-  auto shade = make("preview_shade.comp", 0);
-  if (!shade) return shade.error();
-  auto resolve = make("preview_resolve.comp", 0);
-  if (!resolve) return resolve.error();
-  impl->lines = std::move(*lines);
-  impl->triangles = std::move(*triangles);
-  impl->shadow_filter = std::move(*shadow_filter);
-  impl->shade = std::move(*shade);
-  impl->resolve = std::move(*resolve);
+  Impl& m = *impl;
+  for (const Named& n : {Named{"preview_lines_light.comp", &m.lines_light},
+                         Named{"preview_lines_view.comp", &m.lines_view},
+                         Named{"preview_triangles_light.comp", &m.triangles_light},
+                         Named{"preview_triangles_view.comp", &m.triangles_view},
+                         Named{"preview_shadow_filter.comp", &m.shadow_filter},
+                         Named{"preview_visibility.comp", &m.visibility},
+                         Named{"preview_shade.comp", &m.shade},
+                         Named{"preview_resolve.comp", &m.resolve}}) {
+    auto p = create_compute_pipeline(ctx, {n.shader, kBindings, 0});
+    if (!p) return p.error();
+    *n.pipeline = std::move(*p);
+  }
   if (ctx.timestamp_valid_bits > 0) {
     auto q = create_timestamp_queries(ctx, 5);
     if (q) impl->timestamps = std::move(*q);

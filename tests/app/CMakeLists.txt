@@ -4,6 +4,10 @@
 coif_add_test(app_frame_choice_tests
   SOURCES frame_choice_test.cpp
   LIBS coif::app)
+# The 3D view's frame selection (which frame for which camera and hair), apart from the window.
+coif_add_test(app_frame_choice_tests
+  SOURCES frame_choice_test.cpp
+  LIBS coif::app)
 add_test(NAME app.e2e_sketch_grow_save
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_sketch_grow_save.sh $<TARGET_FILE:coif>
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e)

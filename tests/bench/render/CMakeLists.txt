@@ -4,3 +4,8 @@ add_executable(coif_bench_render render_bench.cpp ${PROJECT_SOURCE_DIR}/tests/re
 target_include_directories(coif_bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
 target_link_libraries(coif_bench_render PRIVATE coif::render benchmark::benchmark)
 coif_target_warnings(coif_bench_render)
+# The preview pass (issue 15 item 3): frames per second at 1280x720 with 15k and 30k strands.
+add_executable(coif_bench_preview preview_bench.cpp ${PROJECT_SOURCE_DIR}/tests/render/hair_test_scenes.cpp)
+target_include_directories(coif_bench_preview PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_link_libraries(coif_bench_preview PRIVATE coif::render benchmark::benchmark)
+coif_target_warnings(coif_bench_preview)
