@@ -12,6 +12,7 @@ add_executable(coif
   command_fidelity.cpp
   command_suggest.cpp
   command_open.cpp
+  command_params.cpp
   camera_option.cpp
   view_camera.cpp)
 target_link_libraries(coif PRIVATE

@@ -30,6 +30,7 @@ void add_score_command(CLI::App& app, Action& r_action);
 void add_fidelity_command(CLI::App& app, Action& r_action);
 void add_suggest_command(CLI::App& app, Action& r_action);
 void add_open_command(CLI::App& app, Action& r_action);
+void add_params_command(CLI::App& app, Action& r_action);
 /// `coif` with no subcommand: the app on an untitled document.
 int run_default_app();
 

@@ -42,6 +42,7 @@ int run(int argc, char** argv) {
   add_fidelity_command(app, action);
   add_suggest_command(app, action);
   add_open_command(app, action);
+  add_params_command(app, action);
 
   try {
     app.parse(argc, argv);
