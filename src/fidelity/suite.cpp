@@ -1,4 +1,5 @@
 #include "coif/fidelity/suite.h"
+#include "coif/fidelity/artist_touches.h"
 
 #include <chrono>
 #include <cmath>
@@ -103,6 +104,7 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
     std::vector<std::size_t> traced_strands;
     auto doc = trace_project(*strands, head, o.framing, setup, o.trace, &traced_strands);
     if (!doc) return doc.error();
+    add_artist_touches(*doc, groom.name);
     COIF_TRY(project::save_project(*doc, project_path));
     fs::remove(fs::path(project_path.string() + ".bak"), ec);
     r.surfaces = static_cast<int>(doc->surfaces.size());

@@ -1,7 +1,7 @@
 # The Pipeline: every stage's cached output and dirty flags (include/coif/pipeline/pipeline.h).
 # Sketch + surfaces and styling take part when their libraries are in the build.
 coif_add_stage(pipeline
-  SOURCES pipeline.cpp project_volume.cpp photo_masks.cpp hair_probe.cpp strand_accounting.cpp stroke_use.cpp build_command.cpp
+  SOURCES pipeline.cpp project_volume.cpp photo_masks.cpp hair_probe.cpp strand_accounting.cpp stroke_use.cpp build_command.cpp hair_shaping.cpp
   PUBLIC_DEPS coif::core coif::project coif::head coif::imaging coif::volume coif::field
               coif::growth glm::glm
   PRIVATE_DEPS coif::io fmt::fmt nlohmann_json::nlohmann_json)

@@ -12,6 +12,8 @@
 #include "coif/volume/head_body.h"
 #include "coif/pipeline/photo_masks.h"
 #include "hair_probe.h"
+#include "hair_shaping.h"
+#include "coif/volume/part_line.h"
 #include "coif/pipeline/project_volume.h"
 #include "coif/volume/constraints.h"
 #include "coif/volume/photo_hull.h"
@@ -297,6 +299,21 @@ struct Pipeline::Impl {
     }
     auto bc = volume::apply_body_constraints(v, body, {}, progress);
     if (!bc) return bc.error();
+    // Part lines comb the scalp away from them; ties hold the field along their rings (#18).
+    double part_cells = 0, tie_cells = 0;
+    if (sketch) {
+      const auto parts = part_lines(doc, *sketch);
+      auto pl = volume::apply_part_lines(v, body, parts);
+      if (!pl) return pl.error();
+      part_cells = double(pl->cells);
+    }
+    auto ties = placed_ties(doc);
+    if (!ties) return ties.error();
+    std::vector<volume::TieRing> rings;
+    for (const PlacedTie& t : *ties) rings.push_back(t.ring);
+    auto tc = volume::apply_tie_constraints(v, rings);
+    if (!tc) return tc.error();
+    tie_cells = double(tc->cells);
     const volume::VolumeCounts c = volume::count_cells(v);
     reports[int(PipelineStage::Volume)].sizes = {
         {"cells", double(v.grid.count())}, {"free", double(c.free)},
@@ -304,6 +321,8 @@ struct Pipeline::Impl {
         {"skin", double(c.skin)},          {"body", double(c.body)},
         {"deleted", double(c.deleted)},    {"carved", double(c.carved)},
         {"hull_views", hull_views},        {"masks_computed", double(masks.computed())}};
+    reports[int(PipelineStage::Volume)].sizes.push_back({"part_cells", part_cells});
+    reports[int(PipelineStage::Volume)].sizes.push_back({"tie_cells", tie_cells});
     volume = std::move(v);
     return {};
   }
@@ -418,6 +437,12 @@ struct Pipeline::Impl {
     }
     grown = std::move(*s);
     grow_options = settings->grow;
+    // Ties gather their regions' strands and send them on along the field (#18).
+    auto ties = placed_ties(doc);
+    if (!ties) return ties.error();
+    auto routed = route_ties(*grown, *ties, *head, *volume, *field, settings->grow,
+                             project::derive_seed(settings->grow.seed, "ties"));
+    if (!routed) return routed.error();
     reports[int(PipelineStage::Growth)].sizes = {
         {"follicles", double(st.follicles.placed)},
         {"strands", double(st.grow.strands)},
@@ -435,6 +460,10 @@ struct Pipeline::Impl {
         {"grow_seconds", st.grow_seconds},
         {"mean_length_cm", st.grow.mean_length},
         {"bald", double(st.grow.bald)}};
+    if (!ties->empty()) {
+      reports[int(PipelineStage::Growth)].sizes.push_back({"tied", double(routed->routed + routed->ended)});
+      reports[int(PipelineStage::Growth)].sizes.push_back({"tie_too_short", double(routed->too_short)});
+    }
     return {};
   }
 

@@ -15,7 +15,7 @@ std::vector<project::Problem> unused_stroke_warnings(const project::Document& do
   std::vector<project::Problem> out;
   for (std::size_t v = 0; v < used.size(); ++v)
     for (std::size_t k = 0; k < used[v].size(); ++k)
-      if (!used[v][k])
+      if (!used[v][k] && doc.views[v].strokes[k].role == project::StrokeRole::Guide)
         out.push_back({project::Severity::Warning, ErrorKind::BadInput,
                        fmt::format("views[{}].strokes[{}]", v, k),
                        "this stroke belongs to no guide surface, so it does not shape the hair "

@@ -335,6 +335,24 @@ Result<TemplateDefinition> parse_template(std::string_view text, std::string_vie
   COIF_TRY(str("name", true, d.name));
   COIF_TRY(str("description", false, d.description));
   COIF_TRY(str("generator", true, d.generator));
+  if (j.contains("tie")) {
+    const Json& t = j["tie"];
+    auto vec3 = [&](const char* key, glm::dvec3& out) -> bool {
+      if (!t.contains(key) || !t[key].is_array() || t[key].size() != 3) return false;
+      for (int k = 0; k < 3; ++k) {
+        if (!t[key][std::size_t(k)].is_number()) return false;
+        out[k] = t[key][std::size_t(k)].get<double>();
+      }
+      return true;
+    };
+    project::Tie tie;
+    if (!t.is_object() || !vec3("center", tie.center) || !vec3("normal", tie.normal) ||
+        !t.contains("radius") || !t["radius"].is_number() || !(t["radius"].get<double>() > 0.0))
+      return bad_input(fmt::format("{}: tie: expected {{\"center\": [x, y, z], \"normal\": [x, y, z], "
+                                   "\"radius\": r > 0}} in cm", source));
+    tie.radius = t["radius"].get<double>();
+    d.tie = tie;
+  }
   if (j.contains("params")) {
     if (!j["params"].is_object())
       return bad_input(fmt::format("{}: params: expected an object", source));
@@ -464,6 +482,22 @@ Status save_template(const GuideSurface& s, std::string_view name, std::string_v
   const std::string text = j.dump(1) + "\n";
   return io::write_file_atomic(
       path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+}
+
+}  // namespace coif::surfaces
+
+namespace coif::surfaces {
+
+std::optional<project::Tie> placed_tie(const TemplateDefinition& def, const project::Template& t) {
+  if (!def.tie) return std::nullopt;
+  const glm::dmat4 m = placement_matrix(t.transform);
+  project::Tie out = *def.tie;
+  out.center = glm::dvec3(m * glm::dvec4(def.tie->center, 1.0));
+  // The hair's direction through the ring is a tangent: it follows the linear part, as flows do.
+  out.normal = glm::dvec3(m * glm::dvec4(def.tie->normal, 0.0));
+  const glm::dvec3 s = t.transform.scale;
+  out.radius = def.tie->radius * (s.x + s.y + s.z) / 3.0;
+  return out;
 }
 
 }  // namespace coif::surfaces

@@ -29,6 +29,7 @@
 //   "mesh"       vertices[3V], triangles[3T], flow[3V]: a fixed mesh (a sketched surface saved
 //                with save_template).
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,11 @@ struct TemplateDefinition {
   std::string generator;          ///< "ellipsoid", "plane", "sheet", "tube", "mesh"
   project::Params params;
   std::filesystem::path file;     ///< where it was read from (empty when parsed from text)
+  /// "tie": {"center": [x, y, z], "normal": [x, y, z], "radius": r} in the template's own
+  /// frame (issue #18): where a ponytail or bun is gathered. Placed with the template (its
+  /// transform moves the centre, turns the normal and scales the radius by the mean scale);
+  /// the pipeline ties every strand there (project::Tie with region all).
+  std::optional<project::Tie> tie;
 };
 
 /// Parses a template file's JSON; `source` prefixes messages.
@@ -75,6 +81,9 @@ Result<GuideSurface> generate_template(const TemplateDefinition& def,
 /// generate_template, then moved by placement_matrix(t.transform).
 Result<GuideSurface> place_template(const TemplateDefinition& def, const project::Template& t,
                                     std::string_view where = "template");
+
+/// The template's tie placed by `t.transform` (nullopt when the template has none).
+std::optional<project::Tie> placed_tie(const TemplateDefinition& def, const project::Template& t);
 
 /// Writes a surface as a "mesh" template file (JSON, atomically), so a sketched surface can be
 /// placed in other projects. The surface is checked first (check_surface).
