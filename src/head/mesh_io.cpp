@@ -10,6 +10,7 @@
 #include <iostream>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 #include <system_error>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -103,26 +104,67 @@ bool is_supported_mesh_extension(const std::filesystem::path& path) {
   return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
 }
 
-// A PLY header's element counts against the file's size: every vertex or face takes at least
-// 2 bytes in ASCII and binary alike, so a larger count is a damaged or hostile file, refused
-// before OpenMesh reserves memory for it.
+// OpenMesh's PLY reader trusts the header: a count larger than the file reserves that memory
+// (std::bad_alloc on 10^11 vertices, found by the bad-input corpus), and a "property" line
+// before any "element" line writes through an empty list (a segfault, found by fuzz_head). So
+// the header is checked first: "ply", a format line, then only comment, obj_info, element and
+// property lines (each property after an element) up to end_header; every element count within
+// what the file can hold (each vertex or face takes at least 2 bytes, ASCII or binary).
 namespace {
-Status check_ply_counts(const std::filesystem::path& path, std::uintmax_t size) {
+Status check_ply_header(const std::filesystem::path& path, std::uintmax_t size) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  for (int n = 0; n < 200 && std::getline(in, line); ++n) {
-    if (line.rfind("end_header", 0) == 0) break;
+  int n = 0;
+  bool format = false, element = false;
+  auto bad = [&](std::string_view what) -> Status {
+    return bad_input(fmt::format("{}: line {} of the PLY header: {}; the file is damaged or not "
+                                 "a PLY file, export it again",
+                                 path.string(), n, what));
+  };
+  while (n < 10000 && std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
-    std::string keyword, element;
-    double count = 0;
-    if (!(words >> keyword >> element >> count) || keyword != "element") continue;
-    if (count < 0 || count * 2 > static_cast<double>(size))
-      return bad_input(fmt::format("{}: the PLY header declares {:.0f} {} elements, more than a "
-                                   "file of {} bytes can hold: the file is truncated or damaged, "
-                                   "export it again",
-                                   path.string(), count, element, size));
+    std::string keyword;
+    words >> keyword;
+    if (n == 1) {
+      if (keyword != "ply") return bad("the first line must be \"ply\"");
+      continue;
+    }
+    if (keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "end_header") {
+      if (!format) return bad("end_header before the format line");
+      return {};
+    }
+    if (keyword == "format") {
+      std::string encoding;
+      words >> encoding;
+      if (encoding != "ascii" && encoding != "binary_little_endian" &&
+          encoding != "binary_big_endian")
+        return bad("the format must be ascii, binary_little_endian or binary_big_endian");
+      format = true;
+      continue;
+    }
+    if (!format) return bad("expected the format line (\"format ascii 1.0\") after \"ply\"");
+    if (keyword == "element") {
+      std::string name;
+      double count = 0;
+      if (!(words >> name >> count)) return bad("an element line needs a name and a count");
+      if (count < 0 || count * 2 > static_cast<double>(size))
+        return bad_input(fmt::format("{}: the PLY header declares {:.0f} {} elements, more than "
+                                     "a file of {} bytes can hold: the file is truncated or "
+                                     "damaged, export it again",
+                                     path.string(), count, name, size));
+      element = true;
+      continue;
+    }
+    if (keyword == "property") {
+      if (!element) return bad("a property before any element line");
+      continue;
+    }
+    return bad(fmt::format("unknown keyword \"{}\"", keyword.substr(0, 40)));
   }
-  return {};
+  return bad("no end_header line");
 }
 }  // namespace
 
@@ -143,7 +185,7 @@ Result<MeshFile> read_mesh(const std::filesystem::path& path) {
     return bad_input(fmt::format("{}: the file is empty; export the mesh again", name));
 
   if (lower_extension(path) == ".obj") COIF_TRY(check_obj_vertices(path));
-  if (lower_extension(path) == ".ply") COIF_TRY(check_ply_counts(path, size));
+  if (lower_extension(path) == ".ply") COIF_TRY(check_ply_header(path, size));
 
   MeshFile out;
   TriMesh& mesh = out.mesh;

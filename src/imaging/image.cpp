@@ -4,9 +4,11 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <string>
 #include <system_error>
 
 #include <OpenImageIO/imagebuf.h>
@@ -118,6 +120,58 @@ std::string oiio_error_text(std::string text) {
 
 namespace {
 
+// OpenEXR 3.1 sizes a string attribute by the length its header declares before reading it: a
+// 900-byte file declaring a 1.9 GB attribute made it allocate 1.9 GB (found by fuzz_photo and
+// fuzz_field). So the header (name, type, size, value; an empty name ends a header, and an empty
+// header ends a multi-part file's list) is walked first: every size must fit in what is left.
+Status check_exr_attribute_sizes(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  std::array<unsigned char, 8> start{};
+  if (ec || !in.read(reinterpret_cast<char*>(start.data()), start.size())) return {};
+  const bool multipart = (start[5] & 0x10) != 0;  // version flags, bit 12: multi-part
+  std::uintmax_t pos = start.size();
+  auto read_string = [&](std::string& out) {
+    out.clear();
+    char c = 0;
+    while (in.get(c)) {
+      ++pos;
+      if (c == '\0') return true;
+      if (out.size() >= 255) return false;  // longer than OpenEXR's long-name limit
+      out.push_back(c);
+    }
+    return false;
+  };
+  // A header that ends early is OpenEXR's to report (it reads no further than the file), hence
+  // the plain returns below.
+  std::string attribute, type;
+  for (int part = 0; part < 10000; ++part) {
+    int attributes = 0;
+    for (;; ++attributes) {
+      if (!read_string(attribute)) return {};
+      if (attribute.empty()) break;
+      if (!read_string(type)) return {};
+      std::array<unsigned char, 4> b{};
+      if (!in.read(reinterpret_cast<char*>(b.data()), b.size())) return {};
+      pos += b.size();
+      const std::int64_t size = static_cast<std::int32_t>(
+          std::uint32_t{b[0]} | std::uint32_t{b[1]} << 8 | std::uint32_t{b[2]} << 16 |
+          std::uint32_t{b[3]} << 24);
+      if (size < 0 || static_cast<std::uintmax_t>(size) > file_size - pos)
+        return bad_input(fmt::format(
+            "{}: the OpenEXR attribute \"{}\" declares {} bytes, more than the file holds ({} "
+            "bytes); the file is truncated or corrupt, re-export it",
+            name, attribute, size, file_size));
+      in.seekg(size, std::ios::cur);
+      pos += static_cast<std::uintmax_t>(size);
+    }
+    if (!multipart || attributes == 0) return {};
+  }
+  return {};
+}
+
 // The photo opened by the one reader its magic bytes name, its declared shape checked against
 // the limits; nothing decoded yet. Shared by load_image and probe_image so `coif check` refuses
 // exactly what `coif build` would.
@@ -177,6 +231,8 @@ Result<OpenedImage> open_checked(const std::filesystem::path& path,
       options.max_pixels * std::max(options.max_channels, 4) * 4 / (1024 * 1024) + 64;
   OIIO::attribute("limits:imagesize_MB", static_cast<int>(std::min<std::int64_t>(limit_mb, 1 << 30)));
   OIIO::attribute("limits:channels", 64);
+
+  if (format == ImageFormat::OpenExr) COIF_TRY(check_exr_attribute_sizes(path));
 
   // Only the plugin of the detected format: never let OIIO probe every reader it has.
   auto input = OIIO::ImageInput::create(plugin);

@@ -308,7 +308,9 @@ Result<TemplateDefinition> parse_template(std::string_view text, std::string_vie
   Json j;
   try {
     j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // Not only parse_error: a number beyond a double (1e999) is out_of_range, which escaped
+    // here and terminated the program (found by fuzz_template).
     return bad_input(fmt::format("{}: not valid JSON ({})", source, e.what()));
   }
   auto str = [&](const char* key, bool required, std::string& out) -> Status {

@@ -17,6 +17,7 @@
 #include "coif/growth/grow.h"
 #include "coif/growth/resample.h"
 #include "coif/head/head_model.h"
+#include "support/canonical_head_cache.h"
 #include "coif/surfaces/templates.h"
 #include "coif/volume/constraints.h"
 #include "coif/volume/head_body.h"
@@ -27,7 +28,7 @@ namespace {
 
 const head::HeadModel& head_model() {
   static const auto h = [] {
-    auto m = head::HeadModel::canonical();
+    auto m = coif::test::make_cached_canonical_head();
     EXPECT_TRUE(m) << m.error().message;
     return std::make_unique<head::HeadModel>(std::move(*m));
   }();

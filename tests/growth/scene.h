@@ -9,6 +9,7 @@
 
 #include "coif/field/field_solve.h"
 #include "coif/head/head_model.h"
+#include "support/canonical_head_cache.h"
 #include "coif/volume/constraints.h"
 #include "coif/volume/head_body.h"
 #include "coif/volume/volume.h"
@@ -29,7 +30,7 @@ inline const GrowthScene& growth_scene(double cell = 2.0, double margin = 12.0) 
   static std::map<std::pair<double, double>, std::unique_ptr<GrowthScene>> cache;
   auto& slot = cache[{cell, margin}];
   if (slot) return *slot;
-  auto head = head::HeadModel::canonical();
+  auto head = coif::test::make_cached_canonical_head();
   EXPECT_TRUE(head) << head.error().message;
   volume::VolumeSpec spec;
   spec.box_min = head->bounds_min() - glm::dvec3(margin, 0.0, margin);

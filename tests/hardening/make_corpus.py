@@ -167,12 +167,21 @@ def photos():
     put("photo", "jpeg_truncated.jpg", b"\xff\xd8\xff\xe0\x00\x10JFIF\x00\x01\x01\x00\x00\x01\x00\x01\x00\x00")
     put("photo", "tiff_header_only.tif", b"II*\x00\x08\x00\x00\x00\x00\x00")
     put("photo", "exr_header_only.exr", b"\x76\x2f\x31\x01\x02\x00\x00\x00")
+    # Found by fuzz_photo: OpenEXR allocated a string attribute's declared size (1.9 GB).
+    put("photo", "exr_huge_attribute.exr", EXR_HUGE_ATTRIBUTE)
+
+
+# An OpenEXR header whose first attribute, a string, declares 0x70000000 bytes in a 40-byte file.
+EXR_HUGE_ATTRIBUTE = (b"\x76\x2f\x31\x01\x02\x00\x00\x00" + b"comments\0string\0"
+                      + struct.pack("<i", 0x70000000) + b"hello\0\0")
 
 
 def fields():
     put("field", "png_field.png", GOOD_PNG)
     put("field", "text.exr", "not an EXR\n")
     put("field", "truncated.tif", b"II*\x00\x08\x00\x00\x00\x00\x00")
+    # Found by fuzz_field: the same OpenEXR string attribute as photo/exr_huge_attribute.exr.
+    put("field", "exr_huge_attribute.exr", EXR_HUGE_ATTRIBUTE)
 
 
 # --- templates -----------------------------------------------------------------------------
@@ -195,6 +204,8 @@ def templates():
     put("template", "mesh_index_out_of_range.json", template(
         generator="mesh", params={"vertices": [0, 0, 0, 1, 0, 0, 0, 1, 0], "triangles": [0, 1, 7],
                                   "flow": [0, -1, 0, 0, -1, 0, 0, -1, 0]}))
+    # Found by fuzz_template: a number beyond a double threw out_of_range past parse_template.
+    put("template", "number_overflow.json", '{"format": "coif-template", "version": 1e999}')
 
 
 # --- head meshes ---------------------------------------------------------------------------
@@ -206,6 +217,11 @@ def heads():
     put("head", "text.ply", "ply\nformat ascii 1.0\nelement vertex 100000000000\nend_header\n")
     put("head", "unknown.fbx", "Kaydara FBX Binary\0")
     put("head", "stl_count_lies.stl", b"\0" * 80 + struct.pack("<I", 10**9) + b"\0" * 50)
+    # Found by fuzz_head: OpenMesh's PLY reader segfaulted on a property before any element.
+    put("head", "ply_property_first.ply",
+        "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n")
+    put("head", "ply_unknown_keyword.ply",
+        "ply\nformat ascii 1.0\nelemnt vertex 3\nproperty float x\nend_header\n0\n1\n2\n")
 
 
 # --- `coif check` on projects whose files are bad: what `coif build` would refuse ----------

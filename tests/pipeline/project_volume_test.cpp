@@ -1,6 +1,7 @@
 // project_volume.h: the automatic box encloses the head, the scalp with room above, beside and
 // behind it, the lengths' fall, the surfaces and the photos' hair (within limits).
 #include "coif/pipeline/project_volume.h"
+#include "support/canonical_head_cache.h"
 
 #include <gtest/gtest.h>
 
@@ -28,7 +29,7 @@ Box scalp_box(const head::HeadModel& h) {
 }
 
 const head::HeadModel& canonical() {
-  static const auto h = head::HeadModel::canonical();
+  static const auto h = coif::test::make_cached_canonical_head();
   EXPECT_TRUE(h) << h.error().message;
   return *h;
 }

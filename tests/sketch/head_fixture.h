@@ -1,21 +1,13 @@
 #pragma once
-// The canonical head, built once per test process (it takes a few hundred milliseconds).
+// The canonical head, built once per test executable (support/canonical_head_cache.h: it takes
+// a few hundred milliseconds).
 #include <gtest/gtest.h>
 
 #include "coif/head/head_model.h"
+#include "support/canonical_head_cache.h"
 
 namespace coif::sketch::test {
 
-inline const head::HeadModel& canonical_head() {
-  static const head::HeadModel* model = [] {
-    auto h = head::HeadModel::canonical();
-    if (!h) {
-      ADD_FAILURE() << h.error().message;
-      std::abort();
-    }
-    return new head::HeadModel(std::move(*h));
-  }();
-  return *model;
-}
+inline const head::HeadModel& canonical_head() { return coif::test::cached_canonical_head(); }
 
 }  // namespace coif::sketch::test

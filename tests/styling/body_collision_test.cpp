@@ -1,4 +1,5 @@
 #include "coif/styling/body_collision.h"
+#include "support/canonical_head_cache.h"
 
 #include "coif/styling/context.h"
 
@@ -12,7 +13,7 @@ namespace coif::styling {
 namespace {
 
 const head::HeadModel& canonical() {
-  static const head::HeadModel head = std::move(head::HeadModel::canonical().value());
+  static const head::HeadModel head = std::move(coif::test::make_cached_canonical_head().value());
   return head;
 }
 

@@ -22,6 +22,7 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -128,8 +129,12 @@ inline std::optional<head::CanonicalHead> read_cache(const std::filesystem::path
 
 /// build_canonical_head(), read from this executable's cache file when it holds this
 /// executable's head, built (and the file written) otherwise.
+/// COIF_TEST_HEAD_CACHE=0 in the environment builds the head in every process, as before the
+/// cache (to measure what it saves: docs/benchmarks.md).
 inline head::CanonicalHead cached_canonical_mesh() {
   using namespace canonical_cache_detail;
+  const char* enabled = std::getenv("COIF_TEST_HEAD_CACHE");
+  if (enabled && std::string_view(enabled) == "0") return head::build_canonical_head();
   const auto key = exe_key();
   const auto path = cache_path();
   if (key && !path.empty()) {

@@ -1,4 +1,5 @@
 #include "coif/surfaces/build.h"
+#include "support/canonical_head_cache.h"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -13,7 +14,7 @@ namespace {
 
 const head::HeadModel& canonical_head() {
   static const head::HeadModel* model = [] {
-    auto h = head::HeadModel::canonical();
+    auto h = coif::test::make_cached_canonical_head();
     if (!h) std::abort();
     return new head::HeadModel(std::move(*h));
   }();
