@@ -216,12 +216,6 @@ bool read_vec3(Reader& r, const Json& j, const std::string& path, glm::dvec3& ou
   out = {v[0], v[1], v[2]};
   return true;
 }
-bool read_rgb(Reader& r, const Json& j, const std::string& path, glm::dvec3& out) {
-  double v[3];
-  if (!read_numbers<3>(r, j, path, v, "[r, g, b]")) return false;
-  out = {v[0], v[1], v[2]};
-  return true;
-}
 bool read_vec4(Reader& r, const Json& j, const std::string& path, glm::dvec4& out) {
   double v[4];
   if (!read_numbers<4>(r, j, path, v, "[u0, v0, u1, v1]")) return false;
@@ -334,10 +328,6 @@ class Obj {
     const Json* v = take(key, req, "[x, y, z]");
     return v && read_vec3(r_, *v, at(key), out);
   }
-  bool rgb(std::string_view key, glm::dvec3& out) {
-    const Json* v = take(key);
-    return v && read_rgb(r_, *v, at(key), out);
-  }
   bool uint64(std::string_view key, std::uint64_t& out) {
     const Json* v = take(key);
     return v && read_uint64(r_, *v, at(key), out);
@@ -372,11 +362,6 @@ class Obj {
     out.resize(v->size());
     for (std::size_t i = 0; i < v->size(); ++i) read(r_, (*v)[i], index_path(at(key), i), out[i]);
     return true;
-  }
-  bool numbers(std::string_view key, std::vector<double>& out) {
-    return array(key, out, [](Reader& r, const Json& j, const std::string& p, double& d) {
-      read_number(r, j, p, d);
-    }, Optional, "an array of numbers");
   }
   bool indices(std::string_view key, std::vector<int>& out, Req req = Optional) {
     return array(key, out, [](Reader& r, const Json& j, const std::string& p, int& d) {

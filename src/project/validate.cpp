@@ -23,19 +23,21 @@ std::string idx(std::string_view parent, std::size_t i) {
   return std::string(parent) + "[" + std::to_string(i) + "]";
 }
 
+// The structural ranges of limits.h, worded and tested as the parameter tables' (one wording).
+ParamDesc as_desc(const limits::RealRange& r) {
+  ParamDesc d;
+  d.min = r.lo;
+  d.max = r.hi;
+  d.min_open = r.lo_open;
+  d.max_open = r.hi_open;
+  d.what = r.what;
+  d.unit = std::string_view(r.unit).substr(r.unit[0] == ' ' ? 1 : 0);
+  return d;
+}
 std::string range_text(const limits::RealRange& r) {
-  if (!r.lo_open && !r.hi_open) return fmt::format("from {} to {}{}", r.lo, r.hi, r.unit);
-  if (r.lo_open && !r.hi_open) return fmt::format("greater than {} and at most {}{}", r.lo, r.hi, r.unit);
-  if (!r.lo_open && r.hi_open) return fmt::format("at least {} and less than {}{}", r.lo, r.hi, r.unit);
-  return fmt::format("between {} and {}{} (both excluded)", r.lo, r.hi, r.unit);
+  return project::range_text(as_desc(r), MessageStyle::Document);
 }
-
-bool in_range(double v, const limits::RealRange& r) {
-  if (!std::isfinite(v)) return false;
-  if (r.lo_open ? v <= r.lo : v < r.lo) return false;
-  if (r.hi_open ? v >= r.hi : v > r.hi) return false;
-  return true;
-}
+bool in_range(double v, const limits::RealRange& r) { return project::in_range(as_desc(r), v); }
 
 class Checker {
  public:
