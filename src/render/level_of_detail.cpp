@@ -107,58 +107,6 @@ RenderSettings interactive_settings(const RenderSettings& full, const LodState& 
   return s;
 }
 
-LodController::LodController(LodControllerOptions options) : options_(options) {
-  options_.budget_ms = std::max(options_.budget_ms, 1e-3);
-  options_.headroom = std::clamp(options_.headroom, 0.1, 1.0);
-  options_.dead_band = std::clamp(options_.dead_band, 0.0, options_.headroom);
-  options_.min_fraction = std::clamp(options_.min_fraction, 1e-4f, 1.0f);
-  options_.scale_step = std::clamp(options_.scale_step, 1.0f / 64.0f, 1.0f);
-  options_.min_scale = std::clamp(options_.min_scale, options_.scale_step, 1.0f);
-}
-
-void LodController::reset() {
-  state_ = LodState{};
-  work_ = 1.0;
-}
-
-LodState LodController::next(double last_frame_ms) {
-  if (!(last_frame_ms > 0.0) || !std::isfinite(last_frame_ms)) return state_;
-  const double target = options_.headroom * options_.budget_ms;
-  // Inside [dead_band * budget, budget] the state stays: the same subset and image size as the
-  // last frame, so the renderer reuses its buffers and nothing flickers.
-  if (!state_.full_quality() && last_frame_ms <= options_.budget_ms &&
-      last_frame_ms >= options_.dead_band * options_.budget_ms)
-    return state_;
-  const double ratio = target / last_frame_ms;
-  // Over budget: the whole step at once (the fixed cost makes it undershoot, so a few frames
-  // converge from above). Under: half the step in log space, which cannot overshoot into
-  // alternating over/under frames when the cost is work-proportional plus a constant.
-  const double gain = ratio < 1.0 ? 1.0 : 0.5;
-  const double min_work =
-      double(options_.min_fraction) * double(options_.min_scale) * double(options_.min_scale);
-  double work = std::clamp(work_ * std::pow(ratio, gain), min_work, 1.0);
-
-  // Split the work evenly between resolution and strands (sqrt each), on the scale grid; keep
-  // the current scale unless the ideal one is more than a step away, so the render targets are
-  // not resized on every frame.
-  const float step = options_.scale_step;
-  const float ideal = std::clamp(static_cast<float>(std::sqrt(work)), options_.min_scale, 1.0f);
-  float scale = std::clamp(std::round(ideal / step) * step, options_.min_scale, 1.0f);
-  if (std::abs(ideal - state_.render_scale) <= step) scale = state_.render_scale;
-  // When strands alone cannot absorb the work, resolution takes the rest.
-  float fraction = static_cast<float>(work / (double(scale) * scale));
-  if (fraction < options_.min_fraction) {
-    scale = std::clamp(std::floor(float(std::sqrt(work / options_.min_fraction)) / step) * step,
-                       options_.min_scale, 1.0f);
-    fraction = static_cast<float>(work / (double(scale) * scale));
-  }
-  fraction = std::clamp(fraction, options_.min_fraction, 1.0f);
-  state_.render_scale = scale;
-  state_.strand_fraction = fraction;
-  work_ = double(fraction) * scale * scale;
-  return state_;
-}
-
 Image upscale(const Image& image, std::uint32_t width, std::uint32_t height) {
   Image out;
   out.width = width;

@@ -1,6 +1,5 @@
 // Level of detail: the strand order's prefixes are deterministic, nested and spatially uniform;
-// the controller meets the frame-time budget on simulated cost models; an interactive frame of
-// the sphere head looks like the full one (on lavapipe, validation layer on).
+// the reduced frame of the sphere head looks like the full one (on lavapipe, validation layer on).
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -87,72 +86,6 @@ TEST(LodSubset, KeepsEveryScalpRegionsShare) {
     EXPECT_GE(cells, 8);
     EXPECT_LT(err_lod, 0.5 * err_hash) << "fraction " << f;
   }
-}
-
-// Simulated lavapipe: a fixed cost plus a cost proportional to strands times pixels.
-double cost_ms(const LodState& s, double fixed_ms, double full_ms) {
-  return fixed_ms + full_ms * s.strand_fraction * s.render_scale * s.render_scale;
-}
-
-TEST(LodController, ConvergesUnderTheBudgetAndUsesIt) {
-  for (const double full_ms : {300.0, 1260.0, 4000.0, 12000.0}) {
-    LodController lod;
-    double ms = cost_ms(LodState{}, 15.0, full_ms);  // the full-quality frame before moving
-    std::vector<double> times;
-    for (int frame = 0; frame < 30; ++frame) {
-      const LodState st = lod.next(ms);
-      ASSERT_GT(st.strand_fraction, 0.0f);
-      ASSERT_LE(st.strand_fraction, 1.0f);
-      ASSERT_GE(st.render_scale, lod.options().min_scale);
-      ASSERT_LE(st.render_scale, 1.0f);
-      ms = cost_ms(st, 15.0, full_ms);
-      times.push_back(ms);
-    }
-    // Over budget at most for the first few frames, then within [50%, 100%] of it.
-    for (std::size_t i = 4; i < times.size(); ++i) {
-      EXPECT_LE(times[i], 100.0) << "full " << full_ms << " frame " << i;
-      EXPECT_GE(times[i], 50.0) << "full " << full_ms << " frame " << i;
-    }
-  }
-}
-
-TEST(LodController, StaysAtFullQualityWhenItFitsAndAtTheFloorWhenNothingFits) {
-  LodController lod;
-  LodState st = lod.next(40.0);
-  for (int i = 0; i < 10; ++i) st = lod.next(cost_ms(st, 10.0, 40.0));
-  EXPECT_TRUE(st.full_quality());
-
-  // A fixed cost above the budget: the smallest frame, and no NaN from the ratio.
-  LodController slow;
-  st = slow.next(5000.0);
-  for (int i = 0; i < 10; ++i) st = slow.next(cost_ms(st, 150.0, 5000.0));
-  EXPECT_FLOAT_EQ(st.strand_fraction, slow.options().min_fraction);
-  EXPECT_FLOAT_EQ(st.render_scale, slow.options().min_scale);
-  // Bad measurements change nothing; reset goes back to full.
-  const LodState before = slow.state();
-  st = slow.next(std::nan(""));
-  EXPECT_EQ(st.strand_fraction, before.strand_fraction);
-  st = slow.next(-1.0);
-  EXPECT_EQ(st.render_scale, before.render_scale);
-  slow.reset();
-  EXPECT_TRUE(slow.state().full_quality());
-}
-
-TEST(LodController, NoisyTimesStayUnderTheBudget) {
-  LodController lod;
-  std::uint32_t seed = 12345;
-  auto noise = [&] {  // deterministic +-15%
-    seed = seed * 1664525u + 1013904223u;
-    return 1.0 + 0.3 * (double(seed >> 8) / double(1u << 24) - 0.5);
-  };
-  double ms = 3000.0;
-  int over = 0;
-  for (int frame = 0; frame < 60; ++frame) {
-    const LodState st = lod.next(ms);
-    ms = cost_ms(st, 20.0, 3000.0) * noise();
-    if (frame >= 5 && ms > 100.0) ++over;
-  }
-  EXPECT_LE(over, 3);
 }
 
 TEST(InteractiveSettings, ScalesTheFrameAndCompensatesTheMissingStrands) {

@@ -1,32 +1,17 @@
 #pragma once
-// Level of detail for the interactive 3D view (issue 5, "the 3D view stays interactive on
-// lavapipe"): while the camera moves, a controller picks from the previous frame's measured
-// time how much of the hair to draw and at what resolution so a frame fits a budget (default
-// 100 ms, 10 frames per second); when the camera stops the caller renders the full settings.
+// Thinned, reduced-resolution frames of the full renderer (issue 5), for the photo views' hair
+// overlay (src/app/photo_hair.cpp). The 3D view draws with the preview pass instead
+// (render/preview_renderer.h), every strand at full resolution, while the camera moves.
 //
 // The pieces, each usable alone:
 //   * LodOrder / lod_order(): a once-per-groom ranking of the strands in which every prefix is
 //     spread evenly over the scalp (bit-reversed rank along a Morton curve of the roots), so
 //     lod_subset(order, f) draws a fraction f of the strands with the same density everywhere,
-//     and a larger fraction always contains a smaller one (no popping while it adapts);
+//     and a larger fraction always contains a smaller one (no popping);
 //   * interactive_settings(): the full RenderSettings turned into cheaper ones for a LodState
 //     (reduced resolution, fewer exact fragments, a small shadow map, and alpha compensated so
 //     the fewer strands cover the pixels about as much as all of them would);
-//   * LodController: the feedback loop from frame time to LodState;
-//   * upscale(): the reduced frame brought back to the window's size on the CPU (for headless
-//     callers; a windowed caller can let the GPU sample the smaller image instead).
-//
-// Typical loop in the app:
-//   LodOrder order = lod_order(strands);            // when the strands change
-//   LodController lod;                               // per view
-//   on a frame while the camera moves:
-//     LodState st = lod.next(last_frame_ms);
-//     std::vector<std::uint32_t> subset = lod_subset(order, st.strand_fraction);
-//     Scene sc = scene; sc.strand_subset = subset;
-//     Image img = renderer.render(sc, camera, interactive_settings(full, st));
-//     measure last_frame_ms around render(); show upscale(img, full.width, full.height)
-//   when the camera stops: render(scene, camera, full) once (and lod.reset() if the scene
-//   changed a lot, so the next movement starts from the full-quality time again).
+//   * upscale(): the reduced frame brought back to the view's size on the CPU.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -36,7 +21,7 @@
 
 namespace coif::render {
 
-/// How much of the full frame an interactive frame draws.
+/// How much of the full frame a reduced frame draws.
 struct LodState {
   float strand_fraction = 1.0f;  ///< share of the strands drawn, (0, 1]
   float render_scale = 1.0f;     ///< image width and height relative to the full frame, (0, 1]
@@ -66,41 +51,6 @@ std::vector<std::uint32_t> lod_subset(const LodOrder& order, float fraction);
 /// 256 texels with no PCF (shadows stay on: without them the hair looks flat), the Kajiya-Kay
 /// model shaded per strand point (RenderSettings::per_point_shading) and no AOV. Everything else (lights, colours, camera framing) as in `full`.
 RenderSettings interactive_settings(const RenderSettings& full, const LodState& state);
-
-struct LodControllerOptions {
-  double budget_ms = 100.0;    ///< frame-time budget, ms (100: 10 frames per second)
-  double headroom = 0.85;      ///< aims at headroom * budget so noise stays under the budget
-  double dead_band = 0.6;      ///< a frame within [dead_band, 1] * budget keeps the state
-  float min_fraction = 0.02f;  ///< fewest strands drawn, share
-  float min_scale = 0.25f;     ///< smallest render scale
-  float scale_step = 0.125f;   ///< render scales are multiples of this (fewer target resizes)
-};
-
-/// Feedback from frame time to LodState. The work of a frame is modelled as
-/// strand_fraction * render_scale^2 of the full frame plus a fixed cost; each call moves the
-/// work multiplicatively toward headroom * budget (in one step when over budget, by half the
-/// log-ratio when under, so it backs off fast and grows without oscillating); a frame between
-/// dead_band * budget and the budget keeps the state as it is.
-class LodController {
- public:
-  explicit LodController(LodControllerOptions options = {});
-
-  /// `last_frame_ms`: measured time of the frame drawn with the state the previous call
-  /// returned; on the first call (or after reset()) the time of a full-quality frame. Returns
-  /// the state for the next frame. Non-finite or non-positive times leave the state as it is.
-  LodState next(double last_frame_ms);
-
-  /// The state the last next() returned (full quality before the first call).
-  const LodState& state() const { return state_; }
-  /// Back to full quality: the next next() reads its time as a full-quality frame's.
-  void reset();
-  const LodControllerOptions& options() const { return options_; }
-
- private:
-  LodControllerOptions options_;
-  LodState state_;
-  double work_ = 1.0;  // strand_fraction * render_scale^2 of state_
-};
 
 /// Bilinear resize of `image` (rgba, linear, orientation channels) to width x height; the
 /// orientation angle is taken from the nearest pixel (angles do not average). Stats are kept.

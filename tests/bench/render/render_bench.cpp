@@ -2,13 +2,10 @@
 //   BM_RenderFrame/STRANDS/HEIGHT: full quality, 2k..100k wavy strands at 640x360, 1280x720 and
 //     1920x1080: wall time per frame (strand upload, all passes, read-back, 8-bit encoding) and
 //     the GPU time of each pass from timestamps, as counters (ms);
-//   BM_LodFrame/30000: the interactive 3D view at 1280x720 while the camera orbits: the
-//     LodController picks the strand fraction and render scale from the previous frame's time
-//     (budget 100 ms); each frame is lod_subset + render + upscale to 1280x720. Counters: the
-//     median and worst frame after 8 frames of settling, and the state it settled on.
+//   (the 3D view's preview pass while the camera moves: tests/bench/render/preview_bench.cpp)
 // Pools and pipelines are warm: the first frame of each size is rendered before timing. Run by
 // hand: VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json ./coif_bench_render
-// (COIF_VK_DEVICE picks another device); --benchmark_filter=Lod for the LOD row alone.
+// (COIF_VK_DEVICE picks another device).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,7 +16,6 @@
 #include <benchmark/benchmark.h>
 
 #include "coif/render/hair_renderer.h"
-#include "coif/render/level_of_detail.h"
 #include "hair_test_scenes.h"
 
 namespace coif::render {
@@ -108,75 +104,6 @@ BENCHMARK(BM_RenderFrame)
     ->ArgsProduct({{100000}, {360, 720, 1080}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-
-void BM_LodFrame(benchmark::State& state) {
-  HairRenderer* r = renderer();
-  if (!r) {
-    state.SkipWithError("no Vulkan device");
-    return;
-  }
-  const Strands& h = hair(static_cast<int>(state.range(0)));
-  RenderSettings full;
-  full.width = 1280;
-  full.height = 720;
-  const float aspect = 1280.0f / 720.0f;
-  const Scene scene = testing::make_scene(&h, &head());
-  const LodOrder order = lod_order(h);
-  LodController lod;
-
-  using clock = std::chrono::steady_clock;
-  float angle = 0.0f;
-  // One LOD frame as the app draws it while the camera moves; returns its wall time, ms.
-  RenderStats last;
-  auto frame = [&](double previous_ms) -> double {
-    const auto t0 = clock::now();
-    const LodState st = lod.next(previous_ms);
-    const std::vector<std::uint32_t> subset = lod_subset(order, st.strand_fraction);
-    Scene thin = scene;
-    thin.strand_subset = subset;
-    auto img = r->render(thin, orbit_camera(aspect, angle), interactive_settings(full, st));
-    angle += 2.0f;
-    if (!img) return -1.0;
-    last = img->stats;
-    img->linear.clear();  // the view shows the 8-bit colour; only that is brought to 1280x720
-    const Image shown = upscale(*img, full.width, full.height);
-    benchmark::DoNotOptimize(shown.rgba.data());
-    return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-  };
-
-  // The still frame before the camera moves: full quality, its time starts the controller.
-  const auto t0 = clock::now();
-  auto still = r->render(scene, orbit_camera(aspect, angle), full);
-  if (!still) {
-    state.SkipWithError(still.error().message.c_str());
-    return;
-  }
-  double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-  const double full_ms = ms;
-  for (int i = 0; i < 8; ++i) ms = frame(ms);  // settling
-  std::vector<double> times;
-  for (auto _ : state) {
-    ms = frame(ms);
-    if (ms < 0.0) {
-      state.SkipWithError("render failed");
-      return;
-    }
-    times.push_back(ms);
-  }
-  std::sort(times.begin(), times.end());
-  state.counters["median_ms"] = times[times.size() / 2];
-  state.counters["max_ms"] = times.back();
-  state.counters["full_ms"] = full_ms;
-  state.counters["fraction"] = lod.state().strand_fraction;
-  state.counters["scale"] = lod.state().render_scale;
-  state.counters["gpu_shadow_ms"] = last.shadow_ms;
-  state.counters["gpu_head_ms"] = last.head_ms;
-  state.counters["gpu_fill_ms"] = last.hair_fill_ms;
-  state.counters["gpu_resolve_ms"] = last.resolve_ms;
-  state.counters["gpu_total_ms"] = last.total_ms;
-  state.SetLabel(std::string(r->context().device_name()));
-}
-BENCHMARK(BM_LodFrame)->Arg(30000)->Unit(benchmark::kMillisecond)->Iterations(24);
 
 }  // namespace
 }  // namespace coif::render
