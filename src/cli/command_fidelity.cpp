@@ -31,6 +31,8 @@ struct FidelityOptions {
   std::uint64_t seed = 1;
   bool list = false;
   bool validation = false;
+  std::string mode = "traced";
+  int suggested = 20;
   std::string command_line;
 };
 
@@ -56,6 +58,10 @@ int run_fidelity(const FidelityOptions& o) {
   so.seed = o.seed;
   so.framing.size = o.size;
   so.render_context.validation = o.validation;
+  auto modes = fidelity::parse_stroke_modes(o.mode);
+  if (!modes) return report(modes.error());
+  so.modes = *modes;
+  so.suggested_strokes = o.suggested;
   // Pictures go beside the report (docs/images/fidelity for docs/fidelity.md) unless told.
   if (!o.images.empty())
     so.images_dir = o.images;
@@ -117,6 +123,13 @@ void add_fidelity_command(CLI::App& app, Action& r_action) {
   cmd->add_option("--seed", o->seed, "Seed of the grooms and the projects")->capture_default_str();
   cmd->add_flag("--list", o->list, "List the grooms and exit");
   cmd->add_flag("--validation", o->validation, "Enable the Khronos validation layer");
+  cmd->add_option("--mode", o->mode,
+                  "Strokes of each groom's project: traced (the artist's), photos (none), "
+                  "suggested (coif suggest's), or all (three rows per groom)")
+      ->capture_default_str();
+  cmd->add_option("--suggested", o->suggested, "Suggested strokes in each groom's project, shared over its views (--mode suggested)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->callback([&r_action, o, cmd] {
     // The command as typed, for the report (options in a fixed order).
     std::string line = "coif fidelity";

@@ -62,8 +62,12 @@ struct Truth {
 
 // Everything for one groom; an error here is the groom's, not the run's.
 Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRenderer& renderer,
-                 const SuiteOptions& o, GroomResult& r) {
-  const fs::path dir = o.out_dir / std::string(groom.name);
+                 const SuiteOptions& o, StrokeMode mode, GroomResult& r) {
+  // Each mode in its own folder and picture: the traced one keeps the groom's own name.
+  const std::string stem = mode == StrokeMode::Traced
+                               ? std::string(groom.name)
+                               : fmt::format("{}_{}", groom.name, to_string(mode));
+  const fs::path dir = o.out_dir / stem;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return io_error(fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
@@ -100,10 +104,20 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
   // surface that folds over itself once the strokes are lifted into 3D) redraws them: the
   // strands of a refused surface are left out and the project traced again, a few times.
   std::optional<pipeline::Pipeline> pipe;
+  // Other modes start from the traced project (its views, alignments and parameters) once; a
+  // suggestion the surfaces stage refuses is deleted, as an artist would.
+  std::optional<project::Document> mode_doc;
   for (int attempt = 0;; ++attempt) {
     std::vector<std::size_t> traced_strands;
-    auto doc = trace_project(*strands, head, o.framing, setup, o.trace, &traced_strands);
+    auto doc = mode_doc ? Result<project::Document>(*mode_doc)
+                        : trace_project(*strands, head, o.framing, setup, o.trace, &traced_strands);
     if (!doc) return doc.error();
+    if (mode != StrokeMode::Traced && !mode_doc) {
+      doc->base_dir = dir;
+      COIF_TRY(apply_stroke_mode(*doc, mode, head, o.suggested_strokes));
+      mode_doc = *doc;
+      traced_strands.clear();
+    }
     add_artist_touches(*doc, groom.name);
     COIF_TRY(project::save_project(*doc, project_path));
     fs::remove(fs::path(project_path.string() + ".bak"), ec);
@@ -117,7 +131,7 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
     t0 = std::chrono::steady_clock::now();
     pipe.emplace(std::move(*loaded));
     Status ok = pipe->update();
-    if (attempt == 0 && pipe->sketch() != nullptr) {
+    if (attempt == 0 && pipe->sketch() != nullptr && mode == StrokeMode::Traced) {
       auto lift = measure_lift_error(*strands, *pipe->sketch(), traced_strands);
       if (!lift) return lift.error();
       r.lift = *lift;
@@ -144,6 +158,11 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
     const std::string message = ok.error().message;
     const bool surface_error = std::regex_search(message, m, std::regex(R"(surfaces\[(\d+)\])"));
     const std::size_t k = surface_error ? std::stoul(m[1].str()) : 0;
+    if (mode_doc && surface_error && attempt < 20) {
+      log::info("fidelity: {}: deleting suggested surface {} ({})", r.name, k, message);
+      COIF_TRY(remove_surface_and_strokes(*mode_doc, int(k)));
+      continue;
+    }
     if (!surface_error || attempt >= 5 || 2 * k + 1 >= traced_strands.size()) return ok.error();
     log::info("fidelity: {}: redrawing surface {} ({})", groom.name, k, message);
     setup.excluded.push_back(traced_strands[2 * k]);
@@ -172,7 +191,7 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
 
   if (!o.images_dir.empty()) {
     fs::create_directories(o.images_dir, ec);
-    r.picture = o.images_dir / (std::string(groom.name) + ".png");
+    r.picture = o.images_dir / (stem + ".png");
     COIF_TRY(write_side_by_side(photos, rebuilt_images, o.thumb, r.picture));
   }
   return {};
@@ -210,17 +229,25 @@ Result<SuiteRun> run_suite(const SuiteOptions& o, Progress& progress) {
   SuiteRun run;
   run.device = std::string(renderer->context().device_name());
   ProgressStage stage(progress, "fidelity");
+  if (o.modes.empty()) return bad_input("fidelity: no stroke mode to run");
+  if (o.suggested_strokes < 1 || o.suggested_strokes > 1000)
+    return bad_input(fmt::format("fidelity: {} suggested strokes per view is outside 1..1000",
+                                 o.suggested_strokes));
   for (std::size_t i = 0; i < chosen.size(); ++i) {
-    if (stage.cancelled()) return cancelled();
-    GroomResult r;
-    r.name = std::string(chosen[i]->name);
-    r.description = std::string(chosen[i]->description);
-    if (Status ok = run_groom(*chosen[i], *head, *renderer, o, r); !ok) {
-      r.error = ok.error().message;
-      log::warning("fidelity: {}: {}", r.name, r.error);
-      if (ok.error().kind == ErrorKind::Internal && r.truth_strands == 0) return ok.error();
+    for (StrokeMode mode : o.modes) {
+      if (stage.cancelled()) return cancelled();
+      GroomResult r;
+      r.mode = mode;
+      r.name = std::string(chosen[i]->name);
+      if (mode != StrokeMode::Traced) r.name += fmt::format(", {}", describe(mode));
+      r.description = std::string(chosen[i]->description);
+      if (Status ok = run_groom(*chosen[i], *head, *renderer, o, mode, r); !ok) {
+        r.error = ok.error().message;
+        log::warning("fidelity: {}: {}", r.name, r.error);
+        if (ok.error().kind == ErrorKind::Internal && r.truth_strands == 0) return ok.error();
+      }
+      run.grooms.push_back(std::move(r));
     }
-    run.grooms.push_back(std::move(r));
     stage.update(double(i + 1) / double(chosen.size()));
   }
   run.seconds = seconds_since(start);

@@ -20,6 +20,7 @@
 #include "coif/fidelity/lift_error.h"
 #include "coif/fidelity/metrics.h"
 #include "coif/fidelity/photos.h"
+#include "coif/fidelity/stroke_mode.h"
 #include "coif/fidelity/trace.h"
 #include "coif/render/vulkan_context.h"
 
@@ -38,10 +39,15 @@ struct SuiteOptions {
   ViewCompareParams view_compare;
   VolumeCompareParams volume_compare;
   render::ContextOptions render_context;
+  /// The projects built per groom, one result row each (fidelity/stroke_mode.h): the traced
+  /// strokes by default; `coif fidelity --mode all` adds photos only and suggested strokes.
+  std::vector<StrokeMode> modes = {StrokeMode::Traced};
+  int suggested_strokes = 20;  ///< in the whole project (over the views), StrokeMode::Suggested
 };
 
 struct GroomResult {
-  std::string name;
+  std::string name;               ///< the groom's, with ", photos only" etc. for other modes
+  StrokeMode mode = StrokeMode::Traced;
   std::string description;
   int truth_strands = 0;
   int rebuilt_strands = 0;
