@@ -16,18 +16,6 @@
 namespace coif::cli {
 namespace {
 
-std::vector<project::ParamTable> all_tables() {
-  std::vector<project::ParamTable> tables;
-  for (const project::ParamGroup& g : project::document_groups())
-    tables.push_back({std::string(g.title), std::string(g.path), std::string(g.help), g.params});
-  for (const styling::ToolInfo& t : styling::tools())
-    tables.push_back({"Styling: " + std::string(t.display_name),
-                      fmt::format("styling[i].params, \"tool\": \"{}\"", t.id),
-                      std::string(t.help) + (t.seeded ? " (seeded by the step's seed)" : ""),
-                      t.params});
-  return tables;
-}
-
 void print_plain(const project::ParamTable& t) {
   fmt::print("{} ({}): {}\n", t.title, t.path, t.help);
   for (const project::ParamDesc& d : t.params) {
@@ -45,7 +33,7 @@ void print_plain(const project::ParamTable& t) {
 }
 
 int run_params(bool markdown, const std::string& only) {
-  std::vector<project::ParamTable> tables = all_tables();
+  std::vector<project::ParamTable> tables = styling::parameter_tables();
   if (!only.empty()) {
     std::erase_if(tables, [&](const project::ParamTable& t) {
       return t.path != only && t.path.find("\"" + only + "\"") == std::string::npos;

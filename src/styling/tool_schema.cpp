@@ -277,6 +277,18 @@ bool param_relevant(const ParamDesc& d, const project::Params& params) {
   });
 }
 
+std::vector<project::ParamTable> parameter_tables() {
+  std::vector<project::ParamTable> tables;
+  for (const project::ParamGroup& g : project::document_groups())
+    tables.push_back({std::string(g.title), std::string(g.path), std::string(g.help), g.params});
+  for (const ToolInfo& t : tools())
+    tables.push_back({"Styling: " + std::string(t.display_name),
+                      fmt::format("styling[i].params, \"tool\": \"{}\"", t.id),
+                      std::string(t.help) + (t.seeded ? " (seeded by the step's seed)" : ""),
+                      t.params});
+  return tables;
+}
+
 project::StylingStep new_step(std::string_view tool, const project::Selection& selection) {
   project::StylingStep st;
   st.tool = std::string(tool);

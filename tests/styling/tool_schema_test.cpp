@@ -3,8 +3,10 @@
 // before the tables existed is still taken, and a new step runs.
 #include "coif/styling/tool_schema.h"
 
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -194,6 +196,31 @@ TEST(ToolSchema, CheckParamsNamesTheKey) {
   EXPECT_EQ(check_params(density, {{"points", 1.0}}, "p"),
             "p.points: expected an integer in [2, 100000] (or 0: the median of the region's "
             "strands), found 1");
+}
+
+// The user guide's parameter reference is `coif params --markdown`: regenerate it when a table
+// changes (the guide's section lies between the BEGIN/END markers, headings one level down).
+TEST(ToolSchema, TheGuidesReferenceIsCurrent) {
+  std::ifstream in(std::string(COIF_SOURCE_DIR) + "/docs/user-guide.md");
+  ASSERT_TRUE(in);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string guide = text.str();
+  const std::string begin = "<!-- BEGIN coif params --markdown -->\n";
+  const std::string end = "\n<!-- END coif params --markdown -->";
+  const auto a = guide.find(begin), b = guide.find(end);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  const std::string tables = project::markdown_reference(parameter_tables());
+  std::string md;
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    if ((i == 0 || tables[i - 1] == '\n') && tables.compare(i, 4, "### ") == 0) md += '#';
+    md += tables[i];
+  }
+  while (!md.empty() && md.back() == '\n') md.pop_back();
+  EXPECT_EQ(guide.substr(a + begin.size(), b - a - begin.size()), md)
+      << "docs/user-guide.md is out of date: replace its reference with `coif params --markdown` "
+         "(headings one level down)";
 }
 
 }  // namespace

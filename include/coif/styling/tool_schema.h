@@ -43,6 +43,10 @@ project::ParamValue param_value(const project::ParamDesc& d, const project::Para
 /// Whether `d` applies to the step (cut's plane_point only in mode "plane"; see when_key).
 bool param_relevant(const project::ParamDesc& d, const project::Params& params);
 
+/// Every parameter table a project has, for `coif params` and the user guide: the document's
+/// groups (project::document_groups) then one table per styling tool.
+std::vector<project::ParamTable> parameter_tables();
+
 /// The problem of one step's params against its tool's table (unknown key, type, range), as
 /// `styling[2].params.k: expected an integer >= 1, found 0.5`; "" when they fit. Does not run
 /// the tool's own cross-field checks (prepare_step does).
