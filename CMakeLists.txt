@@ -45,6 +45,8 @@ find_package(OpenMesh CONFIG REQUIRED)
 find_package(CGAL CONFIG REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(OpenImageIO CONFIG REQUIRED)
+# OpenEXR's C core library vets EXR headers before OpenImageIO's reader sees them (imaging/image.cpp).
+find_package(OpenEXR CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)

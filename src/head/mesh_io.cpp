@@ -168,6 +168,46 @@ Status check_ply_header(const std::filesystem::path& path, std::uintmax_t size) 
 }
 }  // namespace
 
+// OpenMesh's OFF reader reserves the vertex and face counts of the header as read, and reads a
+// header without numbers ("OFF v 8") as an uninitialised count: 11 GB reserved for a 10-byte
+// file (found by fuzz_head). The counts after the keyword (comments skipped) must be numbers
+// within what the file can hold. Binary OFF ("OFF BINARY") is left to OpenMesh's own checks.
+namespace {
+Status check_off_counts(const std::filesystem::path& path, std::uintmax_t size) {
+  std::ifstream in(path, std::ios::binary);
+  std::string keyword;
+  if (!(in >> keyword) || !keyword.ends_with("OFF"))
+    return bad_input(fmt::format("{}: an OFF file starts with \"OFF\"; the file is damaged or "
+                                 "not an OFF mesh, export it again",
+                                 path.string()));
+  double counts[3] = {0, 0, 0};
+  for (double& c : counts) {
+    std::string word;
+    // A comment runs to the end of its line.
+    while (in >> word && word[0] == '#') std::getline(in, word);
+    if (word == "BINARY") return {};
+    std::size_t used = 0;
+    try {
+      c = std::stod(word, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (word.empty() || used != word.size() || !(c >= 0))
+      return bad_input(fmt::format("{}: the OFF header must give the vertex, face and edge counts "
+                                   "as numbers after \"{}\" (found \"{}\"); the file is damaged, "
+                                   "export it again",
+                                   path.string(), keyword, word.substr(0, 40)));
+  }
+  for (int i = 0; i < 2; ++i)
+    if (counts[i] * 2 > static_cast<double>(size))
+      return bad_input(fmt::format("{}: the OFF header declares {:.0f} {}, more than a file of {} "
+                                   "bytes can hold: the file is truncated or damaged, export it "
+                                   "again",
+                                   path.string(), counts[i], i == 0 ? "vertices" : "faces", size));
+  return {};
+}
+}  // namespace
+
 Result<MeshFile> read_mesh(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
@@ -186,6 +226,7 @@ Result<MeshFile> read_mesh(const std::filesystem::path& path) {
 
   if (lower_extension(path) == ".obj") COIF_TRY(check_obj_vertices(path));
   if (lower_extension(path) == ".ply") COIF_TRY(check_ply_header(path, size));
+  if (lower_extension(path) == ".off") COIF_TRY(check_off_counts(path, size));
 
   MeshFile out;
   TriMesh& mesh = out.mesh;

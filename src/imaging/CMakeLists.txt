@@ -8,4 +8,4 @@ coif_add_stage(imaging
     synthetic_hair.cpp
     orient_command.cpp
   PUBLIC_DEPS coif::core glm::glm
-  PRIVATE_DEPS OpenImageIO::OpenImageIO ${OpenCV_LIBS})
+  PRIVATE_DEPS OpenImageIO::OpenImageIO OpenEXR::OpenEXRCore ${OpenCV_LIBS})

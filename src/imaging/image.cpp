@@ -15,6 +15,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <openexr.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -120,10 +121,11 @@ std::string oiio_error_text(std::string text) {
 
 namespace {
 
-// OpenEXR 3.1 sizes a string attribute by the length its header declares before reading it: a
-// 900-byte file declaring a 1.9 GB attribute made it allocate 1.9 GB (found by fuzz_photo and
-// fuzz_field). So the header (name, type, size, value; an empty name ends a header, and an empty
-// header ends a multi-part file's list) is walked first: every size must fit in what is left.
+// The first of two gates before OpenEXR's C++ reader (see check_exr_header): every attribute's
+// declared size (name, type, size, value; an empty name ends a header, and an empty header ends
+// a multi-part file's list) must fit in what is left of the file. The C++ reader sizes a string
+// attribute by that number before reading it (1.9 GB for a 900-byte file, found by fuzz_photo
+// and fuzz_field), and the core library below lets that one through.
 Status check_exr_attribute_sizes(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
@@ -133,16 +135,18 @@ Status check_exr_attribute_sizes(const std::filesystem::path& path) {
   if (ec || !in.read(reinterpret_cast<char*>(start.data()), start.size())) return {};
   const bool multipart = (start[5] & 0x10) != 0;  // version flags, bit 12: multi-part
   std::uintmax_t pos = start.size();
+  // As OpenEXR's Xdr::read(is, Name::MAX_LENGTH, name) reads them: up to 256 bytes, ending at
+  // a NUL or after the 256th byte.
   auto read_string = [&](std::string& out) {
     out.clear();
     char c = 0;
-    while (in.get(c)) {
+    for (int i = 0; i < 256; ++i) {
+      if (!in.get(c)) return false;
       ++pos;
       if (c == '\0') return true;
-      if (out.size() >= 255) return false;  // longer than OpenEXR's long-name limit
       out.push_back(c);
     }
-    return false;
+    return true;
   };
   // A header that ends early is OpenEXR's to report (it reads no further than the file), hence
   // the plain returns below.
@@ -168,6 +172,87 @@ Status check_exr_attribute_sizes(const std::filesystem::path& path) {
       pos += static_cast<std::uintmax_t>(size);
     }
     if (!multipart || attributes == 0) return {};
+  }
+  return {};
+}
+
+// The second gate. OpenEXR 3.1's C++ reader reads each known attribute type by its own layout,
+// not by the declared size, so the walk above cannot predict all it will read: a 647-byte file
+// whose walk is sound made it allocate 1.8 GB for an attribute of an unknown type (found by
+// fuzz_field). OpenEXR's C core library, written to be fuzzed, parses the same headers with
+// every size checked against the file; what it refuses never reaches the C++ reader.
+thread_local std::string g_exr_core_message;
+
+std::string too_many_pixels(const std::string& name, std::int64_t w, std::int64_t h,
+                            const LoadImageOptions& options) {
+  return fmt::format(
+      "{}: declares {} x {} pixels ({:.1f} megapixels); Coif reads reference photos of at most "
+      "{:.0f} megapixels: downscale it first",
+      name, w, h, static_cast<double>(w * h) / 1e6,
+      static_cast<double>(options.max_pixels) / (1024.0 * 1024.0));
+}
+
+// The core library's parse, then each part's data window against the pixel limit: the C++
+// reader sizes its decompression buffers by the window when it opens the file (a 1 GB buffer for
+// a hostile window, found by fuzz_field), before open_checked could look at the size.
+Status check_exr_header(const std::filesystem::path& path, const LoadImageOptions& options) {
+  exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+  // Its messages go to stderr by default; keep the last one for ours.
+  init.error_handler_fn = [](exr_const_context_t, exr_result_t, const char* message) {
+    g_exr_core_message = message ? message : "";
+  };
+  g_exr_core_message.clear();
+  exr_context_t context = nullptr;
+  exr_result_t result = exr_start_read(&context, path.c_str(), &init);
+  int parts = 0;
+  if (result == EXR_ERR_SUCCESS) result = exr_get_count(context, &parts);
+  for (int p = 0; result == EXR_ERR_SUCCESS && p < parts; ++p) {
+    exr_attr_box2i_t window{};
+    result = exr_get_data_window(context, p, &window);
+    const std::int64_t w = std::int64_t{window.max.x} - window.min.x + 1;
+    const std::int64_t h = std::int64_t{window.max.y} - window.min.y + 1;
+    if (result == EXR_ERR_SUCCESS && w > 0 && h > 0 && w * h > options.max_pixels) {
+      exr_finish(&context);
+      return bad_input(too_many_pixels(path.string(), w, h, options));
+    }
+  }
+  if (context) exr_finish(&context);
+  if (result == EXR_ERR_SUCCESS) return {};
+  const std::string why =
+      g_exr_core_message.empty() ? exr_get_default_error_message(result) : g_exr_core_message;
+  return bad_input(fmt::format("{}: cannot read the OpenEXR header ({}); the file is truncated "
+                               "or corrupt, re-export it",
+                               path.string(), why));
+}
+
+// libpng buffers a whole ancillary chunk (text, ICC profile, ...) at the length it declares: a
+// 320-byte PNG declaring a 1.7 GB tEXt chunk made it allocate 1.7 GB (found by fuzz_photo). So
+// the chunk list is walked first; a chunk other than IDAT (which libpng streams, and which a
+// truncated download cuts: libpng reports that itself) may not reach past the end of the file.
+Status check_png_chunk_lengths(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (ec || !in.seekg(8)) return {};
+  std::uintmax_t pos = 8;
+  for (int n = 0; n < 1000000; ++n) {
+    std::array<unsigned char, 8> h{};
+    if (!in.read(reinterpret_cast<char*>(h.data()), h.size())) return {};
+    pos += h.size();
+    const std::uint64_t length = std::uint64_t{h[0]} << 24 | std::uint64_t{h[1]} << 16 |
+                                 std::uint64_t{h[2]} << 8 | std::uint64_t{h[3]};
+    const std::string type(reinterpret_cast<const char*>(h.data() + 4), 4);
+    if (type == "IEND") return {};
+    if (type != "IDAT" && length + 4 > file_size - pos) {
+      std::string printable;
+      for (char c : type) printable += std::isalpha(static_cast<unsigned char>(c)) ? c : '?';
+      return bad_input(fmt::format(
+          "{}: the PNG chunk \"{}\" at byte {} declares {} bytes, more than the file holds ({} "
+          "bytes); the file is truncated or corrupt, re-export it",
+          path.string(), printable, pos - h.size(), length, file_size));
+    }
+    if (!in.seekg(static_cast<std::streamoff>(length + 4), std::ios::cur)) return {};
+    pos += length + 4;
   }
   return {};
 }
@@ -232,7 +317,11 @@ Result<OpenedImage> open_checked(const std::filesystem::path& path,
   OIIO::attribute("limits:imagesize_MB", static_cast<int>(std::min<std::int64_t>(limit_mb, 1 << 30)));
   OIIO::attribute("limits:channels", 64);
 
-  if (format == ImageFormat::OpenExr) COIF_TRY(check_exr_attribute_sizes(path));
+  if (format == ImageFormat::OpenExr) {
+    COIF_TRY(check_exr_attribute_sizes(path));
+    COIF_TRY(check_exr_header(path, options));
+  }
+  if (format == ImageFormat::Png) COIF_TRY(check_png_chunk_lengths(path));
 
   // Only the plugin of the detected format: never let OIIO probe every reader it has.
   auto input = OIIO::ImageInput::create(plugin);
@@ -254,13 +343,7 @@ Result<OpenedImage> open_checked(const std::filesystem::path& path,
     return bad_input(fmt::format("{}: declares an invalid size {} x {} x {}; the file is corrupt",
                                  name, w, h, spec.depth));
   }
-  if (w * h > options.max_pixels) {
-    return bad_input(fmt::format(
-        "{}: declares {} x {} pixels ({:.1f} megapixels); Coif reads reference photos of at most "
-        "{:.0f} megapixels: downscale it first",
-        name, w, h, static_cast<double>(w * h) / 1e6,
-        static_cast<double>(options.max_pixels) / (1024.0 * 1024.0)));
-  }
+  if (w * h > options.max_pixels) return bad_input(too_many_pixels(name, w, h, options));
   if (spec.nchannels < 1 || spec.nchannels > options.max_channels) {
     return bad_input(fmt::format(
         "{}: has {} channels; Coif reads gray, gray + alpha, RGB or RGBA photos (at most {} "

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes the bad-input corpus (tests/hardening/corpus/<reader>/...): small hand-made files,
-each broken in one way a corrupted download or a hostile file would be. The message each must
+each broken in one way a corrupted download or a hostile file would be. Files named fuzz_* are
+inputs the fuzzers found, kept as found (this script does not write them). The message each must
 give is in corpus.tsv, asserted by bad_input_corpus_test.cpp. Deterministic: rerun after editing
 and commit the files (they are the fuzzers' seeds too).
 
@@ -169,6 +170,30 @@ def photos():
     put("photo", "exr_header_only.exr", b"\x76\x2f\x31\x01\x02\x00\x00\x00")
     # Found by fuzz_photo: OpenEXR allocated a string attribute's declared size (1.9 GB).
     put("photo", "exr_huge_attribute.exr", EXR_HUGE_ATTRIBUTE)
+    # Found by fuzz_photo: libpng allocated a text chunk's declared length (1.7 GB).
+    put("photo", "png_huge_text_chunk.png", GOOD_PNG[:33] + struct.pack(">I", 0x69696969) + b"tEXt"
+        + b"Comment\0hello" + GOOD_PNG[33:])
+    # Found by fuzz_field: OpenEXR's C++ reader sized its line buffers by a huge data window.
+    put("photo", "exr_huge_window.exr", exr_header(data_window=(0, 0, 99999, 99999)))
+
+
+def exr_attribute(name, type_name, value):
+    return name.encode() + b"\0" + type_name.encode() + b"\0" + struct.pack("<i", len(value)) + value
+
+
+def exr_header(data_window=(0, 0, 3, 3)):
+    """A single-part scanline OpenEXR header (one half channel "Y"), no pixel data."""
+    box = struct.pack("<4i", *data_window)
+    return (b"\x76\x2f\x31\x01\x02\x00\x00\x00"
+            + exr_attribute("channels", "chlist", b"Y\0" + struct.pack("<iB3xii", 1, 0, 1, 1) + b"\0")
+            + exr_attribute("compression", "compression", b"\x00")
+            + exr_attribute("dataWindow", "box2i", box)
+            + exr_attribute("displayWindow", "box2i", box)
+            + exr_attribute("lineOrder", "lineOrder", b"\x00")
+            + exr_attribute("pixelAspectRatio", "float", struct.pack("<f", 1.0))
+            + exr_attribute("screenWindowCenter", "v2f", struct.pack("<2f", 0, 0))
+            + exr_attribute("screenWindowWidth", "float", struct.pack("<f", 1.0))
+            + b"\0")
 
 
 # An OpenEXR header whose first attribute, a string, declares 0x70000000 bytes in a 40-byte file.
@@ -182,6 +207,9 @@ def fields():
     put("field", "truncated.tif", b"II*\x00\x08\x00\x00\x00\x00\x00")
     # Found by fuzz_field: the same OpenEXR string attribute as photo/exr_huge_attribute.exr.
     put("field", "exr_huge_attribute.exr", EXR_HUGE_ATTRIBUTE)
+    # corpus/field/fuzz_exr_unknown_attribute.exr is fuzz_field's input as found (not written
+    # here): OpenEXR's C++ reader allocated 1.8 GB for an attribute of an unknown type where a
+    # walk of the declared sizes finds nothing wrong; OpenEXR's core library refuses it.
 
 
 # --- templates -----------------------------------------------------------------------------
@@ -220,6 +248,9 @@ def heads():
     # Found by fuzz_head: OpenMesh's PLY reader segfaulted on a property before any element.
     put("head", "ply_property_first.ply",
         "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n")
+    # Found by fuzz_head: OpenMesh's OFF reader reserved 11 GB for a header without counts.
+    put("head", "off_no_counts.off", "OFF v 8 00\n")
+    put("head", "off_count_lies.off", "OFF\n100000000 1 0\n0 0 0\n")
     put("head", "ply_unknown_keyword.ply",
         "ply\nformat ascii 1.0\nelemnt vertex 3\nproperty float x\nend_header\n0\n1\n2\n")
 
