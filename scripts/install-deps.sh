@@ -11,7 +11,7 @@ PACKAGES=(
   glslc glslang-tools
   # maths, geometry, imaging
   libglm-dev libopencv-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libopenmesh-dev libtinygltf-dev libopenimageio-dev openimageio-tools
+  libopenmesh-dev libtinygltf-dev libopenimageio-dev openimageio-tools libopenexr-dev
   nlohmann-json3-dev libimgui-dev
   # command line parsing
   libcli11-dev libfmt-dev
