@@ -8,6 +8,7 @@
 
 #include "app_state.h"
 #include "coif/core/log.h"
+#include "coif/pipeline/strand_accounting.h"
 #include "coif/imaging/image.h"
 #include "coif/project/project_io.h"
 #include "coif/render/image_io.h"
@@ -315,6 +316,10 @@ int App::run() {
     }
     if (auto latest = worker.latest(); latest && latest != snapshot) {
       snapshot = latest;
+      // The build's summary (where the strands went, each loss with its reason) in the status.
+      if (snapshot->outcome == session::UpdateOutcome::Done && snapshot->strands)
+        status(pipeline::describe_strands(pipeline::account_strands(
+            snapshot->reports, session.document().parameters.growth.strand_count)));
       if (snapshot->outcome == session::UpdateOutcome::Failed) status(snapshot->status.error().message, true);
     }
     if (auto wrote = autosave.tick(session, session::WallClock::now()); !wrote)

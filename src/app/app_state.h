@@ -29,6 +29,7 @@
 #include "coif/tools/orbit_camera.h"
 #include "coif/tools/stroke_tool.h"
 #include "coif/tools/template_tool.h"
+#include "coif/tools/tie_tool.h"
 #include "coif/tools/view2d.h"
 #include "coif/tools/volume_tool.h"
 #include "frame_choice.h"
@@ -44,7 +45,7 @@ inline constexpr int kSlotCount = 4;
 const char* slot_name(Slot s);
 
 /// What the left mouse button does in the views.
-enum class ToolMode { Sketch, Align, Volume, Template, Mask };
+enum class ToolMode { Sketch, Align, Volume, Template, Mask, Tie };
 
 /// A rectangle in ImGui (window) coordinates.
 struct Rect {
@@ -149,6 +150,8 @@ class App {
   void draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl);
   /// The Template tool's handles of the selected template in a view (axes red, green, blue).
   void draw_template_handles(const tools::ScreenProjection& projection, const Rect& r, ImDrawList* dl);
+  /// Every tie's ring, and the tie tool's handles while it is the tool (view3d.cpp).
+  void draw_ties(const tools::ScreenProjection& projection, const Rect& r, ImDrawList* dl);
   void photo_view_input(Slot slot, const Rect& r);
   /// Rebuilds the slot's hair-mask overlay when its view's edits or the brush stroke changed.
   void update_mask_overlay(Slot slot);
@@ -202,6 +205,7 @@ class App {
   tools::AlignTool align;
   tools::VolumeTool volume_tool;
   tools::TemplateTool template_tool;
+  tools::TieTool tie_tool;
   tools::MaskBrushTool mask_brush;
   tools::NavigationController navigation;
   std::array<tools::View2DController, 3> view2d_controls;

@@ -9,6 +9,8 @@
 
 #include "app_state.h"
 #include "coif/core/log.h"
+#include "coif/pipeline/strand_accounting.h"
+#include "coif/pipeline/stroke_use.h"
 #include "coif/session/file_dialog.h"
 
 namespace coif::app {
@@ -111,7 +113,7 @@ void App::draw_panel(const Rect& area) {
   int t = int(tool);
   // Logged when they move, like the views' layout: the end-to-end tests aim their clicks by it.
   std::string buttons;
-  const char* kToolNames[] = {"Sketch", "Align", "Volume", "Template", "Mask"};
+  const char* kToolNames[] = {"Sketch", "Align", "Volume", "Template", "Mask", "Tie"};
   for (int i = 0; i < int(std::size(kToolNames)); ++i) {
     // On one row while they fit the panel, else wrapped.
     const ImGuiStyle& st = ImGui::GetStyle();
@@ -163,6 +165,13 @@ void App::draw_panel(const Rect& area) {
     ImGui::RadioButton("Hermite (snaps)", &kind, 0); ImGui::SameLine();
     ImGui::RadioButton("Catmull-Rom", &kind, 1);
     so.new_stroke_kind = project::SplineKind(kind);
+    int role = int(so.new_stroke_role);
+    ImGui::RadioButton("guide stroke", &role, 0); ImGui::SameLine();
+    ImGui::RadioButton("part line (on the scalp)", &role, 1);
+    so.new_stroke_role = project::StrokeRole(role);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("A part line is drawn on the scalp; the hair falls away from it on either side. "
+                        "Guide strokes act only through the surfaces that connect them.");
     ImGui::Checkbox("snap new strokes to the hair flow", &so.new_stroke_snap);
     strokes.set_options(so);
     ImGui::TextWrapped("Click to add points, drag to move, Ctrl+click inserts, Delete removes, Enter ends, "
@@ -216,6 +225,39 @@ void App::draw_panel(const Rect& area) {
           apply(project::SetViewMask{v, hm}, true);
         }
       }
+      ImGui::PopID();
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Ties", tool == ToolMode::Tie ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+    ImGui::TextWrapped("A tie gathers the hair of its region through a ring (ponytails, buns); beyond it the "
+                       "hair follows its own surfaces. Tie tool: drag the centre to move it, the rim dot to "
+                       "size it; Delete removes it. The normal is the way the hair passes through.");
+    if (ImGui::Button("Add tie")) {
+      project::Tie t;
+      t.center = {0.0, 3.0, -12.0};  // the back of the canonical head, where a ponytail is tied
+      t.normal = {0.0, -0.6, -1.0};
+      t.radius = 1.5;
+      apply(tie_tool.add_tie(session.document(), t), true);
+      tool = ToolMode::Tie;
+    }
+    for (std::size_t i = 0; i < doc.ties.size(); ++i) {
+      ImGui::PushID(int(4000 + i));
+      if (ImGui::Selectable(fmt::format("tie {}", i + 1).c_str(), tie_tool.selected() == int(i))) {
+        tie_tool.select(int(i));
+        tool = ToolMode::Tie;
+      }
+      project::Tie t = doc.ties[i];
+      bool ch = ImGui::DragScalarN("centre cm", ImGuiDataType_Double, &t.center.x, 3, 0.05f);
+      ch |= ImGui::DragScalarN("normal", ImGuiDataType_Double, &t.normal.x, 3, 0.01f);
+      ch |= ImGui::DragScalar("radius cm", ImGuiDataType_Double, &t.radius, 0.02f);
+      const double n2 = t.normal.x * t.normal.x + t.normal.y * t.normal.y + t.normal.z * t.normal.z;
+      if (ch && t.radius > 0.0 && t.radius <= 20.0 && n2 > 1e-12) {
+        project::SetTies cmd{doc.ties};
+        cmd.ties[i] = t;
+        apply(std::move(cmd));
+      }
+      if (ImGui::IsItemDeactivatedAfterEdit()) session.seal();
       ImGui::PopID();
     }
   }
@@ -368,6 +410,13 @@ void App::draw_panel(const Rect& area) {
         if (r.runs > 0) ImGui::Text("%-9s %6.0f ms%s", std::string(pipeline::to_string(r.stage)).c_str(),
                                     r.seconds * 1000.0, r.ran_last_update ? "" : " (cached)");
       if (snapshot->strands) ImGui::Text("%zu strands", snapshot->strands->strand_count());
+      // Where the strands went and why (the build's summary line), and strokes that do nothing.
+      if (snapshot->strands)
+        ImGui::TextWrapped("%s", pipeline::describe_strands(pipeline::account_strands(
+                                      snapshot->reports, session.document().parameters.growth.strand_count))
+                                      .c_str());
+      for (const project::Problem& w : pipeline::unused_stroke_warnings(session.document()))
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.35f, 1.0f), "%s: %s", w.path.c_str(), w.message.c_str());
     }
   }
   ImGui::End();

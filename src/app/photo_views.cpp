@@ -517,6 +517,9 @@ void App::photo_view_input(Slot slot, const Rect& r) {
         res = volume_tool.handle(e, projection(), volume_bounds());
         if (!volume_tool.message().empty()) status(volume_tool.message());
         break;
+      case ToolMode::Tie:
+        res = tie_tool.handle(e, doc, projection());
+        break;
       case ToolMode::Template:
         res = template_tool.handle(e, doc, projection());
         break;

@@ -252,6 +252,7 @@ void App::draw_view3d_overlays(const Rect& r, ImDrawList* dl) {
         }
   }
   if (tool == ToolMode::Template) draw_template_handles(sp, r, dl);
+  draw_ties(sp, r, dl);
   if (renderer->busy() || (previewer && previewer->busy()))
     dl->AddText(ImVec2(r.max.x - 80, r.min.y + 4), IM_COL32(200, 200, 120, 255),
                 renderer->busy() ? "rendering" : "preview");
@@ -290,6 +291,8 @@ void App::view3d_input(const Rect& r) {
       if (!volume_tool.message().empty()) status(volume_tool.message());
     } else if (tool == ToolMode::Template) {
       res = template_tool.handle(e, session.document(), sp);
+    } else if (tool == ToolMode::Tie) {
+      res = tie_tool.handle(e, session.document(), sp);
     }
     if (!res.commands.empty()) apply_all(std::move(res.commands));
     if (e.type == tools::EventType::Release) session.seal();
@@ -310,6 +313,22 @@ void App::draw_template_handles(const tools::ScreenProjection& projection, const
       dl->AddLine(a, b, c, w);
       dl->AddCircleFilled(b, 4.5f, c);
     }
+  }
+}
+
+void App::draw_ties(const tools::ScreenProjection& projection, const Rect& r, ImDrawList* dl) {
+  const project::Document& doc = session.document();
+  auto at = [&](glm::dvec2 p) { return ImVec2(r.min.x + float(p.x), r.min.y + float(p.y)); };
+  for (std::size_t i = 0; i < doc.ties.size(); ++i) {
+    const bool selected = tool == ToolMode::Tie && tie_tool.selected() == int(i);
+    const ImU32 c = selected ? IM_COL32(255, 200, 60, 255) : IM_COL32(220, 170, 90, 170);
+    const auto ring = tie_tool.ring_px(doc, int(i), projection);
+    for (std::size_t k = 1; k < ring.size(); ++k) dl->AddLine(at(ring[k - 1]), at(ring[k]), c, selected ? 2.5f : 1.5f);
+  }
+  if (tool != ToolMode::Tie) return;
+  if (auto h = tie_tool.handles_px(doc, projection)) {
+    dl->AddCircleFilled(at(h->first), 5.0f, IM_COL32(240, 240, 240, 255));
+    dl->AddCircleFilled(at(h->second), 4.5f, IM_COL32(255, 200, 60, 255));
   }
 }
 

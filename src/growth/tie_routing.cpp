@@ -103,18 +103,27 @@ Result<TieRoutingStats> route_through_ties(Strands& strands, const head::HeadMod
     std::vector<glm::dvec3> path = combed_path(head, root, target, tie, o);
     const double to_tie = length_of(path);
     if (to_tie >= L) {
+      // Too short to reach the band: it lies combed toward the tie and ends on the way, as a
+      // short layer pulled back with the rest does (left as grown it would stand off the head).
       ++too_short;
-      return;
-    }
-    Follicle f;
-    f.normal = tie.normal;
-    f.point = target - go.root_offset * tie.normal;  // grow() starts root_offset along the normal
-    const auto beyond = grower.grow(f, L - to_tie);
-    if (beyond && beyond->points.size() >= 2) {
-      for (std::size_t k = 1; k < beyond->points.size(); ++k) path.emplace_back(beyond->points[k]);
-      ++routed;
+      std::vector<double> s(path.size(), 0.0);
+      for (std::size_t k = 1; k < path.size(); ++k) s[k] = s[k - 1] + glm::length(path[k] - path[k - 1]);
+      std::size_t end = 1;
+      while (end + 1 < path.size() && s[end] < L) ++end;
+      const double f = s[end] > s[end - 1] ? std::clamp((L - s[end - 1]) / (s[end] - s[end - 1]), 0.0, 1.0) : 1.0;
+      path[end] = glm::mix(path[end - 1], path[end], f);
+      path.resize(end + 1);
     } else {
-      ++ended;
+      Follicle f;
+      f.normal = tie.normal;
+      f.point = target - go.root_offset * tie.normal;  // grow() starts root_offset along the normal
+      const auto beyond = grower.grow(f, L - to_tie);
+      if (beyond && beyond->points.size() >= 2) {
+        for (std::size_t k = 1; k < beyond->points.size(); ++k) path.emplace_back(beyond->points[k]);
+        ++routed;
+      } else {
+        ++ended;
+      }
     }
     const int count = go.points_per_strand >= 2 ? go.points_per_strand : int(path.size());
     std::vector<glm::dvec3> res;

@@ -317,6 +317,7 @@ ToolResult StrokeTool::press(const InputEvent& e, const Document& doc, const Pho
     stroke.points = {*pending_, photo};
     stroke.kind = options_.new_stroke_kind;
     stroke.snap = options_.new_stroke_snap;
+    stroke.role = options_.new_stroke_role;
     pending_.reset();
     pending_view_ = -1;
     active_view_ = c.view;

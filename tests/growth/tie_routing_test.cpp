@@ -138,8 +138,20 @@ TEST(TieRouting, StrandsOfTheTiedRegionPassWithinTheRing) {
     for (const glm::vec3& q : p) ASSERT_FALSE(head_model().inside(glm::dvec3(q))) << "strand " << i;
   }
   EXPECT_EQ(stats->routed + stats->ended + stats->too_short, std::int64_t(tied));
+  // A strand too short for the tie lies combed toward it: within the offset of the head all
+  // along (none stands off the scalp), and no longer than it was.
+  for (std::size_t i = 0; i < after.strand_count(); ++i) {
+    if (!left[i] || ring_crossing(after, i, sc.ring) <= sc.ring.radius) continue;
+    double len = 0.0, before_len = 0.0;
+    const auto p = after.strand_positions(i);
+    const auto q = before.strand_positions(i);
+    for (std::size_t k = 1; k < p.size(); ++k) len += glm::length(glm::dvec3(p[k] - p[k - 1]));
+    for (std::size_t k = 1; k < q.size(); ++k) before_len += glm::length(glm::dvec3(q[k] - q[k - 1]));
+    EXPECT_LE(len, before_len + 0.05) << "strand " << i;
+    for (const glm::vec3& x : p) EXPECT_LT(head_model().closest(glm::dvec3(x)).distance, 2.5) << "strand " << i;
+  }
   // Every strand long enough to reach the tie passes through the ring.
-  EXPECT_EQ(passed, std::size_t(stats->routed + stats->ended)) << "tied " << tied;
+  EXPECT_GE(passed, std::size_t(stats->routed + stats->ended)) << "tied " << tied;
   EXPECT_GT(passed, tied * 9 / 10);
   EXPECT_LT(before_passed, tied / 4) << "without routing few would pass: the test can fail";
   EXPECT_GT(long_beyond, passed * 3 / 4) << "the hair goes on beyond the tie";

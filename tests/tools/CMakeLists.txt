@@ -8,6 +8,7 @@ coif_add_test(tools_tests
     selection_tool_test.cpp
     stroke_tool_test.cpp
     template_tool_test.cpp
+    tie_tool_test.cpp
     view2d_test.cpp
     volume_tool_test.cpp
   LIBS coif::tools coif::sketch coif::project coif::styling)

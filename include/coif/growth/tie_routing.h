@@ -14,8 +14,8 @@
 //      ends fixed, pushed out again after each), so it hugs the scalp without kinks;
 //   3. beyond the ring: the growth rule (StrandGrower) from the ring point for what is left of
 //      L, along the field (which the ring's cells hold along the normal, volume/tie_constraint.h).
-// A strand shorter than its path to the tie is left as grown (short layers fall out of a
-// ponytail); one whose continuation cannot grow (the ring in a wall, against the body) ends
+// A strand shorter than its path to the tie lies along that path and ends on the way (a short
+// layer combed back with the rest); one whose continuation cannot grow (the ring in a wall, against the body) ends
 // at the tie. Each strand is claimed by the first tie whose region holds it.
 #include <cstdint>
 #include <span>
@@ -39,7 +39,8 @@ struct TieRoutingOptions {
 struct TieRoutingStats {
   std::int64_t routed = 0;     ///< strands drawn through a tie and grown on beyond it
   std::int64_t ended = 0;      ///< drawn through a tie, could not grow on (end at the tie)
-  std::int64_t too_short = 0;  ///< in a tie's region but shorter than the path to it
+  std::int64_t too_short = 0;  ///< in a tie's region but shorter than the path to it (they
+                               ///< lie along the path and end on the way)
 };
 
 /// Routes the strands of `strands` (as grown, roots first) through `ties`; `members[k]` says

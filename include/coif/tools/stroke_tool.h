@@ -50,6 +50,8 @@ struct StrokeToolOptions {
   double drag_threshold_px = 3.0;     ///< a press moves its point only after this much motion
   project::SplineKind new_stroke_kind = project::SplineKind::Hermite;
   bool new_stroke_snap = true;
+  /// What new strokes are: guide strokes (woven into surfaces) or part lines on the scalp.
+  project::StrokeRole new_stroke_role = project::StrokeRole::Guide;
   Key toggle_kind_key = Key::K;
   int surface_samples = 16;           ///< Surface::samples of connect_selected()
 };
