@@ -3,6 +3,7 @@
 // the description and reported when ImGui says the edit ended (IsItemDeactivatedAfterEdit).
 #include "param_widgets.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <unordered_map>
 
@@ -124,6 +125,9 @@ ParamEdit param_widget(const ParamDesc& d, const ParamValue& current, const char
   const ImGuiID id = ImGui::GetID(text.c_str());
   const auto it = map.find(id);
   ParamValue work = it != map.end() ? it->second : current;
+  // Half the width for the value, half for the label with its unit ("points per strand"
+  // clipped at ImGui's default two thirds in the narrow panel).
+  ImGui::SetNextItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x * 0.5f));
   draw(d, text, work);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", param_tooltip(d).c_str());
   ParamEdit edit;
