@@ -511,7 +511,8 @@ std::vector<project::Problem> check_stage_inputs(const project::Document& doc) {
 #if COIF_PIPELINE_HAS_STYLING
   // The seed does not affect the checks; prepare_step's message names the step's field.
   for (std::size_t i = 0; i < doc.styling.size(); ++i)
-    if (auto prep = styling::prepare_step(doc.styling[i], i, 0); !prep)
+    if (!doc.styling[i].enabled) continue;  // a disabled step is not run, so it cannot fail
+    else if (auto prep = styling::prepare_step(doc.styling[i], i, 0); !prep)
       out.push_back({project::Severity::Error, prep.error().kind, "", prep.error().message});
 #else
   (void)doc;

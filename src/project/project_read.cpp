@@ -833,6 +833,8 @@ void read_step(Reader& r, const Json& j, const std::string& path, StylingStep& o
   o.params("params", out.params);
   o.optional_uint64("seed", out.seed);
   o.object("selection", out.selection, read_selection);
+  o.string("name", out.name);
+  o.boolean("enabled", out.enabled);
   out.extras = o.finish();
 }
 

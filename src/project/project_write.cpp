@@ -301,6 +301,9 @@ Json write(const StylingStep& s) {
   j["tool"] = s.tool;
   j["params"] = params(s.params);
   if (s.seed) j["seed"] = *s.seed;
+  // Written only when set, so files without them round-trip unchanged.
+  if (!s.name.empty()) j["name"] = s.name;
+  if (!s.enabled) j["enabled"] = false;
   j["selection"] = write(s.selection);
   put_extras(j, s.extras);
   return j;

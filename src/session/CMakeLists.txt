@@ -4,6 +4,7 @@
 find_package(Threads REQUIRED)
 coif_add_stage(session
   SOURCES edit_session.cpp autosave.cpp file_lock.cpp pipeline_worker.cpp export.cpp file_dialog.cpp
-  PUBLIC_DEPS coif::core coif::project coif::pipeline coif::growth coif::volume glm::glm
+          step_editor.cpp
+  PUBLIC_DEPS coif::core coif::project coif::pipeline coif::growth coif::volume coif::styling glm::glm
               Threads::Threads
   PRIVATE_DEPS coif::io coif::sketch coif::head fmt::fmt nlohmann_json::nlohmann_json)

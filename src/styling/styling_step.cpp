@@ -139,16 +139,19 @@ Status apply_styling_step(Strands& strands, const project::StylingStep& step, st
 
 Status apply_styling_steps(Strands& strands, std::span<const project::StylingStep> steps,
                            const ToolContext& ctx) {
-  std::vector<PreparedStep> prepared;
+  // Disabled steps are skipped, not removed: the others keep their index, so their derived
+  // seeds (and so their results) do not change when one is switched off.
+  std::vector<std::pair<std::size_t, PreparedStep>> prepared;
   prepared.reserve(steps.size());
   for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (!steps[i].enabled) continue;
     auto prep = prepare_step(steps[i], i, step_seed(steps[i], i, ctx));
     if (!prep) return prep.error();
-    prepared.push_back(std::move(*prep));
+    prepared.emplace_back(i, std::move(*prep));
   }
   Strands work = strands;
-  for (std::size_t i = 0; i < prepared.size(); ++i) {
-    COIF_TRY(run(work, prepared[i], i, ctx));
+  for (auto& [i, step] : prepared) {
+    COIF_TRY(run(work, step, i, ctx));
     // After every step, so the next tool starts from hair that lies outside the body.
     if (ctx.head) push_out_of_body(work, *ctx.head);
   }

@@ -485,6 +485,8 @@ struct StylingStep {
   Params params;                      ///< "params": the tool's own parameters
   std::optional<std::uint64_t> seed;  ///< "seed": overrides the seed derived for this step
   Selection selection;                ///< "selection"
+  std::string name;                   ///< "name": the artist's label ("" = shown as the tool's name)
+  bool enabled = true;                ///< "enabled": false keeps the step in the list but skips it
   Extras extras;
   bool operator==(const StylingStep&) const = default;
 };
