@@ -17,7 +17,7 @@ function(coif_add_shader_library target)
     add_custom_command(
       OUTPUT ${inc}
       COMMAND ${GLSLC} --target-env=vulkan1.2 -O -Werror -mfmt=num
-              -MD -MF ${dep} -I${CMAKE_CURRENT_SOURCE_DIR}
+              -MD -MF ${dep} -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/include
               -o ${inc} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       DEPFILE ${dep}

@@ -3,11 +3,15 @@
 coif_add_shader_library(coif_shaders SHADERS
   saxpy.comp
   hair.vert
-  hair_shadow.vert
   hair_fill.frag
   head.vert
   head.frag
   hair_resolve.comp
+  hair_project.comp
+  hair_tile_scan.comp
+  hair_tile_bin.comp
+  hair_raster.comp
+  hair_opacity.comp
   preview_lines_light.comp
   preview_lines_view.comp
   preview_triangles_light.comp

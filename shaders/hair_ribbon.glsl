@@ -1,17 +1,14 @@
-// Body of hair.vert (the view pass) and hair_shadow.vert (the key light's depth map, defines
-// COIF_HAIR_SHADOW_PASS). Camera-facing ribbons expanded from the strand points (vertex pulling, no line primitives):
+// Body of hair.vert (the linked-list path's view pass). Camera-facing ribbons expanded from the
+// strand points (vertex pulling, no line primitives):
 // vertex 2p and 2p+1 are the two sides of point p; the index buffer joins consecutive points
 // of a strand into two triangles. The ribbon is at least lens.w pixels wide (plus half a pixel
 // of margin each side for the edge falloff); the fragment shader turns real/drawn width into
 // coverage, as AMD TressFX does.
 // The view pass also looks up the key light's visibility here, once per strand point instead of
 // once per fragment (5x fewer lookups at typical densities; shadows vary slowly along a fibre).
-// The shadow pass must not: its own depth map is then the attachment being written.
 #include "hair_common.glsl"
-#ifndef COIF_HAIR_SHADOW_PASS
 #include "shadow_lookup.glsl"
 #include "hair_shading.glsl"
-#endif
 
 layout(push_constant) uniform Push { uint camera; } pc;
 
@@ -27,12 +24,8 @@ layout(location = 7) out float v_light;  // key light visibility in [0, 1]
 void main() {
   uint p = uint(gl_VertexIndex) >> 1;
   float side = (gl_VertexIndex & 1) == 0 ? -1.0 : 1.0;
-  uint info = point_info[p];
   vec4 P = points[p];
-  vec3 prev = (info & 1u) != 0u ? P.xyz : points[p - 1u].xyz;
-  vec3 next = (info & 2u) != 0u ? P.xyz : points[p + 1u].xyz;
-  vec3 T = next - prev;
-  T = dot(T, T) > 1e-20 ? normalize(T) : vec3(0.0, -1.0, 0.0);
+  vec3 T = point_tangent(p);
 
   CameraGPU c = frame.cam[pc.camera];
   vec4 clip = c.view_proj * vec4(P.xyz, 1.0);
@@ -56,18 +49,10 @@ void main() {
   v_edge_px = side * half_extent;
   v_half_px = 0.5 * drawn_px;
   v_coverage = drawn_px > 0.0 ? real_px / drawn_px : 0.0;
-  uint strand = info >> 2;
-  vec3 base = frame.counts.y != 0u ? point_color[p].rgb : frame.hair_color.rgb;
-  // Per-strand brightness variation breaks up the flat look of identical fibres.
-  float h = float(hash_u32(strand) & 0xffffu) / 65535.0;
-  v_color = base * (1.0 + frame.hair_params.w * (2.0 * h - 1.0));
+  v_color = fibre_base_color(p);
   v_segment = p;
-#ifdef COIF_HAIR_SHADOW_PASS
-  v_light = 1.0;
-#else
   v_light = key_light_visibility(P.xyz, 0.0);
   // Per-point shading (level of detail): the shading of a fibre depends only on its position
   // and tangent, which vary slowly along it, so the fragments interpolate it.
   if ((frame.counts.w & 1u) != 0u) v_color = shade_hair(P.xyz, T, v_color, v_light);
-#endif
 }

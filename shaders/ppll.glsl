@@ -3,6 +3,7 @@
 // the host learns how many nodes the frame needed.
 #ifndef COIF_PPLL_GLSL
 #define COIF_PPLL_GLSL
+#include "coif/render/hair_bindings.h"
 
 const uint kNull = 0xffffffffu;
 
@@ -14,8 +15,8 @@ struct Node {
   uint ba;      // packHalf2x16(shaded colour b, alpha)
 };
 
-layout(std430, set = 0, binding = 4) buffer Nodes { Node nodes[]; };
-layout(std430, set = 0, binding = 5) buffer Counter { uint node_count; };
-layout(set = 0, binding = 6, r32ui) uniform coherent uimage2D heads;
+layout(std430, set = 0, binding = COIF_BINDING_NODES) buffer Nodes { Node nodes[]; };
+layout(std430, set = 0, binding = COIF_BINDING_COUNTER) buffer Counter { uint node_count; };
+layout(set = 0, binding = COIF_BINDING_HEADS, r32ui) uniform coherent uimage2D heads;
 
 #endif

@@ -44,6 +44,7 @@ struct RenderOptions {
   std::string aov_out;
   bool no_head = false;
   bool no_shadows = false;
+  std::string raster = "ppll";
   bool validation = false;
 };
 
@@ -130,6 +131,9 @@ int run_render(const RenderOptions& o) {
   settings.width = width;
   settings.height = height;
   settings.shadow.enabled = !o.no_shadows;
+  auto raster = render::parse_raster_mode(o.raster);
+  if (!raster) return report(bad_input("--raster: " + raster.error().message));
+  settings.raster = *raster;
   if (built) render::apply_project_look(built->document().parameters.render, settings);
   if (!o.key_light.empty()) settings.key.position = {o.key_light[0], o.key_light[1], o.key_light[2]};
   if (Status ok = render::validate(settings); !ok) return report(ok.error());
@@ -188,6 +192,10 @@ void add_render_command(CLI::App& app, Action& r_action) {
       ->expected(3);
   cmd->add_flag("--no-head", o->no_head, "Draw the hair alone");
   cmd->add_flag("--no-shadows", o->no_shadows, "Skip the self-shadow pass");
+  cmd->add_option("--raster", o->raster,
+                  "How the hair is rasterised: ppll (the per-pixel linked list, default) or compute "
+                  "(screen tiles in compute passes)")
+      ->capture_default_str();
   cmd->add_flag("--validation", o->validation, "Enable the Khronos validation layer");
   cmd->callback([&r_action, o] { r_action = [o] { return run_render(*o); }; });
 }

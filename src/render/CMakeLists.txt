@@ -4,6 +4,7 @@
 coif_add_stage(render
   SOURCES vulkan_context.cpp vulkan_buffer.cpp vulkan_commands.cpp vulkan_compute.cpp
           vulkan_timestamps.cpp vulkan_info.cpp vulkan_image.cpp camera.cpp hair_renderer.cpp
+          hair_compute_raster.cpp
           image_io.cpp level_of_detail.cpp preview_renderer.cpp
   PUBLIC_DEPS coif::core coif::project coif_shaders Vulkan::Vulkan glm::glm
   PRIVATE_DEPS OpenImageIO::OpenImageIO fmt::fmt)

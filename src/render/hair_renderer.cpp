@@ -15,44 +15,10 @@
 #include "coif/render/vulkan_compute.h"
 #include "coif/render/vulkan_image.h"
 #include "coif/render/vulkan_timestamps.h"
+#include "hair_renderer_impl.h"
 
 namespace coif::render {
 namespace {
-
-// Mirrors CameraGPU and Frame in shaders/hair_common.glsl (std140: only vec4/mat4 members, so
-// the C++ layout is the same).
-struct CameraGPU {
-  glm::mat4 view_proj;
-  glm::vec4 eye;
-  glm::vec4 forward;
-  glm::vec4 viewport;
-  glm::vec4 lens;
-};
-struct FrameConstants {
-  CameraGPU cam[2];
-  glm::vec4 key_pos, key_color, fill_pos, fill_color, ambient;
-  glm::vec4 hair_color, spec1, spec2, hair_params, skin;
-  glm::vec4 shadow, shadow_params;
-  glm::vec4 model;
-  glm::uvec4 counts;
-};
-static_assert(sizeof(CameraGPU) == 128);
-static_assert(sizeof(FrameConstants) == 2 * 128 + 14 * 16);
-
-constexpr VkDeviceSize kNodeBytes = 20;  // struct Node in shaders/ppll.glsl
-constexpr VkDeviceSize kOutColorBytes = 16;  // per pixel: the resolve's float RGBA
-constexpr std::uint32_t kMaxK = 32;
-constexpr std::uint32_t kTimestampCount = 5;
-constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-constexpr VkFormat kHeadColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
-
-enum Binding : std::uint32_t {
-  kFrame, kPoints, kPointInfo, kPointColor, kNodes, kCounter, kHeads,
-  kShadowHead, kShadowHair, kHeadColor, kOutColor, kOutAov, kBindingCount
-};
-
-constexpr VkShaderStageFlags kAllStages =
-    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
 
 struct HeadVertex {
   glm::vec3 position;
@@ -118,6 +84,19 @@ const SrgbEncoder& srgb_encoder() {
 
 }  // namespace
 
+const char* to_string(RasterMode mode) {
+  return mode == RasterMode::LinkedList ? "ppll" : "compute";
+}
+
+Result<RasterMode> parse_raster_mode(std::string_view text) {
+  if (text == "compute") return RasterMode::Compute;
+  if (text == "ppll") return RasterMode::LinkedList;
+  return bad_input(fmt::format(
+      "raster mode '{}' is unknown: use 'compute' (tiles in compute passes, the default) or 'ppll' "
+      "(the per-pixel linked list, the reference)",
+      text));
+}
+
 Status validate(const RenderSettings& s) {
   if (s.width == 0 || s.height == 0)
     return bad_input(fmt::format("render settings: width x height = {} x {}: both must be at least 1",
@@ -138,8 +117,14 @@ Status validate(const RenderSettings& s) {
     if (s.shadow.map_size < 16 || s.shadow.map_size > 8192)
       return bad_input(fmt::format("render settings: shadow.map_size = {} must be in 16..8192",
                                    s.shadow.map_size));
-    if (!(s.shadow.fibre_spacing_cm > 0.0f) || !(s.shadow.absorption >= 0.0f))
-      return bad_input("render settings: shadow.fibre_spacing_cm must be > 0 and shadow.absorption >= 0");
+    if (s.shadow.opacity_map_size < 16 || s.shadow.opacity_map_size > 4096)
+      return bad_input(fmt::format("render settings: shadow.opacity_map_size = {} must be in 16..4096",
+                                   s.shadow.opacity_map_size));
+    if (!(s.shadow.self_bias_cm >= 0.0f) || !(s.shadow.absorption >= 0.0f) ||
+        !std::isfinite(s.shadow.self_bias_cm) || !std::isfinite(s.shadow.absorption))
+      return bad_input(fmt::format(
+          "render settings: shadow.self_bias_cm = {} and shadow.absorption = {} must be numbers >= 0",
+          s.shadow.self_bias_cm, s.shadow.absorption));
     if (s.shadow.pcf_radius > 4)
       return bad_input(fmt::format("render settings: shadow.pcf_radius = {} must be in 0..4",
                                    s.shadow.pcf_radius));
@@ -159,53 +144,15 @@ Status validate(const RenderSettings& s) {
         "render settings: hair.marschner_roughness = {} must be in (0, 1] and hair.marschner_shift "
         "= {} in [-0.5, 0.5] radians",
         s.hair.marschner_roughness, s.hair.marschner_shift));
+  if (s.raster != RasterMode::Compute && s.raster != RasterMode::LinkedList)
+    return bad_input(fmt::format("render settings: raster = {} is neither Compute (0) nor LinkedList (1)",
+                                 static_cast<std::uint32_t>(s.raster)));
   if (!(s.exposure > 0.0f) || !std::isfinite(s.exposure))
     return bad_input(fmt::format("render settings: exposure = {} must be a positive number", s.exposure));
   if (!finite3(s.key.position) || !finite3(s.fill.position))
     return bad_input("render settings: light positions must be finite");
   return {};
 }
-
-struct HairRenderer::Impl {
-  VulkanContext ctx;  // first member: destroyed last
-
-  UniqueDescriptorSetLayout set_layout;
-  UniqueDescriptorPool descriptor_pool;
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  UniquePipelineLayout layout;
-  UniqueRenderPass rp_depth, rp_head, rp_hair;
-  UniquePipeline pipe_shadow_head, pipe_shadow_hair, pipe_head, pipe_hair;
-  UniquePipeline pipe_resolve;
-  std::uint32_t resolve_k = 0;
-  UniqueSampler sampler;
-  TimestampQueries timestamps;
-  bool has_timestamps = false;
-
-  std::uint32_t shadow_size = 0, width = 0, height = 0;
-  Image2D shadow_head, shadow_hair, head_color, head_depth, heads;
-  UniqueFramebuffer fb_shadow_head, fb_shadow_hair, fb_head, fb_hair;
-
-  Buffer ubo, points, point_info, point_color, hair_indices, head_vertices, head_indices;
-  Buffer band_indices;  // the segments that reach the band being drawn (bands only)
-  Buffer nodes, counter, out_color, out_aov;
-  std::uint32_t node_capacity = 0;
-  // Hair fragments of the last frame and its size: a frame of the same size that needed bands
-  // starts with bands, without first drawing the whole frame only to count its fragments.
-  std::uint32_t last_fragments = 0, last_width = 0, last_height = 0;
-
-  Status init();
-  Result<UniqueRenderPass> make_render_pass(bool color, VkImageLayout depth_initial,
-                                            VkImageLayout depth_subpass, VkImageLayout depth_final,
-                                            bool load_depth);
-  Result<UniquePipeline> make_graphics_pipeline(const char* vert, const char* frag,
-                                                bool vertex_input, bool depth_write,
-                                                bool depth_bias, VkRenderPass rp);
-  Status ensure_resolve(std::uint32_t k);
-  Status ensure_targets(std::uint32_t w, std::uint32_t h, std::uint32_t s);
-  Status ensure_buffer(Buffer& b, VkDeviceSize bytes, VkBufferUsageFlags usage, MemoryUse use);
-  void write_descriptors();
-  Result<Image> render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
-};
 
 Result<UniqueRenderPass> HairRenderer::Impl::make_render_pass(bool color,
                                                               VkImageLayout depth_initial,
@@ -373,39 +320,54 @@ Status HairRenderer::Impl::init() {
         "the Vulkan device {} has no graphics queue: the hair renderer needs graphics and compute",
         ctx.device_name()));
   VkResult r;
-  const VkShaderStageFlags vfc = kAllStages;
-  const VkShaderStageFlags fc = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
-  const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  const VkDescriptorSetLayoutBinding bindings[kBindingCount] = {
-      {kFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vfc, nullptr},
-      {kPoints, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vfc, nullptr},
-      {kPointInfo, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vfc, nullptr},
-      {kPointColor, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vfc, nullptr},
-      {kNodes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fc, nullptr},
-      {kCounter, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, fc, nullptr},
-      {kHeads, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, fc, nullptr},
-      {kShadowHead, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, vf, nullptr},
-      {kShadowHair, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, vf, nullptr},
-      {kHeadColor, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-      {kOutColor, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-      {kOutAov, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+  // Every binding visible to every stage: the same set serves the graphics passes and the
+  // compute passes of both paths.
+  constexpr VkDescriptorType kUbo = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  constexpr VkDescriptorType kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  VkDescriptorSetLayoutBinding bindings[COIF_BINDING_COUNT];
+  auto bind = [&](std::uint32_t b, VkDescriptorType type) {
+    bindings[b] = {b, type, 1, kAllStages, nullptr};
   };
+  bind(COIF_BINDING_FRAME, kUbo);
+  bind(COIF_BINDING_POINTS, kSsbo);
+  bind(COIF_BINDING_POINT_INFO, kSsbo);
+  bind(COIF_BINDING_POINT_COLOR, kSsbo);
+  bind(COIF_BINDING_NODES, kSsbo);
+  bind(COIF_BINDING_COUNTER, kSsbo);
+  bind(COIF_BINDING_HEADS, kStorageImage);
+  bind(COIF_BINDING_SHADOW_HEAD, kTex);
+  bind(COIF_BINDING_OPACITY, kSsbo);
+  bind(COIF_BINDING_HEAD_COLOR, kTex);
+  bind(COIF_BINDING_OUT_COLOR, kSsbo);
+  bind(COIF_BINDING_OUT_AOV, kSsbo);
+  bind(COIF_BINDING_PROJECTED, kSsbo);
+  bind(COIF_BINDING_POINT_SHADE, kSsbo);
+  bind(COIF_BINDING_TILE_COUNT, kSsbo);
+  bind(COIF_BINDING_TILE_OFFSET, kSsbo);
+  bind(COIF_BINDING_TILE_LIST, kSsbo);
+  bind(COIF_BINDING_HEAD_DEPTH, kTex);
   VkDescriptorSetLayoutCreateInfo lci{};
   lci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-  lci.bindingCount = kBindingCount;
+  lci.bindingCount = COIF_BINDING_COUNT;
   lci.pBindings = bindings;
   VkDescriptorSetLayout sl = VK_NULL_HANDLE;
   r = vkCreateDescriptorSetLayout(ctx.device, &lci, nullptr, &sl);
   if (r != VK_SUCCESS) return vulkan_error("vkCreateDescriptorSetLayout", r);
   set_layout = UniqueDescriptorSetLayout(ctx.device, sl);
 
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3}};
+  // Two sets: the view's and the key light's (see set_light).
+  std::uint32_t counts[4] = {};
+  for (const auto& b : bindings)
+    ++counts[b.descriptorType == kUbo ? 0 : b.descriptorType == kSsbo ? 1 : b.descriptorType == kTex ? 2 : 3];
+  const VkDescriptorPoolSize sizes[] = {{kUbo, 2 * counts[0]},
+                                        {kSsbo, 2 * counts[1]},
+                                        {kTex, 2 * counts[2]},
+                                        {kStorageImage, 2 * counts[3]}};
   VkDescriptorPoolCreateInfo pci{};
   pci.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-  pci.maxSets = 1;
+  pci.maxSets = 2;
   pci.poolSizeCount = 4;
   pci.pPoolSizes = sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -415,10 +377,14 @@ Status HairRenderer::Impl::init() {
   VkDescriptorSetAllocateInfo ai{};
   ai.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
   ai.descriptorPool = pool;
-  ai.descriptorSetCount = 1;
-  ai.pSetLayouts = &sl;
-  r = vkAllocateDescriptorSets(ctx.device, &ai, &set);
+  const VkDescriptorSetLayout two[2] = {sl, sl};
+  ai.descriptorSetCount = 2;
+  ai.pSetLayouts = two;
+  VkDescriptorSet sets[2] = {};
+  r = vkAllocateDescriptorSets(ctx.device, &ai, sets);
   if (r != VK_SUCCESS) return vulkan_error("vkAllocateDescriptorSets", r);
+  set = sets[0];
+  set_light = sets[1];
 
   VkPushConstantRange range{kAllStages, 0, 16};
   VkPipelineLayoutCreateInfo plci{};
@@ -451,9 +417,6 @@ Status HairRenderer::Impl::init() {
   auto p0 = make_graphics_pipeline("head.vert", nullptr, true, true, true, rp_depth);
   if (!p0) return p0.error();
   pipe_shadow_head = std::move(*p0);
-  auto p1 = make_graphics_pipeline("hair_shadow.vert", nullptr, false, true, false, rp_depth);
-  if (!p1) return p1.error();
-  pipe_shadow_hair = std::move(*p1);
   auto p2 = make_graphics_pipeline("head.vert", "head.frag", true, true, false, rp_head);
   if (!p2) return p2.error();
   pipe_head = std::move(*p2);
@@ -480,6 +443,7 @@ Status HairRenderer::Impl::init() {
       has_timestamps = true;
     }
   }
+  COIF_TRY(init_compute());
   return ensure_buffer(ubo, sizeof(FrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                        MemoryUse::Upload);
 }
@@ -487,22 +451,9 @@ Status HairRenderer::Impl::init() {
 Status HairRenderer::Impl::ensure_resolve(std::uint32_t k) {
   if (pipe_resolve && resolve_k == k) return {};
   pipe_resolve.reset();
-  auto module = create_shader_module(ctx, "hair_resolve.comp");
-  if (!module) return module.error();
-  VkSpecializationMapEntry entry{0, 0, sizeof(std::uint32_t)};
-  VkSpecializationInfo spec{1, &entry, sizeof(std::uint32_t), &k};
-  VkComputePipelineCreateInfo cci{};
-  cci.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
-  cci.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-  cci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  cci.stage.module = *module;
-  cci.stage.pName = "main";
-  cci.stage.pSpecializationInfo = &spec;
-  cci.layout = layout;
-  VkPipeline p = VK_NULL_HANDLE;
-  VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &cci, nullptr, &p);
-  if (r != VK_SUCCESS) return vulkan_error("vkCreateComputePipelines for shaders/hair_resolve.comp", r);
-  pipe_resolve = UniquePipeline(ctx.device, p);
+  auto made = make_compute_pipeline("hair_resolve.comp", &k);
+  if (!made) return made.error();
+  pipe_resolve = std::move(*made);
   resolve_k = k;
   return {};
 }
@@ -550,21 +501,14 @@ Status HairRenderer::Impl::ensure_targets(std::uint32_t w, std::uint32_t h, std:
   };
   if (s != shadow_size) {
     fb_shadow_head.reset();
-    fb_shadow_hair.reset();
     const VkImageUsageFlags u =
         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     auto a = create_image_2d(ctx, s, s, kDepthFormat, u);
     if (!a) return a.error();
-    auto b = create_image_2d(ctx, s, s, kDepthFormat, u);
-    if (!b) return b.error();
     shadow_head = std::move(*a);
-    shadow_hair = std::move(*b);
     auto fa = framebuffer(rp_depth, {shadow_head.view.get()}, s, s);
     if (!fa) return fa.error();
-    auto fb = framebuffer(rp_depth, {shadow_hair.view.get()}, s, s);
-    if (!fb) return fb.error();
     fb_shadow_head = std::move(*fa);
-    fb_shadow_hair = std::move(*fb);
     shadow_size = s;
   }
   if (w != width || h != height) {
@@ -573,7 +517,9 @@ Status HairRenderer::Impl::ensure_targets(std::uint32_t w, std::uint32_t h, std:
     auto c = create_image_2d(ctx, w, h, kHeadColorFormat,
                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
     if (!c) return c.error();
-    auto d = create_image_2d(ctx, w, h, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+    // Sampled by the compute rasteriser, which tests the hair against the head itself.
+    auto d = create_image_2d(ctx, w, h, kDepthFormat,
+                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
     if (!d) return d.error();
     auto hp = create_image_2d(ctx, w, h, VK_FORMAT_R32_UINT,
                               VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
@@ -602,36 +548,44 @@ Status HairRenderer::Impl::ensure_targets(std::uint32_t w, std::uint32_t h, std:
 }
 
 void HairRenderer::Impl::write_descriptors() {
-  VkDescriptorBufferInfo buffers[kBindingCount]{};
-  VkDescriptorImageInfo images[kBindingCount]{};
-  VkWriteDescriptorSet writes[kBindingCount]{};
-  auto buf = [&](Binding b, const Buffer& buffer, VkDescriptorType type) {
-    buffers[b] = {buffer.buffer, 0, VK_WHOLE_SIZE};
-    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, b, 0, 1, type, nullptr,
-                 &buffers[b], nullptr};
-  };
-  auto img = [&](Binding b, const Image2D& image, VkImageLayout il, VkDescriptorType type) {
-    images[b] = {type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE ? VK_NULL_HANDLE : sampler.get(),
-                 image.view, il};
-    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, b, 0, 1, type, &images[b],
-                 nullptr, nullptr};
-  };
-  buf(kFrame, ubo, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
-  buf(kPoints, points, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  buf(kPointInfo, point_info, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  buf(kPointColor, point_color, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  buf(kNodes, nodes, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  buf(kCounter, counter, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  img(kHeads, heads, VK_IMAGE_LAYOUT_GENERAL, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
-  img(kShadowHead, shadow_head, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
-  img(kShadowHair, shadow_hair, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
-  img(kHeadColor, head_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
-  buf(kOutColor, out_color, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  buf(kOutAov, out_aov, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-  vkUpdateDescriptorSets(ctx.device, kBindingCount, writes, 0, nullptr);
+  for (const VkDescriptorSet target : {set, set_light}) {
+    const TileBins& bins = target == set ? view_bins : light_bins;
+    VkDescriptorBufferInfo buffers[COIF_BINDING_COUNT]{};
+    VkDescriptorImageInfo images[COIF_BINDING_COUNT]{};
+    VkWriteDescriptorSet writes[COIF_BINDING_COUNT]{};
+    auto buf = [&](std::uint32_t b, const Buffer& buffer, VkDescriptorType type) {
+      buffers[b] = {buffer.buffer, 0, VK_WHOLE_SIZE};
+      writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, target, b, 0, 1, type, nullptr,
+                   &buffers[b], nullptr};
+    };
+    auto img = [&](std::uint32_t b, const Image2D& image, VkImageLayout il, VkDescriptorType type) {
+      images[b] = {type == VK_DESCRIPTOR_TYPE_STORAGE_IMAGE ? VK_NULL_HANDLE : sampler.get(),
+                   image.view, il};
+      writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, target, b, 0, 1, type, &images[b],
+                   nullptr, nullptr};
+    };
+    constexpr VkDescriptorType kSsbo = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    constexpr VkDescriptorType kTex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    buf(COIF_BINDING_FRAME, ubo, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER);
+    buf(COIF_BINDING_POINTS, points, kSsbo);
+    buf(COIF_BINDING_POINT_INFO, point_info, kSsbo);
+    buf(COIF_BINDING_POINT_COLOR, point_color, kSsbo);
+    buf(COIF_BINDING_NODES, nodes, kSsbo);
+    buf(COIF_BINDING_COUNTER, counter, kSsbo);
+    img(COIF_BINDING_HEADS, heads, VK_IMAGE_LAYOUT_GENERAL, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE);
+    img(COIF_BINDING_SHADOW_HEAD, shadow_head, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kTex);
+    buf(COIF_BINDING_OPACITY, opacity, kSsbo);
+    img(COIF_BINDING_HEAD_COLOR, head_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kTex);
+    buf(COIF_BINDING_OUT_COLOR, out_color, kSsbo);
+    buf(COIF_BINDING_OUT_AOV, out_aov, kSsbo);
+    buf(COIF_BINDING_PROJECTED, bins.projected, kSsbo);
+    buf(COIF_BINDING_POINT_SHADE, point_shade, kSsbo);
+    buf(COIF_BINDING_TILE_COUNT, bins.tile_count, kSsbo);
+    buf(COIF_BINDING_TILE_OFFSET, bins.tile_offset, kSsbo);
+    buf(COIF_BINDING_TILE_LIST, bins.tile_list, kSsbo);
+    img(COIF_BINDING_HEAD_DEPTH, head_depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, kTex);
+    vkUpdateDescriptorSets(ctx.device, COIF_BINDING_COUNT, writes, 0, nullptr);
+  }
 }
 
 namespace {
@@ -812,12 +766,13 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   light.up = std::abs(light_dir.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
   light.ortho_half_height = radius;
   const std::uint32_t S = settings.shadow.enabled ? settings.shadow.map_size : 16;
+  const std::uint32_t O = settings.shadow.enabled ? settings.shadow.opacity_map_size : 16;
 
   FrameConstants fc{};
-  // A thinned groom (strand_density > 1) would leave gaps between its fibres in the light's
-  // first-fibre depth map, and light would leak through where the whole groom shadows: its
-  // fibres are drawn that much wider there (up to 8 texels), covering about the same texels.
-  fc.cam[0] = camera_constants(light, 1.0f, radius, 3.0f * radius, S, S,
+  // The light camera's viewport is the opacity map (the head's depth map only uses its matrix).
+  // A thinned groom (strand_density > 1) counts each fibre that many times there, and is drawn
+  // that much wider (up to 8 texels, less coverage each) so it covers about the same texels.
+  fc.cam[0] = camera_constants(light, 1.0f, radius, 3.0f * radius, O, O,
                                std::clamp(settings.strand_density, 1.0f, 8.0f));
   fc.cam[1] = camera_constants(camera, aspect, near_cm, far_cm, W, H, settings.min_ribbon_width_px);
   fc.key_pos = glm::vec4(settings.key.position, 1.0f);
@@ -831,15 +786,27 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   fc.spec2 = glm::vec4(hs.secondary_specular, hs.secondary_exponent);
   fc.hair_params = {hs.primary_shift, hs.secondary_shift, hs.diffuse, hs.color_variation};
   fc.skin = glm::vec4(settings.skin_color, settings.head_holdout ? 1.0f : 0.0f);
-  fc.shadow = {settings.shadow.fibre_spacing_cm, settings.shadow.absorption, 2.0f * radius,
+  fc.shadow = {settings.shadow.self_bias_cm, settings.shadow.absorption, 2.0f * radius,
                settings.shadow.enabled ? 1.0f : 0.0f};
-  fc.shadow_params = {settings.shadow.head_bias_cm, float(S), float(settings.shadow.pcf_radius), 0.0f};
+  fc.shadow_params = {settings.shadow.head_bias_cm, float(S), float(settings.shadow.pcf_radius), float(O)};
   fc.model = {settings.strand_density, static_cast<float>(static_cast<std::uint32_t>(settings.shading_model)),
               hs.marschner_roughness, hs.marschner_shift};
 
   // ---- Resources ----
-  COIF_TRY(ensure_resolve(settings.k_nearest));
+  const bool compute = settings.raster == RasterMode::Compute;
+  COIF_TRY(compute ? ensure_raster(settings.k_nearest) : ensure_resolve(settings.k_nearest));
   COIF_TRY(ensure_targets(W, H, S));
+  // The bins' lists start from the last frame's need (or about 3 tiles a segment) and grow when
+  // a frame needs more; the view's are only used by the compute path.
+  const std::uint32_t max_pairs = static_cast<std::uint32_t>(
+      std::min<VkDeviceSize>(ctx.properties.limits.maxStorageBufferRange / 4, 0xfffffff0u));
+  const std::uint32_t segments = static_cast<std::uint32_t>(hair_idx.size() / 6);
+  auto first_pairs = [&](const TileBins& b) {
+    return std::min(std::max(b.list_capacity, segments * 3 + 1024), max_pairs);
+  };
+  COIF_TRY(ensure_compute_buffers(pts.size(), O));
+  COIF_TRY(ensure_bins(light_bins, O, O, pts.size(), first_pairs(light_bins)));
+  COIF_TRY(ensure_bins(view_bins, W, H, pts.size(), compute ? first_pairs(view_bins) : 64));
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   auto upload_vector = [&](Buffer& b, const auto& v, VkBufferUsageFlags usage) -> Status {
     const VkDeviceSize bytes = v.size() * sizeof(v[0]);
@@ -876,6 +843,7 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
   out.height = H;
   const std::uint32_t head_index_count = static_cast<std::uint32_t>(scene.head_indices.size());
   const std::uint32_t hair_index_count = static_cast<std::uint32_t>(hair_idx.size());
+  const std::uint32_t point_count = static_cast<std::uint32_t>(pts.size());
   auto push = [&](VkCommandBuffer cmd, std::uint32_t which, std::uint32_t y0 = 0,
                   std::uint32_t y1 = 0) {
     const std::uint32_t pc[4] = {which, y0, y1, 0};
@@ -927,13 +895,16 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
       draw_head(cmd);
     }
     vkCmdEndRenderPass(cmd);
-    begin_pass(cmd, rp_depth, fb_shadow_hair, S, S, {&depth_clear, 1});
     if (settings.shadow.enabled && has_hair) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe_shadow_hair);
-      push(cmd, 0);
-      draw_hair(cmd);
+      record_bins(cmd, 0, point_count);
+      record_opacity_map(cmd);
+      record_bin_totals(cmd, true, false);
+    } else {
+      // No fibre on any light ray (the first depth NaN: nothing in front of anything).
+      vkCmdFillBuffer(cmd, opacity.buffer, 0, VK_WHOLE_SIZE, 0xffffffffu);
+      record_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                     VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_ACCESS_SHADER_READ_BIT);
     }
-    vkCmdEndRenderPass(cmd);
     stamp(cmd, 1);
     VkClearValue head_clears[2]{};
     head_clears[0].color = {{settings.background.r, settings.background.g, settings.background.b,
@@ -958,7 +929,7 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     empty.uint32[0] = 0xffffffffu;
     VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     vkCmdClearColorImage(cmd, heads.image, VK_IMAGE_LAYOUT_GENERAL, &empty, 1, &range);
-    vkCmdFillBuffer(cmd, counter.buffer, 0, 16, 0);
+    vkCmdFillBuffer(cmd, counter.buffer, 0, 4, 0);  // [1], [2]: the bins' totals
     record_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                    VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                    VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
@@ -987,17 +958,32 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     COIF_TRY(ensure_buffer(nodes, VkDeviceSize(nodes_wanted) * kNodeBytes,
                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::DeviceLocal));
     node_capacity = nodes_wanted;
-    fc.counts = {nodes_wanted, cols.empty() ? 0u : 1u, static_cast<std::uint32_t>(pts.size()),
+    fc.counts = {nodes_wanted, cols.empty() ? 0u : 1u, point_count,
                  settings.per_point_shading ? 1u : 0u};
     // The previous submission has finished (every submit waits), so the host may write.
     std::memcpy(ubo.mapped, &fc, sizeof fc);
     write_descriptors();
     return {};
   };
+  // counter[0]: the linked list's nodes; [1], [2]: the light's and the view's (tile, segment)
+  // pairs.
+  std::array<std::uint32_t, 4> counts{};
   auto read_count = [&]() -> Result<std::uint32_t> {
-    std::uint32_t count = 0;
-    COIF_TRY(download(ctx, counter, std::as_writable_bytes(std::span(&count, 1))));
-    return count;
+    COIF_TRY(download(ctx, counter, std::as_writable_bytes(std::span(counts))));
+    out.stats.light_pairs = counts[1];
+    out.stats.view_pairs = counts[2];
+    return counts[0];
+  };
+  // Grows a camera's bins when the frame needed more pairs than its list holds; true when the
+  // frame must be rendered again.
+  auto grow_bins = [&](TileBins& bins, std::uint32_t needed, std::uint32_t w,
+                       std::uint32_t h) -> Result<bool> {
+    if (needed <= bins.list_capacity || bins.list_capacity >= max_pairs) return false;
+    const std::uint64_t grown = std::min<std::uint64_t>(std::uint64_t(needed) + needed / 4 + 1024, max_pairs);
+    log::debug("hair renderer: {} tile pairs overflowed a list of {}; growing to {}", needed,
+               bins.list_capacity, grown);
+    COIF_TRY(ensure_bins(bins, w, h, pts.size(), static_cast<std::uint32_t>(grown)));
+    return true;
   };
   auto pass_times = [&]() -> std::vector<double> {
     if (!has_timestamps) return {};
@@ -1005,13 +991,52 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     return t && t->size() == kTimestampCount ? *t : std::vector<double>{};
   };
 
-  // Whole frame in one submission, growing the pool (and rendering again) while it can.
   std::uint32_t needed = 0;
   std::uint32_t attempts = 0;
   std::vector<double> t;
-  const bool start_banded = last_fragments > max_nodes && last_width == W && last_height == H;
+  if (compute) {
+    // The whole frame in one submission, again with longer lists while a list overflowed.
+    for (;;) {
+      COIF_TRY(use_pool(1));
+      COIF_TRY(submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+        begin_frame(cmd);
+        record_shadow_and_head(cmd);
+        if (has_hair) {
+          record_bins(cmd, 1, point_count);
+        } else {  // every tile empty
+          vkCmdFillBuffer(cmd, view_bins.tile_offset.buffer, 0, VK_WHOLE_SIZE, 0);
+          record_barrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+        }
+        stamp(cmd, 3);
+        record_raster(cmd);
+        stamp(cmd, 4);
+        if (has_hair) record_bin_totals(cmd, false, true);
+      }));
+      ++attempts;
+      COIF_TRY(read_count());
+      t = pass_times();
+      auto light_grew = grow_bins(light_bins, counts[1], O, O);
+      if (!light_grew) return light_grew.error();
+      auto view_grew = grow_bins(view_bins, counts[2], W, H);
+      if (!view_grew) return view_grew.error();
+      if (!*light_grew && !*view_grew) break;
+    }
+    const std::uint64_t lost = std::uint64_t(counts[1] > light_bins.list_capacity ? counts[1] - light_bins.list_capacity : 0) +
+                               (counts[2] > view_bins.list_capacity ? counts[2] - view_bins.list_capacity : 0);
+    if (lost > 0) {
+      out.stats.dropped_fragments = static_cast<std::uint32_t>(std::min<std::uint64_t>(lost, 0xffffffffu));
+      log::warning(
+          "hair renderer: the frame needs {} (tile, segment) pairs for the view and {} for the key "
+          "light, more than one buffer of {} holds ({} entries); {} segments were left out of "
+          "tiles: render fewer strands or a smaller image",
+          counts[2], counts[1], ctx.device_name(), max_pairs, lost);
+    }
+  }
+  // Whole frame in one submission, growing the pool (and rendering again) while it can.
+  const bool start_banded = !compute && last_fragments > max_nodes && last_width == W && last_height == H;
   if (start_banded) needed = last_fragments;
-  for (; !start_banded;) {
+  for (; !start_banded && !compute;) {
     COIF_TRY(use_pool(capacity));
     COIF_TRY(submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
       begin_frame(cmd);
@@ -1023,6 +1048,9 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     if (!count) return count.error();
     needed = *count;
     t = pass_times();
+    auto light_grew = grow_bins(light_bins, counts[1], O, O);
+    if (!light_grew) return light_grew.error();
+    if (*light_grew) continue;
     if (needed <= capacity || capacity >= max_nodes) break;
     if (needed > max_nodes) break;  // no pool holds it: bands below
     // Grow with a quarter of headroom so a slightly busier next frame fits too.
@@ -1039,7 +1067,7 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     out.stats.resolve_ms = (t[4] - t[3]) * 1e-6;
   }
 
-  if (needed > capacity || start_banded) {
+  if (!compute && (needed > capacity || start_banded)) {
     // Even the largest pool cannot hold the frame: draw and resolve it in horizontal bands,
     // each with the whole pool. The head and shadow images of the first submission stay. Bands
     // start even in height, sized from the whole frame's count with headroom for the uneven
@@ -1056,7 +1084,6 @@ Result<Image> HairRenderer::Impl::render(const Scene& scene, const Camera& camer
     // ribbon is at most half its drawn width plus the edge margin either side of the centre
     // line (and a pixel of slack for rounding). A segment with an end behind the eye plane
     // reaches every row.
-    const std::size_t segments = hair_idx.size() / 6;
     std::vector<float> seg_lo(segments), seg_hi(segments);
     {
       const glm::mat4& vp = fc.cam[1].view_proj;

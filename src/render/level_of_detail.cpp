@@ -99,6 +99,7 @@ RenderSettings interactive_settings(const RenderSettings& full, const LodState& 
   if (s.shadow.enabled) {
     // Small: the thinned fibres are drawn up to 8 texels wide there (strand_density).
     s.shadow.map_size = std::min<std::uint32_t>(full.shadow.map_size, 256);
+    s.shadow.opacity_map_size = std::min<std::uint32_t>(full.shadow.opacity_map_size, 128);
     s.shadow.pcf_radius = 0;
   }
   s.shading_model = ShadingModel::KajiyaKay;

@@ -185,6 +185,79 @@ TEST_F(HairRendererTest, AnOccluderInFrontOfTheKeyLightDarkensTheHair) {
   EXPECT_LT(l_lit, mean_hair_luminance(unshadowed));
 }
 
+// The deep opacity map counts the fibres really between a point and the key light: under a slab
+// of N layers of touching fibres (each layer covers the light's view once), the light reaching a
+// floor falls as exp(-N * absorption), however far apart the layers are. The hair is made too
+// faint for the camera (its fragments fall under the renderer's 1/1024 alpha floor) but still
+// casts its shadow, so the floor's brightness against the bare floor is the visibility.
+TEST_F(HairRendererTest, LightThroughASlabOfFibreLayersFallsWithTheirNumberWhateverTheSpacing) {
+  SphereMesh floor;
+  for (glm::vec3 corner : {glm::vec3(-8, 0, -8), glm::vec3(8, 0, -8), glm::vec3(8, 0, 8), glm::vec3(-8, 0, 8)}) {
+    floor.positions.push_back(corner);
+    floor.normals.push_back({0, 1, 0});
+  }
+  floor.indices = {0, 1, 2, 0, 2, 3};
+  const float radius = 0.05f, gap = 0.3f;
+  // Layers of fibres along x, side by side in z, `spacing` cm apart in height above the floor.
+  auto slab = [&](int layers, float spacing) {
+    Strands s;
+    for (int l = 0; l < layers; ++l)
+      for (int f = 0; f < 70; ++f) {
+        const float y = gap + spacing * float(l), z = -3.5f + 2.0f * radius * (float(f) + 0.5f);
+        std::vector<glm::vec3> pts;
+        for (int i = 0; i <= 12; ++i) pts.push_back({-4.0f + 8.0f * float(i) / 12.0f, y, z});
+        s.add_strand(pts, std::vector<float>(pts.size(), radius));
+      }
+    return s;
+  };
+  Camera cam;
+  cam.projection = Projection::Orthographic;
+  cam.eye = {0, 30, 0.01f};
+  cam.target = {0, 0, 0};
+  cam.up = {0, 0, -1};
+  cam.ortho_half_height = 8.0f;
+  RenderSettings s = small_settings(96, 96);
+  s.ambient = glm::vec3(0.0f);
+  s.fill.intensity = 0.0f;
+  s.key.position = {0, 40, 0};
+  s.hair.opacity = 0.0005f;  // invisible to the camera, opaque to the light's count
+  // The floor's mean linear brightness over the slab's middle (1.5 cm inside its edges).
+  auto floor_light = [&](const Image& img) {
+    double sum = 0.0;
+    int n = 0;
+    for (std::uint32_t y = 0; y < img.height; ++y)
+      for (std::uint32_t x = 0; x < img.width; ++x) {
+        const float wx = (float(x) + 0.5f) / float(img.width) * 16.0f - 8.0f;
+        const float wz = (float(y) + 0.5f) / float(img.height) * 16.0f - 8.0f;
+        if (std::abs(wx) > 2.5f || std::abs(wz) > 2.0f) continue;
+        sum += img.linear[(std::size_t(y) * img.width + x) * 4 + 1];
+        ++n;
+      }
+    return n ? sum / n : 0.0;
+  };
+  for (const RasterMode mode : {RasterMode::Compute, RasterMode::LinkedList}) {
+    s.raster = mode;
+    // The bare floor, framed and lit as with the slab (the scene's bounds set the light's box).
+    const Strands far_away = [&] {
+      Strands one;
+      const std::vector<glm::vec3> pts{{-4, gap, 7.5f}, {4, gap, 7.5f}};
+      one.add_strand(pts, std::vector<float>{radius, radius});
+      return one;
+    }();
+    const double bare = floor_light(render(make_scene(&far_away, &floor), cam, s));
+    ASSERT_GT(bare, 0.0);
+    for (const float spacing : {0.1f, 0.4f, 1.5f})
+      for (int layers = 1; layers <= 4; ++layers) {
+        const Strands hair = slab(layers, spacing);
+        const double lit = floor_light(render(make_scene(&hair, &floor), cam, s));
+        const double expected = std::exp(-double(layers) * s.shadow.absorption);
+        EXPECT_NEAR(lit / bare, expected, 0.1 * expected)
+            << layers << " layers " << spacing << " cm apart, " << to_string(mode) << ": visibility "
+            << lit / bare << ", exp(-N absorption) = " << expected;
+      }
+  }
+}
+
 // A holdout head (hair over a photo in the app) hides the hair behind it and leaves its own
 // pixels transparent; the hair in front is drawn as with a visible head.
 TEST_F(HairRendererTest, AHoldoutHeadHidesHairBehindItAndStaysTransparent) {

@@ -1,28 +1,30 @@
 #pragma once
-// The offscreen hair renderer (issue 5): strands as camera-facing ribbons with analytic
-// coverage (anti-aliasing), order-independent transparency through a per-pixel linked list
-// resolved into a K-buffer of the K nearest fragments plus a cheaply blended tail, approximated
-// deep shadows from a key light (the head casts and receives them), Kajiya-Kay shading with two
-// shifted specular lobes, and a Lambert-shaded head mesh.
+// The offscreen hair renderer (issues 5, 15): strands as camera-facing ribbons with analytic
+// coverage (anti-aliasing), order-independent transparency through a K-buffer of the K nearest
+// fragments plus a cheaply blended tail, deep opacity maps from a key light (the head casts and
+// receives its shadows too), Kajiya-Kay or Marschner shading, and a Lambert-shaded head mesh.
 //
 // Passes of one frame, all in one command buffer:
-//   1. shadow: depth of the head and, separately, of the hair from the key light (orthographic);
+//   1. shadow: the head's depth from the key light (orthographic), and the hair's deep opacity
+//      map in compute (shaders/hair_opacity.comp: the fibres counted along each light ray);
 //   2. head: the opaque head mesh into colour + depth (background where there is no head);
-//   3. hair fill: ribbons with early depth test against the head, no depth writes; every
-//      fragment is shaded (the key light's visibility is looked up per strand point in the
-//      vertex shader) and appended to its pixel's list;
-//   4. resolve (compute): K nearest sorted and blended, tail averaged, head image behind.
-// The node pool never drops fragments silently: when the frame needed more nodes than the pool
-// holds, the renderer grows the pool and renders again (up to maxStorageBufferRange); past
-// that it draws and resolves the hair in horizontal bands (scissor), each with the whole pool,
-// and only a single image row with more fragments than the pool is reported as dropped
-// (RenderStats::dropped_fragments and a warning). Level of detail for interactive frames:
-// coif/render/level_of_detail.h.
+//   3. hair, RasterMode::Compute: segments projected, binned to 8x8-pixel tiles
+//      and rasterised per tile in compute, each pixel keeping its K nearest fragments;
+//      RasterMode::LinkedList (the reference and the default): ribbons drawn by the graphics pipeline with early
+//      depth test against the head, every fragment shaded and appended to its pixel's list,
+//      then resolved in compute. Both blend the K nearest and average the tail the same way.
+// Nothing is dropped silently. Compute: the tile lists are sized from the last frame and,
+// when the frame needed more, grown and the frame rendered again. Linked list: the node pool
+// grows likewise up to maxStorageBufferRange; past that the hair is drawn and resolved in
+// horizontal bands (scissor), each with the whole pool, and only a single image row with more
+// fragments than the pool is reported as dropped (RenderStats::dropped_fragments and a
+// warning). Level of detail for interactive frames: coif/render/level_of_detail.h.
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -91,13 +93,30 @@ enum class ShadingModel : std::uint32_t {
 
 struct ShadowSettings {
   bool enabled = true;
-  std::uint32_t map_size = 1024;   ///< texels per side of the two light depth maps
-  /// Approximated deep shadows: (depth behind the first fibre) / fibre_spacing_cm fibres, each
-  /// transmitting exp(-absorption) of the key light.
-  float fibre_spacing_cm = 0.08f;
-  float absorption = 0.35f;
-  std::uint32_t pcf_radius = 1;    ///< (2r+1)^2 texel taps
+  std::uint32_t map_size = 1024;   ///< texels per side of the key light's depth map of the head
+  /// Texels per side of the key light's deep opacity map of the hair: per texel the first
+  /// fibre's depth and, in 8 depth intervals behind it, the fibres found there (count, mean
+  /// depth, spread), 64 bytes a texel; the hair's shadows are soft, so it is coarser than the
+  /// head's map (its cost follows the texels each segment reaches). The light reaching a point falls by exp(-absorption) per
+  /// fibre really between it and the light (a fibre's coverage of a texel counts that fraction).
+  std::uint32_t opacity_map_size = 256;
+  float absorption = 0.35f;        ///< per fibre in front (one fibre covering the texel: 1)
+  /// Depth behind a fibre before the fibres at that depth shadow a point (cm): a fibre does not
+  /// shadow itself across one texel or between neighbouring texels of the filter.
+  float self_bias_cm = 0.05f;
+  std::uint32_t pcf_radius = 1;    ///< (2r+1)^2 texel taps, in both maps
   float head_bias_cm = 0.05f;      ///< keeps the head from shadowing itself (acne)
+};
+
+/// How the hair's fragments are made.
+enum class RasterMode : std::uint32_t {
+  /// Compute passes: segments binned to 8x8-pixel tiles, each tile's pixels tested against
+  /// its segments with analytic coverage, the K nearest kept per pixel and the rest blended
+  /// order-independently; memory is the (tile, segment) pairs.
+  Compute = 0,
+  /// The graphics pipeline's ribbons into a per-pixel linked list, resolved by a compute pass
+  /// (the reference path; pool growth and bands as described at the top of this file).
+  LinkedList = 1,
 };
 
 struct RenderSettings {
@@ -123,6 +142,9 @@ struct RenderSettings {
   /// is the same as with one large enough pool.
   std::uint64_t max_node_bytes = 0;
   ShadingModel shading_model = ShadingModel::KajiyaKay;
+  /// The linked list stays the default: on lavapipe the compute rasteriser gives the same image
+  /// (RenderRegression.ComputeMatchesTheLinkedList) but is not yet faster (docs/benchmarks.md).
+  RasterMode raster = RasterMode::LinkedList;
   /// Fibres each drawn strand stands for, >= 1 (level of detail: 1 / strand fraction). A
   /// fragment's alpha a becomes 1 - (1 - a)^strand_density, the transmittance of that many
   /// fibres, so a thinned groom covers the pixels about as much as the whole one.
@@ -148,6 +170,8 @@ struct RenderStats {
   std::uint32_t dropped_fragments = 0;  ///< fragments that did not fit the largest pool
   std::uint32_t attempts = 0;           ///< renders needed (more than 1 after pool growth)
   std::uint32_t bands = 1;              ///< horizontal bands the hair was drawn in (pool too small)
+  /// RasterMode::Compute: (tile, segment) pairs binned for the view and for the key light.
+  std::uint32_t view_pairs = 0, light_pairs = 0;
   /// GPU time of the last attempt's passes, ms (0 without timestamps); with bands, the fill and
   /// resolve times are summed over the bands.
   double shadow_ms = 0.0, head_ms = 0.0, hair_fill_ms = 0.0, resolve_ms = 0.0, total_ms = 0.0;
@@ -169,8 +193,13 @@ struct Image {
 };
 
 /// Bad input naming the field for out-of-range settings (size 0, k_nearest outside 1..32,
-/// opacity outside (0, 1], non-positive fibre spacing, ...).
+/// opacity outside (0, 1], a negative self-shadow bias, ...).
 Status validate(const RenderSettings& settings);
+
+/// "compute" or "ppll" (what `coif render --raster` takes).
+const char* to_string(RasterMode mode);
+/// Parses "compute" or "ppll"; bad input naming both otherwise.
+Result<RasterMode> parse_raster_mode(std::string_view text);
 
 /// Stateful renderer: owns its Vulkan context, pipelines and buffers, and reuses them across
 /// frames (buffers and images grow or are recreated only when a frame needs other sizes).

@@ -1,6 +1,6 @@
 // Hair renderer frame time over the sphere head (issue 5, "Speed"):
-//   BM_RenderFrame/STRANDS/HEIGHT: full quality, 2k..100k wavy strands at 640x360, 1280x720 and
-//     1920x1080: wall time per frame (strand upload, all passes, read-back, 8-bit encoding) and
+//   BM_RenderFrame/STRANDS/HEIGHT/PATH: full quality, 2k..100k wavy strands at 640x360, 1280x720
+//     and 1920x1080, PATH 0 the compute rasteriser and 1 the linked list: wall time per frame (strand upload, all passes, read-back, 8-bit encoding) and
 //     the GPU time of each pass from timestamps, as counters (ms);
 //   (the 3D view's preview pass while the camera moves: tests/bench/render/preview_bench.cpp)
 // Pools and pipelines are warm: the first frame of each size is rendered before timing. Run by
@@ -14,6 +14,7 @@
 #include <memory>
 
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
 #include "coif/render/hair_renderer.h"
 #include "hair_test_scenes.h"
@@ -63,6 +64,7 @@ void BM_RenderFrame(benchmark::State& state) {
   }
   const Strands& h = hair(static_cast<int>(state.range(0)));
   RenderSettings s;
+  s.raster = state.range(2) == 0 ? RasterMode::Compute : RasterMode::LinkedList;
   s.height = static_cast<std::uint32_t>(state.range(1));
   s.width = s.height * 16 / 9;
   const Camera cam = orbit_camera(float(s.width) / float(s.height), 0.0f);
@@ -91,17 +93,21 @@ void BM_RenderFrame(benchmark::State& state) {
   state.counters["gpu_fill_ms"] = last.hair_fill_ms;
   state.counters["gpu_resolve_ms"] = last.resolve_ms;
   state.counters["gpu_total_ms"] = last.total_ms;
-  state.SetLabel(std::string(r->context().device_name()));
+  state.counters["view_pairs"] = double(last.view_pairs);
+  state.counters["light_pairs"] = double(last.light_pairs);
+  state.SetLabel(fmt::format("{} {}", to_string(s.raster), r->context().device_name()));
 }
-// Medians of 3 frames; 100k strands (tens of seconds a frame on lavapipe) one frame.
+// The last argument: 0 the compute rasteriser (the default), 1 the linked list (the reference),
+// in the same run. Medians of 3 frames; 100k strands one frame (tens of seconds on the linked
+// list on lavapipe).
 BENCHMARK(BM_RenderFrame)
-    ->ArgsProduct({{2000, 10000, 30000}, {360, 720, 1080}})
+    ->ArgsProduct({{2000, 10000, 30000}, {360, 720, 1080}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
 BENCHMARK(BM_RenderFrame)
-    ->ArgsProduct({{100000}, {360, 720, 1080}})
+    ->ArgsProduct({{100000}, {360, 720, 1080}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
