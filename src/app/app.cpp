@@ -5,6 +5,7 @@
 
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
+#include <imgui_internal.h>  // ClearActiveID: Escape leaves a text field
 
 #include "app_state.h"
 #include "coif/core/log.h"
@@ -104,10 +105,25 @@ void App::status(std::string text, bool error) {
   else log::info("{}", text);
   status_text = std::move(text);
   status_error = error;
+  status_source = error ? StatusSource::EditError : StatusSource::Note;
+  status_time = now_seconds();
+}
+
+void App::expire_status() {
+  // The line says what holds now: a note fades, an error stays until what it reports is gone.
+  const bool expired = status_source == StatusSource::Note && now_seconds() - status_time > kStatusSeconds;
+  const bool fixed = status_source == StatusSource::PipelineError && snapshot &&
+                     snapshot->outcome == session::UpdateOutcome::Done && snapshot->revision == session.revision();
+  if (!status_text.empty() && (expired || fixed)) {
+    status_text.clear();
+    status_error = false;
+    status_source = StatusSource::Note;
+  }
 }
 
 void App::apply(project::Command command, bool seal) {
   if (Status s = session.apply(std::move(command)); !s) status(s.error().message, true);
+  else if (status_source == StatusSource::EditError) status_text.clear(), status_error = false;
   if (seal) session.seal();
 }
 
@@ -174,6 +190,15 @@ void App::export_to(const std::filesystem::path& path) {
   if (!snapshot || !snapshot->strands) return status("nothing to export yet: the hair has not been grown", true);
   if (Status s = session::export_snapshot(*snapshot, path); !s) return status(s.error().message, true);
   status(fmt::format("exported {} strands to {}", snapshot->strands->strand_count(), path.string()));
+}
+
+void App::set_maximised(std::optional<Slot> slot) {
+  if (slot == maximised) return;
+  maximised = slot;
+  // Every view changes size: each frames the head again (as on open), not the region that
+  // happened to be at the old size's centre.
+  view2d_fitted = {false, false, false};
+  camera_framed = false;
 }
 
 void App::screenshot_view(Slot slot, const std::filesystem::path& path) {
@@ -320,13 +345,22 @@ int App::run() {
       if (snapshot->outcome == session::UpdateOutcome::Done && snapshot->strands)
         status(pipeline::describe_strands(pipeline::account_strands(
             snapshot->reports, session.document().parameters.growth.strand_count)));
-      if (snapshot->outcome == session::UpdateOutcome::Failed) status(snapshot->status.error().message, true);
+      if (snapshot->outcome == session::UpdateOutcome::Failed) {
+        status(snapshot->status.error().message, true);
+        status_source = StatusSource::PipelineError;
+      }
     }
     if (auto wrote = autosave.tick(session, session::WallClock::now()); !wrote)
       status(wrote.error().message, true);
 
+    expire_status();
     ui->new_frame();
     ImGuiIO& io = ImGui::GetIO();
+    // Escape leaves a text field (its shortcuts work again); ImGui alone keeps the focus.
+    if (io.WantTextInput && pressed(raw_events, GLFW_KEY_ESCAPE, 0)) {
+      ImGui::ClearActiveID();
+      ImGui::SetWindowFocus(nullptr);
+    }
     const float menu_h = ImGui::GetFrameHeight();
     const float status_h = ImGui::GetFrameHeight() + 4;
     const float panel_w = std::min(360.0f * std::max(1.0f, xs), io.DisplaySize.x * 0.4f);
@@ -375,6 +409,7 @@ int App::run() {
       dl->PushClipRect(r.min, r.max, true);
       if (Slot(s) == Slot::Perspective) draw_view3d_overlays(r, dl);
       else draw_photo_overlays(Slot(s), r, dl);
+      draw_feedback(Slot(s), r, dl);  // view_feedback.cpp
       dl->PopClipRect();
       const bool hot = mouse_owner ? *mouse_owner == Slot(s) : r.contains(io.MousePos);
       dl->AddRect(r.min, r.max, hot ? IM_COL32(230, 160, 60, 255) : IM_COL32(70, 70, 80, 255));
@@ -427,7 +462,7 @@ int App::run() {
         std::optional<Slot> hovered;
         for (int s = 0; s < kSlotCount; ++s)
           if (view_rects[s].contains(io.MousePos)) hovered = Slot(s);
-        maximised = maximised ? std::nullopt : hovered;
+        set_maximised(maximised ? std::nullopt : hovered);
       }
     }
     ui->end_frame();

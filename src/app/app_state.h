@@ -27,6 +27,8 @@
 #include "coif/tools/mask_brush.h"
 #include "coif/tools/navigation.h"
 #include "coif/tools/orbit_camera.h"
+#include "coif/tools/selection_set.h"
+#include "coif/tools/selection_tool.h"
 #include "coif/tools/stroke_tool.h"
 #include "coif/tools/template_tool.h"
 #include "coif/tools/tie_tool.h"
@@ -45,7 +47,7 @@ inline constexpr int kSlotCount = 4;
 const char* slot_name(Slot s);
 
 /// What the left mouse button does in the views.
-enum class ToolMode { Sketch, Align, Volume, Template, Mask, Tie };
+enum class ToolMode { Sketch, Align, Volume, Template, Mask, Select, Tie };
 
 /// A rectangle in ImGui (window) coordinates.
 struct Rect {
@@ -86,6 +88,7 @@ struct PendingLatency {
   std::uint64_t revision = 0;
   std::chrono::steady_clock::time_point released;
   std::optional<double> preview_ms;  ///< when the first (level-of-detail) frame showed the edit
+  const char* what = "stroke edit";  ///< how the log names the edit ("styling parameter change")
 };
 
 /// The in-app file browser (used when neither zenity nor kdialog is installed).
@@ -129,11 +132,15 @@ class App {
   void save_as(const std::filesystem::path& path);
   void export_to(const std::filesystem::path& path);
   void screenshot_view(Slot slot, const std::filesystem::path& path);
+  /// Maximises one view (nullopt: the four-view layout); the views frame the head again.
+  void set_maximised(std::optional<Slot> slot);
   void connect_selected();
   void set_photo(Slot slot, const std::filesystem::path& photo);
   void ask_path(const std::string& title, bool save, std::vector<std::string> extensions,
                 std::function<void(const std::filesystem::path&)> on_choose);
   void status(std::string text, bool error = false);
+  /// Clears the status line once its message no longer holds (see StatusSource).
+  void expire_status();
   int doc_view(Slot slot) const;  ///< the document view a photo slot shows, -1 when none
   project::ViewSide slot_side(Slot slot) const;
 
@@ -173,6 +180,35 @@ class App {
   /// Blends the slot's hair image over `out` (the composed photo, RGBA8, view size).
   void blend_photo_hair(Slot slot, ComposedView& out);
 
+  // ---- view_feedback.cpp
+  /// Why the hair shown is not the document's (an update running or failed), or nullopt.
+  std::optional<std::string> hair_out_of_date() const;
+  /// The out-of-date mark (3D view) and the cursor readout in cm (every view).
+  void draw_feedback(Slot slot, const Rect& r, ImDrawList* dl);
+
+  // ---- styling_panel.cpp: the Selection and Styling sections of the panel
+  void draw_selection_panel();
+  void draw_styling_panel();
+  /// Adds a step of `tool_id` on the current selection (or all the hair).
+  void add_styling_step(const std::string& tool_id, bool all_hair);
+  /// The current selection as a step stores it (selection_set.h).
+  project::Selection current_selection();
+  /// Records the last ImGui item's rectangle under `name`; log_anchors() logs them when they
+  /// moved ("anchors: name x y w h ..."): the end-to-end tests aim their clicks by them.
+  void anchor(const std::string& name);
+  void log_anchors();
+
+  // ---- selection_overlay.cpp: the hair selection tool in every view, its mask, its drawing
+  /// One event of the Select tool in a view with projection `sp` (photo views: orthographic).
+  void selection_input(Slot slot, const tools::InputEvent& e, const tools::ScreenProjection& sp);
+  /// The current selection over the shown strands (cached by selection version and strands);
+  /// nullptr when there is no hair or the selection cannot be evaluated.
+  const styling::Mask* selection_mask();
+  /// Selected strands highlighted and the shape being drawn, in any view.
+  void draw_selection(Slot slot, const tools::ScreenProjection& sp, const Rect& r, ImDrawList* dl);
+  /// Centre of the head's bounds (the near-side plane goes through it), cm.
+  glm::dvec3 head_center() const;
+
   // ---- view3d.cpp
   const ComposedView& view3d_pixels(const Rect& r, ImVec2 fb_scale);
   void draw_view3d_overlays(const Rect& r, ImDrawList* dl);
@@ -207,6 +243,15 @@ class App {
   tools::TemplateTool template_tool;
   tools::TieTool tie_tool;
   tools::MaskBrushTool mask_brush;
+  tools::SelectionTool selection_tool;
+  tools::SelectionSet hair_selection;  ///< the artist's current hair selection (not in the document)
+  struct SelectionCache {
+    std::uint64_t version = 0;
+    const Strands* strands = nullptr;
+    styling::Mask mask;
+    std::size_t count = 0;
+    std::string error;
+  } selection_cache;
   tools::NavigationController navigation;
   std::array<tools::View2DController, 3> view2d_controls;
   std::array<tools::View2D, 3> view2d;
@@ -269,6 +314,21 @@ class App {
   std::map<std::uint64_t, int> photo_request_slot;  ///< request id -> slot
 
   // UI state
+  struct CursorCache {  ///< the 3D readout's last ray cast (redone when cursor or camera move)
+    glm::dvec2 px{-1.0};
+    const void* mesh = nullptr;
+    tools::OrbitCamera camera;
+    std::optional<glm::dvec3> hit;
+  } cursor_cache;
+  /// Where the status line came from: a pipeline error clears when an update succeeds, an edit's
+  /// error when the next edit succeeds, a note after kStatusSeconds.
+  enum class StatusSource { Note, EditError, PipelineError } status_source = StatusSource::Note;
+  double status_time = 0;
+  static constexpr double kStatusSeconds = 8.0;
+  int open_step = -1;              ///< a step whose tree node opens next frame (just added)
+  std::string pending_step_tool;   ///< the tool waiting for "No hair selected"'s answer
+  std::map<std::string, std::string> anchors;
+  std::string last_anchors;
   std::string status_text;
   bool status_error = false;
   bool quit_requested = false, quit_confirmed = false;

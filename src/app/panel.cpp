@@ -19,8 +19,6 @@ namespace {
 constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
 
-const char* kTools[] = {"cut", "extend", "density", "resample", "wisps", "perturb", "curl"};
-
 // A styling step's or template's free-form parameters: one widget per value.
 bool edit_params(project::Params& params) {
   bool changed = false;
@@ -94,7 +92,7 @@ void App::draw_menu_bar() {
     ImGui::Separator();
     for (int s = 0; s < kSlotCount; ++s)
       if (ImGui::MenuItem(fmt::format("Maximise {}", slot_name(Slot(s))).c_str(), nullptr, maximised == Slot(s)))
-        maximised = maximised == Slot(s) ? std::nullopt : std::optional<Slot>(Slot(s));
+        set_maximised(maximised == Slot(s) ? std::nullopt : std::optional<Slot>(Slot(s)));
     ImGui::Separator();
     if (ImGui::MenuItem("Blender navigation", nullptr, preset == tools::NavigationPreset::Blender)) preset = tools::NavigationPreset::Blender;
     if (ImGui::MenuItem("Maya navigation", nullptr, preset == tools::NavigationPreset::Maya)) preset = tools::NavigationPreset::Maya;
@@ -113,7 +111,7 @@ void App::draw_panel(const Rect& area) {
   int t = int(tool);
   // Logged when they move, like the views' layout: the end-to-end tests aim their clicks by it.
   std::string buttons;
-  const char* kToolNames[] = {"Sketch", "Align", "Volume", "Template", "Mask", "Tie"};
+  const char* kToolNames[] = {"Sketch", "Align", "Volume", "Template", "Mask", "Select", "Tie"};
   for (int i = 0; i < int(std::size(kToolNames)); ++i) {
     // On one row while they fit the panel, else wrapped.
     const ImGuiStyle& st = ImGui::GetStyle();
@@ -121,6 +119,7 @@ void App::draw_panel(const Rect& area) {
     if (i > 0 && ImGui::GetItemRectMax().x + st.ItemSpacing.x + w <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
       ImGui::SameLine();
     ImGui::RadioButton(kToolNames[i], &t, i);
+    anchor(fmt::format("tool.{}", kToolNames[i]));
     const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
     buttons += fmt::format(" {} {:.0f} {:.0f} {:.0f} {:.0f}", kToolNames[i], a.x, a.y, b.x - a.x, b.y - a.y);
   }
@@ -129,6 +128,13 @@ void App::draw_panel(const Rect& area) {
     last_tool_buttons = buttons;
   }
   tool = ToolMode(t);
+
+  // With the Select tool, styling is what the artist does: its sections come first.
+  const bool styling_first = tool == ToolMode::Select;
+  if (styling_first) {
+    draw_selection_panel();  // styling_panel.cpp
+    draw_styling_panel();
+  }
 
   if (ImGui::CollapsingHeader("Photos", ImGuiTreeNodeFlags_DefaultOpen)) {
     for (int s = 0; s < 3; ++s) {
@@ -346,38 +352,9 @@ void App::draw_panel(const Rect& area) {
     if (fch && f.tolerance > 0 && f.tolerance < 1) apply(project::SetParameters{f}, true);
   }
 
-  if (ImGui::CollapsingHeader("Styling")) {
-    static int add_tool = 0;
-    ImGui::Combo("##tool", &add_tool, kTools, int(std::size(kTools)));
-    ImGui::SameLine();
-    if (ImGui::Button("Add step")) {
-      project::StylingStep st;
-      st.tool = kTools[add_tool];
-      apply(project::AddStylingStep{st}, true);
-    }
-    for (std::size_t i = 0; i < doc.styling.size(); ++i) {
-      ImGui::PushID(int(i) + 300);
-      project::StylingStep st = doc.styling[i];
-      if (ImGui::TreeNode(fmt::format("{}. {}", i + 1, st.tool).c_str())) {
-        if (edit_params(st.params)) apply(project::SetStylingStep{int(i), st}, true);
-        if (st.tool == "cut" && !st.params.count("feather")) {
-          // Not in the step yet (0, an exact cut): a slider adds it (styling/cut.h).
-          double feather = 0.0;
-          const double lo = 0.0, hi = 10.0;
-          if (ImGui::SliderScalar("feather (cm)", ImGuiDataType_Double, &feather, &lo, &hi, "%.2f") && feather > 0.0) {
-            st.params["feather"] = feather;
-            apply(project::SetStylingStep{int(i), st}, true);
-          }
-        }
-        if (ImGui::SmallButton("up") && i > 0) apply(project::MoveStylingStep{int(i), int(i) - 1}, true);
-        ImGui::SameLine();
-        if (ImGui::SmallButton("down") && i + 1 < doc.styling.size()) apply(project::MoveStylingStep{int(i), int(i) + 1}, true);
-        ImGui::SameLine();
-        if (ImGui::SmallButton("remove")) apply(project::RemoveStylingStep{int(i)}, true);
-        ImGui::TreePop();
-      }
-      ImGui::PopID();
-    }
+  if (!styling_first) {
+    draw_selection_panel();
+    draw_styling_panel();
   }
 
   if (ImGui::CollapsingHeader("Render")) {
@@ -419,6 +396,7 @@ void App::draw_panel(const Rect& area) {
         ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.35f, 1.0f), "%s: %s", w.path.c_str(), w.message.c_str());
     }
   }
+  log_anchors();
   ImGui::End();
 }
 

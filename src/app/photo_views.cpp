@@ -57,6 +57,7 @@ std::vector<tools::InputEvent> view_events(const Rect& r, const std::vector<RawE
       {GLFW_KEY_ESCAPE, tools::Key::Escape}, {GLFW_KEY_HOME, tools::Key::Home},
       {GLFW_KEY_A, tools::Key::A},           {GLFW_KEY_F, tools::Key::F},
       {GLFW_KEY_H, tools::Key::H},           {GLFW_KEY_K, tools::Key::K},
+      {GLFW_KEY_I, tools::Key::I},
       {GLFW_KEY_R, tools::Key::R},           {GLFW_KEY_S, tools::Key::S},
       {GLFW_KEY_X, tools::Key::X},           {GLFW_KEY_KP_0, tools::Key::Numpad0},
       {GLFW_KEY_KP_1, tools::Key::Numpad1},  {GLFW_KEY_KP_2, tools::Key::Numpad2},
@@ -170,9 +171,16 @@ std::optional<std::pair<glm::dvec2, glm::dvec2>> App::head_box(Slot slot) {
 }
 
 void App::fit_photo_view(Slot slot, const Rect& r) {
-  if (const auto box = head_box(slot))
-    tools::fit_head_box(view2d[int(slot)], glm::dvec2(r.width(), r.height()), box->first, box->second);
+  // Until the head is loaded there is nothing to frame: try again next frame (fitting the
+  // default view and calling it done left the torso framed after opening).
+  const auto box = head_box(slot);
+  if (!box) return;
+  tools::fit_head_box(view2d[int(slot)], glm::dvec2(r.width(), r.height()), box->first, box->second);
   view2d_fitted[int(slot)] = true;
+  // Where the view looks (the end-to-end tests turn head cm into clicks by it).
+  const tools::View2D& v = view2d[int(slot)];
+  log::info("view2d: {} center {:.3f} {:.3f} cm, {:.4f} px/cm, {:.0f}x{:.0f} px", slot_name(slot), v.center.x,
+            v.center.y, v.pixels_per_cm, r.width(), r.height());
 }
 
 const ComposedView& App::compose_photo_view(Slot slot, const Rect& r, ImVec2 fb) {
@@ -458,6 +466,7 @@ void App::draw_photo_overlays(Slot slot, const Rect& r, ImDrawList* dl) {
   if (tool == ToolMode::Template) {
     draw_template_handles(tools::screen_projection(v2, viewport, slot_view(slot)), r, dl);
   }
+  draw_selection(slot, tools::screen_projection(v2, viewport, slot_view(slot)), r, dl);
   if (auto band = volume_tool.rubber_band(); band && mouse_owner == slot) {
     const ImVec2 a(r.min.x + float(band->first.x), r.min.y + float(band->first.y));
     const ImVec2 b(r.min.x + float(band->second.x), r.min.y + float(band->second.y));
@@ -522,6 +531,9 @@ void App::photo_view_input(Slot slot, const Rect& r) {
         break;
       case ToolMode::Template:
         res = template_tool.handle(e, doc, projection());
+        break;
+      case ToolMode::Select:
+        selection_input(slot, e, projection());
         break;
       case ToolMode::Mask:
         res = mask_brush.handle(e, doc, photo_context(slot, r));

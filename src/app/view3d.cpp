@@ -146,8 +146,8 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
       const double ms = since(latency->released);
       if (!is_full && !latency->preview_ms) latency->preview_ms = ms;
       if (is_full) {
-        log::info("stroke edit to updated 3D view: {:.0f} ms at full quality, {:.0f} ms to the first "
-                  "preview ({} strands; the pipeline update took {:.0f} ms)", ms,
+        log::info("{} to updated 3D view: {:.0f} ms at full quality, {:.0f} ms to the first "
+                  "preview ({} strands; the pipeline update took {:.0f} ms)", latency->what, ms,
                   latency->preview_ms.value_or(ms), shown_strands->strand_count(),
                   snapshot ? snapshot->update_seconds * 1000.0 : 0.0);
         latency.reset();
@@ -252,6 +252,7 @@ void App::draw_view3d_overlays(const Rect& r, ImDrawList* dl) {
         }
   }
   if (tool == ToolMode::Template) draw_template_handles(sp, r, dl);
+  draw_selection(Slot::Perspective, sp, r, dl);  // selection_overlay.cpp
   draw_ties(sp, r, dl);
   if (renderer->busy() || (previewer && previewer->busy()))
     dl->AddText(ImVec2(r.max.x - 80, r.min.y + 4), IM_COL32(200, 200, 120, 255),
@@ -291,6 +292,8 @@ void App::view3d_input(const Rect& r) {
       if (!volume_tool.message().empty()) status(volume_tool.message());
     } else if (tool == ToolMode::Template) {
       res = template_tool.handle(e, session.document(), sp);
+    } else if (tool == ToolMode::Select) {
+      selection_input(Slot::Perspective, e, sp);  // selection_overlay.cpp
     } else if (tool == ToolMode::Tie) {
       res = tie_tool.handle(e, session.document(), sp);
     }

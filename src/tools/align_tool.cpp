@@ -114,10 +114,13 @@ ToolResult AlignTool::handle(const InputEvent& e, const project::Document& doc,
       a.landmarks.clear();
       switch (d.kind) {
         case DragKind::Translate: a.translation = d.start.translation + (head - d.press_head); break;
-        case DragKind::Scale:
-          a = scaled_about(d.start, d.press_head,
-                           std::pow(options_.drag_scale_per_px, d.press_px.y - e.position.y));
+        case DragKind::Scale: {
+          // By distance from the centre, not by vertical motion: a drag in any direction scales.
+          const double r0 = glm::length(d.press_head - d.pivot_head), r1 = glm::length(head - d.pivot_head);
+          if (r0 < 1e-6 || r1 < 1e-6) return {true, {}};
+          a = scaled_about(d.start, d.pivot_head, r1 / r0);
           break;
+        }
         case DragKind::Rotate: {
           const glm::dvec2 r0 = d.press_head - d.pivot_head, r1 = head - d.pivot_head;
           if (glm::length(r0) < 1e-9 || glm::length(r1) < 1e-9) return {true, {}};

@@ -18,3 +18,9 @@ add_test(NAME app.e2e_mask_brush
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_mask)
 set_tests_properties(app.e2e_mask_brush PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
   LABELS "e2e;gpu;slow")
+# Styling with the mouse (issue 14): lasso the fringe, cut it to 12 cm, add wisps, undo/redo, save.
+add_test(NAME app.e2e_style_fringe
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_style_fringe.sh $<TARGET_FILE:coif>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_style)
+set_tests_properties(app.e2e_style_fringe PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+  LABELS "e2e;gpu;slow")

@@ -86,15 +86,22 @@ TEST(AlignTool, DragTranslatesThePhotoWithTheCursor) {
   EXPECT_NEAR(d.views[0].alignment.scale, 0.1, 1e-12);
 }
 
-TEST(AlignTool, ShiftDragScalesAboutThePressPoint) {
-  project::Document d = test::two_view_document();
-  AlignTool t;
-  const glm::dvec2 s(120, 300);
-  const glm::dvec2 q = photo_under(d, s);
-  run(t, d, mouse_press(MB::Left, s, kShift));
-  run(t, d, mouse_move(s + glm::dvec2(0, -50), kShift));
-  EXPECT_NEAR(d.views[0].alignment.scale, 0.1 * std::pow(1.01, 50), 1e-12);
-  EXPECT_NEAR(glm::length(photo_under(d, s) - q), 0.0, 1e-9);
+TEST(AlignTool, ShiftDragScalesByTheDistanceFromThePhotoCentreInAnyDirection) {
+  const glm::dvec2 dirs[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.6, -0.8}};
+  for (const glm::dvec2 dir : dirs)
+    for (const double grow : {1.5, 0.6}) {
+      project::Document d = test::two_view_document();
+      AlignTool t;
+      const glm::dvec2 centre = photo_to_screen(kFront.view2d, kViewport, d.views[0].alignment, 0.5 * kPhotoSize);
+      const glm::dvec2 s = centre + 80.0 * dir;
+      const glm::dvec2 q = photo_under(d, s);
+      run(t, d, mouse_press(MB::Left, s, kShift));
+      run(t, d, mouse_move(centre + 80.0 * grow * dir, kShift));
+      EXPECT_NEAR(d.views[0].alignment.scale, 0.1 * grow, 1e-12) << dir.x << "," << dir.y;
+      // The centre stays; the grabbed photo point is under the cursor again.
+      EXPECT_NEAR(glm::length(photo_under(d, centre) - 0.5 * kPhotoSize), 0.0, 1e-9);
+      EXPECT_NEAR(glm::length(photo_under(d, centre + 80.0 * grow * dir) - q), 0.0, 1e-9);
+    }
 }
 
 TEST(AlignTool, CtrlDragRotatesAboutThePhotoCentre) {

@@ -5,7 +5,9 @@
 // drags write the numbers and drop the landmarks (which would otherwise win, sketch/alignment.h).
 //
 //   left drag ............ translate: the photo point under the cursor stays under it
-//   Shift+left drag ...... scale about the press point (drag up = larger, x1.01 per pixel)
+//   Shift+left drag ...... scale about the photo's centre by the cursor's distance from it over
+//                          the press point's, whichever way the drag goes (Blender's S): the
+//                          grabbed point follows the cursor's distance from the centre
 //   Ctrl+left drag ....... rotate about the photo's centre, following the cursor's angle
 //   Ctrl+wheel ........... scale about the cursor (x1.05 per step)
 //   landmark mode ........ click a photo point, then the head point it shows (head-view cm, on
@@ -26,7 +28,6 @@
 namespace coif::tools {
 
 struct AlignToolOptions {
-  double drag_scale_per_px = 1.01;
   double wheel_scale_per_step = 1.05;
 };
 
