@@ -296,6 +296,9 @@ class App {
   ComposedView view3d;
   render::RenderSettings render_settings;  ///< full-quality settings (project lights, colour)
   bool first_frame_reported = false, first_full_frame_reported = false;
+  int orbit_frames = 0;  ///< previews shown during the current camera move
+  double orbit_render_ms = 0;
+  std::chrono::steady_clock::time_point orbit_started, orbit_last;  ///< its first and last
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::optional<PendingLatency> latency;
 

@@ -123,6 +123,11 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
     const FrameRequest info = it->second;
     request_info.erase(it);
     if (!frame_choice.arrived(info.kind, info.key, current)) return;
+    if (moving && info.kind == FrameKind::Preview) {
+      orbit_last = std::chrono::steady_clock::now();
+      if (orbit_frames++ == 0) orbit_started = orbit_last;
+      orbit_render_ms += res.wall_ms;
+    }
     view3d_image = std::move(res.image);
     view3d_camera = info.camera;
     view3d_revision = info.revision;
@@ -144,7 +149,11 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
     }
     if (latency && view3d_revision >= latency->revision && shown_strands) {
       const double ms = since(latency->released);
-      if (!is_full && !latency->preview_ms) latency->preview_ms = ms;
+      if (!is_full && !latency->preview_ms) {
+        latency->preview_ms = ms;
+        log::info("{} to the first preview frame: {:.0f} ms ({} strands; the pipeline update took "
+                  "{:.0f} ms)", latency->what, ms, shown_strands->strand_count(), snapshot ? snapshot->update_seconds * 1000.0 : 0.0);
+      }
       if (is_full) {
         log::info("{} to updated 3D view: {:.0f} ms at full quality, {:.0f} ms to the first "
                   "preview ({} strands; the pipeline update took {:.0f} ms)", latency->what, ms,
@@ -191,6 +200,16 @@ const ComposedView& App::view3d_pixels(const Rect& r, ImVec2 fb) {
   }
   if (previewer)
     if (auto res = previewer->take()) receive(std::move(*res));
+  // When a camera move ends, how often the hair followed it (app_bench.sh reads this line).
+  if (!moving && orbit_frames > 0) {
+    const double s_moving = std::chrono::duration<double>(orbit_last - orbit_started).count();
+    if (orbit_frames > 1)
+      log::info("camera move: {} preview frames in {:.2f} s ({:.1f} per second, {:.0f} ms each to render, "
+                "{} strands at {}x{})", orbit_frames, s_moving, double(orbit_frames - 1) / std::max(s_moving, 1e-3),
+                orbit_render_ms / orbit_frames, shown_strands ? shown_strands->strand_count() : 0, w, h);
+    orbit_frames = 0;
+    orbit_render_ms = 0;
+  }
   if (auto res = renderer->take()) receive(std::move(*res));
   // Requests older than the newest answered one were superseded in their service.
   while (request_info.size() > 64) request_info.erase(request_info.begin());
@@ -252,8 +271,8 @@ void App::draw_view3d_overlays(const Rect& r, ImDrawList* dl) {
         }
   }
   if (tool == ToolMode::Template) draw_template_handles(sp, r, dl);
-  draw_selection(Slot::Perspective, sp, r, dl);  // selection_overlay.cpp
   draw_ties(sp, r, dl);
+  draw_selection(Slot::Perspective, sp, r, dl);  // selection_overlay.cpp
   if (renderer->busy() || (previewer && previewer->busy()))
     dl->AddText(ImVec2(r.max.x - 80, r.min.y + 4), IM_COL32(200, 200, 120, 255),
                 renderer->busy() ? "rendering" : "preview");
@@ -292,10 +311,10 @@ void App::view3d_input(const Rect& r) {
       if (!volume_tool.message().empty()) status(volume_tool.message());
     } else if (tool == ToolMode::Template) {
       res = template_tool.handle(e, session.document(), sp);
-    } else if (tool == ToolMode::Select) {
-      selection_input(Slot::Perspective, e, sp);  // selection_overlay.cpp
     } else if (tool == ToolMode::Tie) {
       res = tie_tool.handle(e, session.document(), sp);
+    } else if (tool == ToolMode::Select) {
+      selection_input(Slot::Perspective, e, sp);  // selection_overlay.cpp
     }
     if (!res.commands.empty()) apply_all(std::move(res.commands));
     if (e.type == tools::EventType::Release) session.seal();

@@ -383,6 +383,7 @@ Result<Image> PreviewRenderer::Impl::render(const Camera& camera, const RenderSe
     return status.error();
   }
   shadow_inputs = shadow_now;
+  stats.shadows_recomputed = new_shadow;
   if (timed) {
     auto ns = read_timestamps_ns(*ctx, *timestamps);
     if (ns) {

@@ -244,6 +244,32 @@ TEST_F(PreviewRendererTest, ImagesAreDeterministic) {
   EXPECT_GT(lit, a.rgba.size() / 4 / 5);
 }
 
+// The key light's visibility is kept between frames (it does not depend on the camera) and
+// recomputed when the light moves: a frame after a light move equals a frame of a fresh upload
+// with that light, and differs from the frame before the move.
+TEST_F(PreviewRendererTest, MovingTheLightRecomputesTheShadows) {
+  const testing::SphereMesh head = testing::make_sphere({0.0f, 0.0f, 0.0f}, 9.0f);
+  const Strands hair = testing::make_hair(testing::HairStyle::Straight, 1500, 9.0f, 3);
+  const Scene scene = testing::make_scene(&hair, &head);
+  RenderSettings s;
+  s.width = 200, s.height = 150;
+  Camera cam = frame_bounds(ViewPreset::Front, glm::vec3(-16, -30, -16), glm::vec3(16, 14, 16), 200.0f / 150.0f);
+  const Image before = render(scene, cam, s);
+  s.key.position = {-40.0f, 30.0f, -30.0f};
+  auto moved = preview_->render(cam, s);
+  ASSERT_TRUE(moved) << moved.error().message;
+  EXPECT_TRUE(preview_->stats().shadows_recomputed);
+  const Image fresh = render(scene, cam, s);
+  EXPECT_TRUE(moved->rgba == fresh.rgba);
+  EXPECT_FALSE(moved->rgba == before.rgba);
+  // A camera move alone reuses them and changes the image.
+  cam.eye.x += 5.0f;
+  auto turned = preview_->render(cam, s);
+  ASSERT_TRUE(turned);
+  EXPECT_FALSE(preview_->stats().shadows_recomputed);
+  EXPECT_FALSE(turned->rgba == fresh.rgba);
+}
+
 // A sheet of strands between the key light and a second sheet darkens it; alone, the second
 // sheet is lit as brightly as the first.
 TEST_F(PreviewRendererTest, HairInFrontOfTheLightShadowsHairBehindIt) {

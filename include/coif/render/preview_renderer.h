@@ -13,9 +13,13 @@
 // depth: a cheap stand-in for the full renderer's shadows); a resolve pass interpolates the
 // winner's colours at each pixel.
 //
-// Passes of one frame, one command buffer: clear; shadow map (hair lines, head triangles);
-// shade points and head vertices; view keys (hair lines, head triangles); resolve into the
-// 8-bit sRGB image read back by the host.
+// Passes of one frame, one command buffer: clear; when the scene or the light changed, the
+// shadow map (hair lines, head triangles, a 3x3 minimum so light does not leak between fibres
+// sparser than a texel) and the key light's visibility per point (kept while only the camera
+// moves); shade and project points and head vertices; view keys (hair lines, head triangles,
+// a plain read before each atomic); resolve into the 8-bit sRGB image read back by the host.
+// Compared with the full renderer: opaque 1-pixel fibres (no coverage, no transparency, so
+// thin hair looks denser), the fill light without highlights, no Marschner model.
 //
 // Usage:
 //   auto preview = PreviewRenderer::create(hair_renderer.context());  // borrows the device
@@ -39,10 +43,12 @@ struct PreviewSettings {
   float shadow_density = 4.375f;
   /// Light-depth bias, cm, so surfaces do not shadow themselves.
   float shadow_bias_cm = 0.1f;
-  /// Segments plus head triangles the pass keeps ids for: 2^21 leaves 11 bits of depth
-  /// (about 0.03 cm over a 60 cm scene). Strands with more points are drawn through every
-  /// k-th point (and their tips), k the smallest stride that fits.
-  std::uint32_t max_ids = 1u << 21;
+  /// Segments plus head triangles the pass keeps ids for: 2^20 leaves 12 bits of depth
+  /// (about 0.015 cm over a 60 cm scene). Strands with more points are drawn through every
+  /// k-th point (and their tips), k the smallest stride that fits: every strand stays, and a
+  /// frame's cost, which follows the point count, stays near that of 20k strands of 48 points
+  /// (30k such strands are drawn through every other point).
+  std::uint32_t max_ids = 1u << 20;
 };
 
 struct PreviewStats {
@@ -51,7 +57,11 @@ struct PreviewStats {
   std::uint32_t point_stride = 1;  ///< every k-th point of each strand, and its tip
   std::uint32_t triangles = 0;     ///< head triangles drawn
   std::uint32_t depth_bits = 0;    ///< bits of the quantized view depth in the pixel key
-  /// GPU time of the passes, ms (0 without timestamps).
+  /// The key light's shadow map and per-point visibility were made for this frame (the first
+  /// after set_scene() or a change of the light or the shadow settings); other frames reuse them.
+  bool shadows_recomputed = false;
+  /// GPU time of the passes, ms (0 without timestamps); shadow_ms is 0 on frames that reuse
+  /// the shadows.
   double shadow_ms = 0, shade_ms = 0, raster_ms = 0, resolve_ms = 0, total_ms = 0;
 };
 
