@@ -2,7 +2,8 @@
 # Builds the libFuzzer harnesses (tests/fuzz) with clang, ASan and UBSan in build-fuzz, then runs
 # each for SECONDS (default 60) on 1 core, one after the other, at the lowest CPU priority.
 # Seeds: tests/fuzz/seeds/<reader> (small valid files) and the bad-input corpus
-# (tests/hardening/corpus). New inputs go to build-fuzz/corpus/<harness>, crashes to
+# (tests/hardening/corpus), plus tests/fuzz/corpus/<harness> (earlier sessions' corpora,
+# minimized). New inputs go to build-fuzz/corpus/<harness>, crashes to
 # build-fuzz/crashes/<harness>. Every run appends a row to tests/fuzz/runs.tsv (the ledger of
 # fuzzing time across sessions; `scripts/fuzz.sh --totals` sums it). Exits non-zero when a
 # harness crashed.
@@ -51,8 +52,12 @@ for h in "${harnesses[@]}"; do
   dirs=()
   for s in ${seeds[$h]}; do dirs+=("$corpus/$s"); done
   [ -d "$root/tests/fuzz/seeds/$reader" ] && dirs+=("$root/tests/fuzz/seeds/$reader")
+  # What earlier sessions found, minimized (-merge=1) and kept where small.
+  [ -d "$root/tests/fuzz/corpus/$h" ] && dirs+=("$root/tests/fuzz/corpus/$h")
   echo "== $h: $seconds s"
-  crashes_before=$(ls "$out/crashes/$h" | wc -l)
+  # slow-unit-* files are libFuzzer's notes on slow inputs, not findings.
+  findings() { ls "$out/crashes/$h" | grep -c -E '^(crash|leak|oom|timeout)-' || true; }
+  crashes_before=$(findings)
   # -rss_limit_mb: a reader that allocates what a hostile header declares is a finding too.
   started=$SECONDS
   set +e
@@ -66,7 +71,7 @@ for h in "${harnesses[@]}"; do
   rc=$?
   set -e
   grep -E "^Done|stat::number_of_executed_units|stat::new_units_added|ERROR|SUMMARY" "$out/$h.log" || true
-  crashes=$(( $(ls "$out/crashes/$h" | wc -l) - crashes_before ))
+  crashes=$(( $(findings) - crashes_before ))
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$out/$h.log" | tail -1)
   ran=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$out/$h.log" | tail -1)
   # A crashed run prints no "Done": its wall time counts instead.
