@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <fmt/format.h>
@@ -108,9 +109,21 @@ bool is_supported_mesh_extension(const std::filesystem::path& path) {
 // (std::bad_alloc on 10^11 vertices, found by the bad-input corpus), and a "property" line
 // before any "element" line writes through an empty list (a segfault, found by fuzz_head). So
 // the header is checked first: "ply", a format line, then only comment, obj_info, element and
-// property lines (each property after an element) up to end_header; every element count within
-// what the file can hold (each vertex or face takes at least 2 bytes, ASCII or binary).
+// property lines (each property after an element) up to end_header, every line with exactly the
+// words the format defines (OpenMesh looped forever, printing, on "format ascii element vertex
+// 1": found by fuzz_head); every element count within what the file can hold (each vertex or
+// face takes at least 2 bytes, ASCII or binary).
 namespace {
+bool is_ply_type(const std::string& t) {
+  static const char* const kTypes[] = {"char",  "uchar",  "short", "ushort",  "int",
+                                       "uint",  "float",  "double", "int8",   "uint8",
+                                       "int16", "uint16", "int32", "uint32", "float32",
+                                       "float64"};
+  for (const char* k : kTypes)
+    if (t == k) return true;
+  return false;
+}
+
 Status check_ply_header(const std::filesystem::path& path, std::uintmax_t size) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
@@ -124,9 +137,10 @@ Status check_ply_header(const std::filesystem::path& path, std::uintmax_t size) 
   while (n < 10000 && std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
+    std::istringstream in_line(line);
+    std::vector<std::string> words;
+    for (std::string w; in_line >> w;) words.push_back(w);
+    const std::string keyword = words.empty() ? std::string() : words[0];
     if (n == 1) {
       if (keyword != "ply") return bad("the first line must be \"ply\"");
       continue;
@@ -134,22 +148,33 @@ Status check_ply_header(const std::filesystem::path& path, std::uintmax_t size) 
     if (keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "end_header") {
       if (!format) return bad("end_header before the format line");
+      if (words.size() != 1) return bad("end_header must stand alone on its line");
       return {};
     }
     if (keyword == "format") {
-      std::string encoding;
-      words >> encoding;
+      const std::string encoding = words.size() > 1 ? words[1] : "";
       if (encoding != "ascii" && encoding != "binary_little_endian" &&
           encoding != "binary_big_endian")
         return bad("the format must be ascii, binary_little_endian or binary_big_endian");
+      if (words.size() != 3 || words[2] != "1.0")
+        return bad("the format line must read \"format " + encoding + " 1.0\"");
       format = true;
       continue;
     }
     if (!format) return bad("expected the format line (\"format ascii 1.0\") after \"ply\"");
     if (keyword == "element") {
-      std::string name;
-      double count = 0;
-      if (!(words >> name >> count)) return bad("an element line needs a name and a count");
+      std::size_t used = 0;
+      double count = -1;
+      if (words.size() == 3) {
+        try {
+          count = std::stod(words[2], &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+      }
+      if (words.size() != 3 || used != words[2].size())
+        return bad("an element line is \"element NAME COUNT\"");
+      const std::string& name = words[1];
       if (count < 0 || count * 2 > static_cast<double>(size))
         return bad_input(fmt::format("{}: the PLY header declares {:.0f} {} elements, more than "
                                      "a file of {} bytes can hold: the file is truncated or "
@@ -160,6 +185,11 @@ Status check_ply_header(const std::filesystem::path& path, std::uintmax_t size) 
     }
     if (keyword == "property") {
       if (!element) return bad("a property before any element line");
+      const bool scalar = words.size() == 3 && is_ply_type(words[1]);
+      const bool list = words.size() == 5 && words[1] == "list" && is_ply_type(words[2]) &&
+                        is_ply_type(words[3]);
+      if (!scalar && !list)
+        return bad("a property line is \"property TYPE NAME\" or \"property list TYPE TYPE NAME\"");
       continue;
     }
     return bad(fmt::format("unknown keyword \"{}\"", keyword.substr(0, 40)));

@@ -251,6 +251,8 @@ def heads():
     # Found by fuzz_head: OpenMesh's OFF reader reserved 11 GB for a header without counts.
     put("head", "off_no_counts.off", "OFF v 8 00\n")
     put("head", "off_count_lies.off", "OFF\n100000000 1 0\n0 0 0\n")
+    # Found by fuzz_head: OpenMesh's PLY reader looped forever on a format line that runs on.
+    put("head", "ply_format_runs_on.ply", "ply\nformat ascii element vertex 1\nend_header\n0\n")
     put("head", "ply_unknown_keyword.ply",
         "ply\nformat ascii 1.0\nelemnt vertex 3\nproperty float x\nend_header\n0\n1\n2\n")
 
