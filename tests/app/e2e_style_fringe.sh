@@ -49,8 +49,12 @@ wait_log 'added .*Cut acting on' 30
 wait_title ' - ready$' 120
 n=$(python3 -c "import json; print(len(json.load(open('$project'))['styling']) + 1)")
 mark; click_anchor "step$n.length"
-sleep 0.5; xdotool key ctrl+a; xdotool type --delay 100 "12"; xdotool key Return
-wait_log ': length = 12' 30
+# Keys held across frames: Dear ImGui 1.86 samples key state once a frame, so a press and
+# release between two (slow) frames would be lost to the text field.
+hold() { xdotool keydown "$1"; sleep 0.6; xdotool keyup "$1"; sleep 0.3; }
+sleep 1; xdotool keydown ctrl; hold a; xdotool keyup ctrl
+xdotool type --delay 150 "12"; sleep 0.3; hold Return
+wait_log ': length = 12' 90
 wait_title ' - ready$' 120
 mark; click_anchor add.wisps
 wait_log 'added .*Wisps acting on' 30

@@ -61,5 +61,6 @@ wait_log() {
     kill -0 $app 2>/dev/null || { echo "the app exited early:"; cat "$applog"; exit 1; }
     sleep 0.25
   done
-  echo "timed out waiting for the log to say '$1'"; grep -v anchors: "$applog" | tail -20; exit 1
+  import -window root "$(dirname "$applog")/timeout.png" 2>/dev/null || true
+  echo "timed out waiting for the log to say '$1' (screen: timeout.png)"; grep -v anchors: "$applog" | tail -20; exit 1
 }
