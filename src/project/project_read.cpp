@@ -567,7 +567,7 @@ void read_depth(Reader& r, const Json& j, const std::string& path, DepthOverride
   Obj o(r, j, path);
   if (!o) return;
   o.integer("point", out.point, limits::kIndex, Required);
-  o.integer("view", out.view, limits::kIndex, Required);
+  o.integer("view", out.view, limits::kIndex);  // optional: a record, see DepthOverride
   o.number("depth", out.depth, Required);
   out.extras = o.finish();
 }

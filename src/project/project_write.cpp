@@ -95,7 +95,7 @@ Json write(const Stroke& s) {
   for (const DepthOverride& d : s.depths) {
     Json e = Json::object();
     e["point"] = d.point;
-    e["view"] = d.view;
+    if (d.view >= 0) e["view"] = d.view;  // -1: not said
     e["depth"] = d.depth;
     put_extras(e, d.extras);
     depths.push_back(std::move(e));

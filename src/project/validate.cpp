@@ -223,7 +223,9 @@ void check_views(Checker& c, const Document& d) {
                                                "point, found point {} after point {}",
                                                o.point, previous));
         previous = std::max(previous, o.point);
-        if (o.view < 0 || static_cast<std::size_t>(o.view) >= nviews)
+        if (o.view == -1) {
+          // not said: the depth alone decides (DepthOverride)
+        } else if (o.view < 0 || static_cast<std::size_t>(o.view) >= nviews)
           c.fail(key(dp, "view"), fmt::format("expected a view index from 0 to {}, found {}",
                                               nviews - 1, o.view));
         else if (static_cast<std::size_t>(o.view) == vi)

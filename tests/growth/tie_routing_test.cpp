@@ -23,14 +23,7 @@
 namespace coif::growth {
 namespace {
 
-const head::HeadModel& head_model() {
-  static const auto h = [] {
-    auto m = coif::test::make_cached_canonical_head();
-    EXPECT_TRUE(m) << m.error().message;
-    return std::make_unique<head::HeadModel>(std::move(*m));
-  }();
-  return *h;
-}
+const head::HeadModel& head_model() { return coif::test::cached_canonical_head(); }
 
 struct TiedScene {
   volume::TieRing ring;

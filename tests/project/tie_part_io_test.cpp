@@ -89,3 +89,30 @@ TEST(TieIo, SetTiesIsUndoneAndDirtiesTheVolume) {
 
 }  // namespace
 }  // namespace coif::project
+
+namespace coif::project {
+namespace {
+
+// A depth override's "view" only records where it was set (the depth is along the stroke's own
+// axis), so a file may leave it out; one that names a view is still checked.
+TEST(DepthOverrideIo, TheViewIsOptionalAndOnlyWrittenWhenSaid) {
+  Document d = test::sample_document();
+  ASSERT_FALSE(d.views[0].strokes.empty());
+  DepthOverride o;
+  o.point = 0;
+  o.depth = 3.5;
+  d.views[0].strokes[0].depths = {o};
+  const std::string text = to_json(d);
+  auto back = parse_project(text);
+  ASSERT_TRUE(back.has_value()) << back.error().message;
+  EXPECT_EQ(back->views[0].strokes[0].depths[0].view, -1);
+  EXPECT_EQ(back->views[0].strokes[0].depths[0].depth, 3.5);
+  EXPECT_EQ(to_json(*back), text);
+  d.views[0].strokes[0].depths[0].view = 0;  // the stroke's own view: refused
+  auto bad = parse_project(to_json(d), "hair.coif");
+  ASSERT_FALSE(bad.has_value());
+  EXPECT_NE(bad.error().message.find("depths[0].view"), std::string::npos) << bad.error().message;
+}
+
+}  // namespace
+}  // namespace coif::project

@@ -124,7 +124,10 @@ enum class SplineKind {
 /// head, and this overrides it).
 struct DepthOverride {
   int point = 0;       ///< "point": control point index in the stroke
-  int view = 0;        ///< "view": index of the view it was set in (not the stroke's own view)
+  /// "view": index of the view it was set in (not the stroke's own view), or -1 (not said, the
+  /// default). Only a record for the app (where the artist dragged it): the depth is along the
+  /// stroke's own view's axis, so the lift does not depend on it and files may leave it out.
+  int view = -1;
   double depth = 0.0;  ///< "depth": cm along the stroke's own view's depth axis, |d| <= 1000
   Extras extras;
   bool operator==(const DepthOverride&) const = default;
