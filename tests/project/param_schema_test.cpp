@@ -10,41 +10,14 @@
 #include "coif/project/dirty.h"
 #include "coif/project/history.h"
 #include "coif/project/project_io.h"
+#include "support/param_values.h"
 #include "test_util.h"
 
 namespace coif::project {
 namespace {
 
 using test::Json;
-
-/// A value of `x`'s kind inside d's range and different from `x`.
-double other_number(const ParamDesc& d, double x) {
-  const double candidates[] = {x + 1.0, x - 1.0, x + 0.25, x - 0.25, x * 0.5, x * 1.5,
-                               std::isfinite(d.min) && std::isfinite(d.max) ? 0.5 * (d.min + d.max) : x};
-  for (double c : candidates)
-    if (c != x && in_range(d, c) && (d.type != ParamType::Int || std::floor(c) == c)) return c;
-  ADD_FAILURE() << d.name << ": no value in range other than " << x;
-  return x;
-}
-
-ParamValue other_value(const ParamDesc& d) {
-  const ParamValue& v = d.default_value;
-  switch (d.type) {
-    case ParamType::Bool: return !std::get<bool>(v);
-    case ParamType::Int:
-    case ParamType::Float: return other_number(d, std::get<double>(v));
-    case ParamType::Enum:
-      return std::string(std::get<std::string>(v) == d.options.back() ? d.options.front()
-                                                                      : d.options.back());
-    case ParamType::String: return std::string("other text");
-    case ParamType::Path: return std::string("maps/other.png");
-    default: {
-      std::vector<double> a = std::get<std::vector<double>>(v);
-      for (double& x : a) x = other_number(d, x);
-      return a;
-    }
-  }
-}
+using coif::test::other_value;
 
 /// A document where `d` is relevant (its when_key set to the first value that makes it so).
 Document document_for(const ParamGroup& g, const ParamDesc& d) {

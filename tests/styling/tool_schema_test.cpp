@@ -12,6 +12,7 @@
 
 #include "coif/styling/styling_step.h"
 #include "fixtures.h"
+#include "support/param_values.h"
 
 namespace coif::styling {
 namespace {
@@ -25,35 +26,11 @@ const void* params_of(const PreparedStep& p) {
   return std::visit([](const auto& x) -> const void* { return &x; }, p.call);
 }
 
-double other_number(const ParamDesc& d, double x) {
-  for (double c : {x + 1.0, x - 1.0, x + 0.25, x - 0.25, x * 0.5, 0.5 * (d.min + d.max)})
-    if (c != x && (project::in_range(d, c) || (c == 0.0 && !d.zero_means.empty())) &&
-        (d.type != ParamType::Int || std::floor(c) == c))
-      return c;
-  ADD_FAILURE() << d.name << ": no other value in range";
-  return x;
-}
-
+/// d's other value; from "0 = the median" into the range proper.
 ParamValue other_value(const ParamDesc& d) {
-  const ParamValue& v = d.default_value;
-  switch (d.type) {
-    case ParamType::Bool: return !std::get<bool>(v);
-    case ParamType::Int:
-    case ParamType::Float: {
-      // From "0 = median" move into the range proper.
-      const double x = std::get<double>(v);
-      if (x == 0.0 && !d.zero_means.empty()) return d.type == ParamType::Int ? d.min : 0.5 * d.max;
-      return other_number(d, x);
-    }
-    case ParamType::Enum:
-      return std::string(std::get<std::string>(v) == d.options.back() ? d.options.front()
-                                                                      : d.options.back());
-    default: {
-      std::vector<double> a = std::get<std::vector<double>>(v);
-      for (double& x : a) x = std::isfinite(d.max) ? 0.5 * (x + d.max) : x + 0.25;
-      return a;
-    }
-  }
+  if (!d.zero_means.empty() && d.default_value == ParamValue(0.0))
+    return d.type == ParamType::Int ? d.min : 0.5 * d.max;
+  return test::other_value(d);
 }
 
 project::StylingStep step_of(const ToolInfo& t, project::Params params = {}) {
