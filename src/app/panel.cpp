@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "app_state.h"
+#include "param_widgets.h"
 #include "coif/core/log.h"
 #include "coif/pipeline/strand_accounting.h"
 #include "coif/pipeline/stroke_use.h"
@@ -296,10 +297,24 @@ void App::draw_panel(const Rect& area) {
     }
   }
 
+  // Every parameter of a document group from its description (param_widgets.h): a committed
+  // change is one SetParameter undo step and dirties only the group's stage.
+  auto group_fields = [&](std::string_view path) {
+    const project::ParamGroup* g = project::find_group(path);
+    if (!g) return;
+    std::string changed;
+    const ParamEdit e = group_param_widgets(*g, doc, changed);
+    if (e.committed) apply(project::SetParameter{changed, e.value}, true);
+    else if (!e.problem.empty()) status(e.problem, true);
+  };
+
   if (ImGui::CollapsingHeader("Volume")) {
-    double cell = doc.volume.cell_size;
-    if (ImGui::InputDouble("cell size (cm)", &cell, 0.1, 0.5, "%.2f", ImGuiInputTextFlags_EnterReturnsTrue))
-      apply(project::SetVolumeSettings{cell, doc.volume.bounds}, true);
+    group_fields("volume");
+    group_fields("volume.bounds");
+    if (ImGui::TreeNode("visual hull")) {
+      group_fields("volume.hull");
+      ImGui::TreePop();
+    }
     int shape = int(volume_tool.shape());
     ImGui::RadioButton("box", &shape, 0); ImGui::SameLine();
     ImGui::RadioButton("sphere", &shape, 1);
@@ -326,17 +341,7 @@ void App::draw_panel(const Rect& area) {
   }
 
   if (ImGui::CollapsingHeader("Growth", ImGuiTreeNodeFlags_DefaultOpen)) {
-    project::GrowthParams g = doc.parameters.growth;
-    bool ch = ImGui::InputInt("strands", &g.strand_count, 1000, 10000, ImGuiInputTextFlags_EnterReturnsTrue);
-    ch |= ImGui::InputDouble("length (cm)", &g.length, 1, 5, "%.1f", ImGuiInputTextFlags_EnterReturnsTrue);
-    ch |= ImGui::InputInt("points per strand", &g.points_per_strand, 1, 8, ImGuiInputTextFlags_EnterReturnsTrue);
-    ch |= ImGui::InputDouble("root radius (cm)", &g.root_radius, 0, 0, "%.4f", ImGuiInputTextFlags_EnterReturnsTrue);
-    ch |= ImGui::InputDouble("tip radius (cm)", &g.tip_radius, 0, 0, "%.4f", ImGuiInputTextFlags_EnterReturnsTrue);
-    int sampling = int(g.sampling);
-    ch |= ImGui::Combo("follicles", &sampling, "uniform\0random\0jittered\0");
-    g.sampling = project::Sampling(sampling);
-    g.strand_count = std::clamp(g.strand_count, 1, project::kMaxStrandCount);
-    if (ch) apply(project::SetParameters{g}, true);
+    group_fields("parameters.growth");
     if (options.preview_strands) ImGui::Text("preview: %d strands (--preview-strands)", *options.preview_strands);
     project::Seeds seeds = doc.seeds;
     if (ImGui::InputScalar("seed", ImGuiDataType_U64, &seeds.project, nullptr, nullptr, nullptr, ImGuiInputTextFlags_EnterReturnsTrue))
@@ -344,12 +349,18 @@ void App::draw_panel(const Rect& area) {
     if (ImGui::Button("Grow now (G)")) {
       worker.submit(session.document(), project::stage_bit(project::Stage::Growth), session.revision());
     }
-    project::FieldParams f = doc.parameters.field;
-    int solver = int(f.solver);
-    bool fch = ImGui::Combo("field solver", &solver, "multigrid\0jacobi\0");
-    f.solver = project::SolverKind(solver);
-    fch |= ImGui::InputDouble("tolerance", &f.tolerance, 0, 0, "%.1e", ImGuiInputTextFlags_EnterReturnsTrue);
-    if (fch && f.tolerance > 0 && f.tolerance < 1) apply(project::SetParameters{f}, true);
+    if (ImGui::TreeNode("orientation field")) {
+      group_fields("parameters.field");
+      ImGui::TreePop();
+    }
+    if (ImGui::TreeNode("photo analysis")) {
+      group_fields("parameters.imaging");
+      ImGui::TreePop();
+    }
+    if (ImGui::TreeNode("stroke lifting")) {
+      group_fields("parameters.sketch");
+      ImGui::TreePop();
+    }
   }
 
   if (!styling_first) {
@@ -358,16 +369,15 @@ void App::draw_panel(const Rect& area) {
   }
 
   if (ImGui::CollapsingHeader("Render")) {
-    project::RenderParams rp = doc.parameters.render;
-    float color[3] = {float(rp.hair_color.r), float(rp.hair_color.g), float(rp.hair_color.b)};
-    if (ImGui::ColorEdit3("hair colour", color)) {
-      rp.hair_color = glm::dvec3(color[0], color[1], color[2]);
-      apply(project::SetParameters{rp});
+    group_fields("parameters.render");
+    if (ImGui::TreeNode("key light")) {
+      group_fields("parameters.render.key_light");
+      ImGui::TreePop();
     }
-    if (ImGui::IsItemDeactivatedAfterEdit()) session.seal();
-    bool ch = ImGui::DragScalarN("key light", ImGuiDataType_Double, &rp.key_light.position.x, 3, 0.5f);
-    if (ch) apply(project::SetParameters{rp});
-    if (ImGui::IsItemDeactivatedAfterEdit()) session.seal();
+    if (ImGui::TreeNode("fill light")) {
+      group_fields("parameters.render.fill_light");
+      ImGui::TreePop();
+    }
     int k = int(render_settings.k_nearest);
     if (ImGui::SliderInt("K nearest", &k, 1, 32)) render_settings.k_nearest = std::uint32_t(k);
     ImGui::Checkbox("self-shadow", &render_settings.shadow.enabled);
