@@ -57,12 +57,14 @@ anchor() {  # the centre of a panel widget the app logged ("anchors: NAME x y w 
   grep 'anchors:' "$log" | tail -1 | grep -oE " $1 -?[0-9]+ -?[0-9]+ [0-9]+ [0-9]+" | head -1 |
     awk '{print int($2 + $4 / 2), int($3 + $5 / 2)}'
 }
-read -r ax ay < <(anchor tool.Select); xdotool mousemove --sync "$ax" "$ay" click 1; sleep 1
-read -r ax ay < <(anchor step1); xdotool mousemove --sync "$ax" "$ay" click 1; sleep 1
+# Keys are held across frames: Dear ImGui 1.86 samples key state once a frame.
+hold() { xdotool keydown "$1"; sleep 0.6; xdotool keyup "$1"; sleep 0.3; }
+read -r ax ay < <(anchor tool.Select); xdotool mousemove --sync "$ax" "$ay" click 1; sleep 3
+read -r ax ay < <(anchor step1); xdotool mousemove --sync "$ax" "$ay" click 1; sleep 3
 for i in $(seq 1 "$edits"); do
   read -r ax ay < <(anchor step1.feather)
-  xdotool mousemove --sync "$ax" "$ay" click 1; sleep 0.3
-  xdotool key ctrl+a; xdotool type "1.$i"; xdotool key Return
+  xdotool mousemove --sync "$ax" "$ay" click 1; sleep 1
+  xdotool keydown ctrl; hold a; xdotool keyup ctrl; xdotool type --delay 150 "1.$i"; hold Return
   sleep 0.5; ready; sleep 0.5; ready
 done
 grep -E 'first 3D frame|first full-quality|stroke edit to|styling parameter change to|camera move' "$log"
