@@ -296,19 +296,26 @@ TEST_F(HairRendererTest, AHoldoutHeadHidesHairBehindItAndStaysTransparent) {
   EXPECT_EQ(log_->count(), 0);
 }
 
+// Both paths: the linked list appends and the compute rasteriser's tile lists fill in whatever
+// order the atomics give, but the K nearest are ordered by (depth, segment id) and the tail sums
+// are integer.
 TEST_F(HairRendererTest, TwoRendersAreBitIdenticalAndFinite) {
   const auto head = make_sphere({0, 0, 0}, 8.0f, 16, 24);
   const Strands hair = make_hair(HairStyle::Wavy, 800, 8.0f, 11);
-  const RenderSettings s = small_settings();
   const Camera cam = frame_bounds(ViewPreset::ThreeQuarter, {-10, -14, -10}, {10, 10, 10}, 1.0f);
-  const Image a = render(make_scene(&hair, &head), cam, s);
-  const Image b = render(make_scene(&hair, &head), cam, s);
-  EXPECT_EQ(a.rgba, b.rgba);
-  EXPECT_TRUE(a.linear == b.linear);
-  EXPECT_TRUE(a.orientation == b.orientation);
-  EXPECT_GT(a.stats.fragments, 1000u);
-  for (float v : a.linear) ASSERT_TRUE(std::isfinite(v));
-  for (float v : a.orientation) ASSERT_TRUE(std::isfinite(v));
+  for (const RasterMode mode : {RasterMode::LinkedList, RasterMode::Compute}) {
+    RenderSettings s = small_settings();
+    s.raster = mode;
+    const Image a = render(make_scene(&hair, &head), cam, s);
+    const Image b = render(make_scene(&hair, &head), cam, s);
+    EXPECT_EQ(a.rgba, b.rgba) << to_string(mode);
+    EXPECT_TRUE(a.linear == b.linear) << to_string(mode);
+    EXPECT_TRUE(a.orientation == b.orientation) << to_string(mode);
+    EXPECT_GT(mode == RasterMode::Compute ? a.stats.view_pairs : a.stats.fragments, 1000u);
+    EXPECT_EQ(a.stats.dropped_fragments, 0u);
+    for (float v : a.linear) ASSERT_TRUE(std::isfinite(v));
+    for (float v : a.orientation) ASSERT_TRUE(std::isfinite(v));
+  }
 }
 
 TEST_F(HairRendererTest, ATinyNodePoolGrowsAndGivesTheSameImage) {
