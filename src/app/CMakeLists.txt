@@ -4,7 +4,7 @@
 coif_add_stage(app
   SOURCES
     app.cpp panel.cpp photo_views.cpp photo_hair.cpp view3d.cpp render_service.cpp frame_choice.cpp
-    ui_backend.cpp
+    ui_backend.cpp panel_sketch.cpp
     window_context.cpp selection_overlay.cpp styling_panel.cpp param_widgets.cpp view_feedback.cpp
   PUBLIC_DEPS coif::core
   PRIVATE_DEPS coif::session coif::tools coif::render coif::sketch coif::imaging coif::pipeline coif::project

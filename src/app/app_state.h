@@ -39,6 +39,10 @@
 #include "ui_backend.h"
 #include "window_context.h"
 
+namespace coif::head {
+class HeadModel;
+}
+
 namespace coif::app {
 
 /// The four view slots of the layout (the paper's Fig. 2): three photo views and the 3D view.
@@ -185,6 +189,16 @@ class App {
   std::optional<std::string> hair_out_of_date() const;
   /// The out-of-date mark (3D view) and the cursor readout in cm (every view).
   void draw_feedback(Slot slot, const Rect& r, ImDrawList* dl);
+
+  // ---- panel_sketch.cpp: suggested strokes and the photo weights (issue 13)
+  void draw_sketch_suggestions();
+  void draw_photo_weights();
+  /// Suggests `count` strokes in the slot's view and adds them as one undo step.
+  void suggest_strokes_in(Slot slot, int count);
+  int suggest_slot = 0;    ///< Front, Side, Back
+  int suggest_count = 20;
+  std::shared_ptr<const head::HeadModel> suggest_head;  ///< loaded on the first suggestion
+  std::optional<project::Head> suggest_head_key;        ///< the document head it was loaded from
 
   // ---- styling_panel.cpp: the Selection and Styling sections of the panel
   void draw_selection_panel();

@@ -187,6 +187,10 @@ void App::draw_panel(const Rect& area) {
     if (ImGui::Button("Connect into surface (C)")) connect_selected();
     ImGui::SameLine();
     if (ImGui::Button("Finish stroke")) strokes.finish();
+    // Above the surface list, which grows with every surface: the widgets stay where they are.
+    draw_sketch_suggestions();  // panel_sketch.cpp
+    draw_photo_weights();
+    ImGui::Separator();
     ImGui::Text("%zu guide surfaces", doc.surfaces.size());
     for (std::size_t i = 0; i < doc.surfaces.size(); ++i) {
       ImGui::PushID(int(i) + 100);

@@ -24,3 +24,8 @@ add_test(NAME app.e2e_style_fringe
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_style)
 set_tests_properties(app.e2e_style_fringe PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
   LABELS "e2e;gpu;slow")
+add_test(NAME app.e2e_suggest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_suggest.sh $<TARGET_FILE:coif>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_suggest)
+set_tests_properties(app.e2e_suggest PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+  LABELS "e2e;gpu;slow")

@@ -10,7 +10,10 @@
 //   down        world -y through the view's alignment;
 //   the scalp   the head's scalp centre projected through the view's frame and alignment;
 //   the gap     1.5 cm between a stroke and its partner, in pixels by the alignment's scale
-//               when the view is aligned (else suggest_strokes' own default).
+//               when the view is aligned (else suggest_strokes' own default);
+//   the weave   with a head, the strokes are lifted as the sketch stage lifts them (without the
+//               hull's hair probes) and a group whose neighbours would cross in 3D (the
+//               surfaces stage's own test) is dropped; more are asked for, up to 3 times.
 #include <optional>
 #include <string>
 
@@ -28,6 +31,8 @@ struct ViewSuggestion {
   std::size_t view = 0;
   SuggestResult result;
   std::string mask_source;  ///< "the hull's hair mask" or "the photo's texture region"
+  /// Groups dropped because their strokes would cross once lifted (with a head only).
+  int dropped_groups = 0;
 };
 
 /// The suggestions for view `view`. `head` (may be null: gravity alone orients the strokes),
