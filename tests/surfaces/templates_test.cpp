@@ -37,7 +37,8 @@ TEST(Templates, TheLibraryHasThePapersTemplates) {
       for (int c = 0; c < s->columns; ++c) {
         const dvec3 along = s->vertices[(r + 1) * s->columns + c] - s->vertices[r * s->columns + c];
         if (glm::length(along) > 1e-9) {
-          ASSERT_GT(glm::dot(glm::normalize(along), s->flow[r * s->columns + c]), 0.9) << n;
+          ASSERT_GT(glm::dot(glm::normalize(along), s->flow[r * s->columns + c]), 0.9)
+              << n << " row " << r << " column " << c;
         }
       }
   }
