@@ -33,6 +33,7 @@ struct FidelityOptions {
   bool validation = false;
   std::string mode = "traced";
   int suggested = 20;
+  bool diagnose = false;
   std::string command_line;
 };
 
@@ -62,6 +63,7 @@ int run_fidelity(const FidelityOptions& o) {
   if (!modes) return report(modes.error());
   so.modes = *modes;
   so.suggested_strokes = o.suggested;
+  so.diagnose = o.diagnose;
   // Pictures go beside the report (docs/images/fidelity for docs/fidelity.md) unless told.
   if (!o.images.empty())
     so.images_dir = o.images;
@@ -130,6 +132,8 @@ void add_fidelity_command(CLI::App& app, Action& r_action) {
   cmd->add_option("--suggested", o->suggested, "Suggested strokes in each groom's project, shared over its views (--mode suggested)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  cmd->add_flag("--diagnose", o->diagnose,
+                "Also score each stage (masks, hull, growth, field) against the truth");
   cmd->callback([&r_action, o, cmd] {
     // The command as typed, for the report (options in a fixed order).
     std::string line = "coif fidelity";

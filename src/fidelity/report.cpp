@@ -1,4 +1,5 @@
 // docs/fidelity.md: the suite's tables, targets and pictures (issue #12 item 1).
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -28,6 +29,55 @@ std::string utc_now() {
   char buf[64];
   std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
   return buf;
+}
+
+// The stage-by-stage tables of `coif fidelity --diagnose` (fidelity/diagnose.h).
+std::string diagnosis_section(const SuiteRun& run) {
+  std::string md = "## Where the loss is (diagnosis)\n\n";
+  md += "Each stage's own output scored against the truth (`--diagnose`, src/fidelity/diagnose.cpp). "
+        "**mask**: the view's hair mask (what the hull carves with) against the truth's closed "
+        "silhouette; **hull**: the cells the volume keeps for hair projected into the view (the best "
+        "silhouette growth inside it could reach); IoU / precision / recall, front, left, back.\n\n";
+  md += "| groom | mask IoU F/L/B | mask prec/rec (mean) | hull-proj IoU F/L/B | hull-proj prec/rec (mean) |\n";
+  md += "|---|---|---|---|---|\n";
+  for (const GroomResult& r : run.grooms) {
+    if (!r.diagnosis) continue;
+    const Diagnosis& d = *r.diagnosis;
+    double mp = 0, mr = 0, hp = 0, hr = 0;
+    for (const auto& v : d.views)
+      mp += v.mask_precision / 3, mr += v.mask_recall / 3, hp += v.hull_precision / 3,
+          hr += v.hull_recall / 3;
+    md += fmt::format("| {} | {} / {} / {} | {} / {} | {} / {} / {} | {} / {} |\n", r.name,
+                      num(d.views[0].mask_iou, 2), num(d.views[1].mask_iou, 2),
+                      num(d.views[2].mask_iou, 2), num(mp, 2), num(mr, 2),
+                      num(d.views[0].hull_iou, 2), num(d.views[1].hull_iou, 2),
+                      num(d.views[2].hull_iou, 2), num(hp, 2), num(hr, 2));
+  }
+  md += "\nIn 3D, in the volume's 1 cm cells: **hull IoU** of the kept cells against the truth's "
+        "cells; where the truth's cells are (kept / carved / body); **reach**: the share of kept "
+        "cells the rebuilt strands occupy, of truth cells they occupy, and of rebuilt cells the "
+        "truth occupies; strand lengths p10 / median / p90, cm; **field**: the solved field at the "
+        "truth's kept cells against the truth's line direction, at the cells both occupy (and the "
+        "rebuilt strands' own error there), and at truth cells the rebuilt hair misses, degrees.\n\n";
+  md += "| groom | hull cells / truth cells | hull IoU | truth kept / carved / body | reach hull / truth / precision | lengths truth | lengths rebuilt | field: truth cells / both (strands) / missed |\n";
+  md += "|---|---|---|---|---|---|---|---|\n";
+  for (const GroomResult& r : run.grooms) {
+    if (!r.diagnosis) continue;
+    const Diagnosis& d = *r.diagnosis;
+    const double tc = double(std::max<std::int64_t>(1, d.truth_cells));
+    md += fmt::format(
+        "| {} | {} / {} | {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} / {} "
+        "({}) / {} |\n",
+        r.name, d.hull_cells, d.truth_cells, num(d.hull_iou, 3), num(d.truth_in_hull / tc, 2),
+        num(d.truth_carved / tc, 2), num(d.truth_body / tc, 2), num(d.hull_reached, 2),
+        num(d.truth_reached, 2), num(d.rebuilt_in_truth, 2), num(d.truth_lengths.p10, 1),
+        num(d.truth_lengths.median, 1), num(d.truth_lengths.p90, 1),
+        num(d.rebuilt_lengths.p10, 1), num(d.rebuilt_lengths.median, 1),
+        num(d.rebuilt_lengths.p90, 1), num(d.field_error_truth_deg, 1),
+        num(d.field_error_both_deg, 1), num(d.strands_error_both_deg, 1),
+        num(d.field_error_missed_deg, 1));
+  }
+  return md + "\n";
 }
 
 }  // namespace
@@ -114,6 +164,9 @@ std::string format_report(const SuiteRun& run, const SuiteOptions& o, const std:
                       verdict(ok));
   }
   md += fmt::format("\n{} of {} grooms meet every target.\n\n", passed, run.grooms.size());
+  bool diagnosed = false;
+  for (const GroomResult& r : run.grooms) diagnosed = diagnosed || r.diagnosis.has_value();
+  if (diagnosed) md += diagnosis_section(run);
 
   for (const GroomResult& r : run.grooms) {
     md += "## " + r.name + "\n\n" + r.description + ".\n\n";

@@ -102,7 +102,8 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
   const fs::path project_path = dir / (std::string(groom.name) + ".coif");
   // An artist whose two strokes cannot be woven into a surface (the surfaces stage refuses a
   // surface that folds over itself once the strokes are lifted into 3D) redraws them: the
-  // strands of a refused surface are left out and the project traced again, a few times.
+  // strands of a refused surface are left out and the project traced again, up to ten times
+  // (the next strand picked in the same place may fold too).
   std::optional<pipeline::Pipeline> pipe;
   // Other modes start from the traced project (its views, alignments and parameters) once; a
   // suggestion the surfaces stage refuses is deleted, as an artist would.
@@ -163,7 +164,7 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
       COIF_TRY(remove_surface_and_strokes(*mode_doc, int(k)));
       continue;
     }
-    if (!surface_error || attempt >= 5 || 2 * k + 1 >= traced_strands.size()) return ok.error();
+    if (!surface_error || attempt >= 10 || 2 * k + 1 >= traced_strands.size()) return ok.error();
     log::info("fidelity: {}: redrawing surface {} ({})", groom.name, k, message);
     setup.excluded.push_back(traced_strands[2 * k]);
     setup.excluded.push_back(traced_strands[2 * k + 1]);
@@ -188,6 +189,11 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
   auto volume = compare_strands(*strands, rebuilt, o.volume_compare);
   if (!volume) return volume.error();
   r.volume = *volume;
+  if (o.diagnose) {
+    auto d = diagnose(*strands, rebuilt, *pipe, photos, o.framing, o.view_compare);
+    if (!d) return d.error();
+    r.diagnosis = *d;
+  }
 
   if (!o.images_dir.empty()) {
     fs::create_directories(o.images_dir, ec);

@@ -149,6 +149,7 @@ Result<HairMask> segment_hair(const Image& photo, const SegmentSeeds& seeds,
 
   cv::Mat seed(h, w, CV_8U, cv::Scalar(cv::GC_PR_BGD));
   cv::Mat face(h, w, CV_8U, cv::Scalar(0));  // 1 where the visible head is face
+  cv::Mat skin(h, w, CV_8U, cv::Scalar(0));  // 1 where the visible head is not scalp
   if (seeds.head) {
     // Painter's algorithm, far to near, so each pixel gets the part of the head it shows.
     const HeadSilhouette& hs = *seeds.head;
@@ -171,6 +172,8 @@ Result<HairMask> segment_hair(const Image& photo, const SegmentSeeds& seeds,
       }
       const HeadPart part = t < hs.part.size() ? hs.part[t] : HeadPart::Body;
       cv::fillConvexPoly(face, pts, 3, cv::Scalar(part == HeadPart::Face ? 1 : 0), cv::LINE_8,
+                         kShift);
+      cv::fillConvexPoly(skin, pts, 3, cv::Scalar(part == HeadPart::Scalp ? 0 : 1), cv::LINE_8,
                          kShift);
       cv::fillConvexPoly(seed, pts, 3,
                          cv::Scalar(part == HeadPart::Scalp ? cv::GC_PR_FGD : cv::GC_PR_BGD),
@@ -252,6 +255,64 @@ Result<HairMask> segment_hair(const Image& photo, const SegmentSeeds& seeds,
     const std::uint8_t* s = seed.ptr<std::uint8_t>(y);
     std::uint8_t* m = hair.ptr<std::uint8_t>(y);
     for (int x = 0; x < w; ++x) m[x] = (s[x] & 1) ? 255 : 0;
+  }
+  if (params.skin_texture_reach >= 0 && seeds.head) {
+    // Over skin, hair needs its texture (or a stroke) nearby: grabCut's colour model alone
+    // takes lit skin near the hair's colour for hair.
+    cv::Mat evidence(h, w, CV_8U);
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* k = strokes.ptr<std::uint8_t>(y);
+      std::uint8_t* e = evidence.ptr<std::uint8_t>(y);
+      for (int x = 0; x < w; ++x) e[x] = (texture->pixels[std::size_t(y) * w + x] || k[x]) ? 255 : 0;
+    }
+    if (params.skin_texture_reach > 0) {
+      const int d = 2 * params.skin_texture_reach + 1;
+      cv::dilate(evidence, evidence, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(d, d)));
+    }
+    // Judged per connected piece of hair over skin: a piece mostly textured is hair whole
+    // (the smooth highlight down a sleek ponytail lying on the back is part of it); in a piece
+    // that mostly is not, only the pixels near texture or a stroke stay.
+    // Pieces over the face and over the rest of the skin are judged apart: hair lying textured
+    // over the shoulders must not vouch for a smooth face it touches.
+    cv::Mat on_skin(h, w, CV_8U);
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* sk = skin.ptr<std::uint8_t>(y);
+      const std::uint8_t* fc = face.ptr<std::uint8_t>(y);
+      const std::uint8_t* m = hair.ptr<std::uint8_t>(y);
+      std::uint8_t* o = on_skin.ptr<std::uint8_t>(y);
+      for (int x = 0; x < w; ++x) o[x] = sk[x] && m[x] && !fc[x] ? 255 : 0;
+    }
+    cv::Mat labels, face_labels;
+    cv::Mat on_face = (face != 0) & (hair != 0);
+    const int body_pieces = cv::connectedComponents(on_skin, labels, 8, CV_32S);
+    const int face_pieces = cv::connectedComponents(on_face, face_labels, 8, CV_32S);
+    // One numbering: face pieces follow the body's.
+    for (int y = 0; y < h; ++y) {
+      const int* fl = face_labels.ptr<int>(y);
+      int* l = labels.ptr<int>(y);
+      for (int x = 0; x < w; ++x)
+        if (fl[x] > 0) l[x] = body_pieces - 1 + fl[x];
+    }
+    const int pieces = body_pieces + face_pieces - 1;
+    std::vector<std::int64_t> size(std::size_t(pieces), 0), textured(std::size_t(pieces), 0);
+    for (int y = 0; y < h; ++y) {
+      const int* l = labels.ptr<int>(y);
+      for (int x = 0; x < w; ++x) {
+        if (l[x] == 0) continue;
+        ++size[std::size_t(l[x])];
+        textured[std::size_t(l[x])] += texture->pixels[std::size_t(y) * w + x] ? 1 : 0;
+      }
+    }
+    for (int y = 0; y < h; ++y) {
+      const int* l = labels.ptr<int>(y);
+      const std::uint8_t* e = evidence.ptr<std::uint8_t>(y);
+      std::uint8_t* m = hair.ptr<std::uint8_t>(y);
+      for (int x = 0; x < w; ++x) {
+        const std::size_t piece = std::size_t(l[x]);
+        if (piece == 0 || e[x]) continue;
+        if (2 * textured[piece] < size[piece]) m[x] = 0;
+      }
+    }
   }
   morph(hair, cv::MORPH_CLOSE, params.close_radius);
   drop_small_parts(hair, params.min_part_fraction);

@@ -53,6 +53,7 @@ struct ViewCache {
   imaging::MaskDistance distance;
   glm::ivec4 bbox{0};                  // hair pixels' [x0, y0, x1, y1) of `edited`
   volume::HullView view;               // projection and distance, ready to carve
+  std::vector<float> head_depth;       // the head's depth per map pixel (HullView::head_depth)
 };
 
 glm::ivec4 bounding_box(const imaging::HairMask& m) {
@@ -159,10 +160,46 @@ void set_projection(volume::HullView& hv, const sketch::ViewFrame& f, const proj
   hv.cm_per_pixel = a.scale * map_scale;
 }
 
+// The depth toward the camera of the nearest head surface each map pixel shows (-infinity where
+// none): a z-buffer of the triangles, each at its mean depth (they are smaller than a cell),
+// covering the pixels whose centres they contain and the pixel of their centroid (so a
+// triangle smaller than a pixel leaves no hole).
+std::vector<float> head_depth_map(const imaging::HeadSilhouette& hs, int width, int height,
+                                  double map_scale) {
+  std::vector<float> depth(std::size_t(width) * std::size_t(height), -INFINITY);
+  const auto put = [&](int x, int y, float d) {
+    if (x < 0 || y < 0 || x >= width || y >= height) return;
+    float& at = depth[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+    at = std::max(at, d);
+  };
+  for (const glm::ivec3& tri : hs.triangles) {
+    const glm::dvec2 a = hs.points[tri.x] / map_scale, b = hs.points[tri.y] / map_scale,
+                     c = hs.points[tri.z] / map_scale;
+    const float d = float((hs.depth[tri.x] + hs.depth[tri.y] + hs.depth[tri.z]) / 3.0);
+    const glm::dvec2 centroid = (a + b + c) / 3.0;
+    put(int(std::floor(centroid.x)), int(std::floor(centroid.y)), d);
+    const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if (std::abs(area) < 1e-12) continue;
+    const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x}))));
+    const int x1 = std::min(width - 1, int(std::ceil(std::max({a.x, b.x, c.x}))));
+    const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y}))));
+    const int y1 = std::min(height - 1, int(std::ceil(std::max({a.y, b.y, c.y}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const glm::dvec2 p(x + 0.5, y + 0.5);
+        const double w0 = ((b.x - p.x) * (c.y - p.y) - (b.y - p.y) * (c.x - p.x)) / area;
+        const double w1 = ((c.x - p.x) * (a.y - p.y) - (c.y - p.y) * (a.x - p.x)) / area;
+        if (w0 >= 0 && w1 >= 0 && w0 + w1 <= 1) put(x, y, d);
+      }
+  }
+  return depth;
+}
+
 // The mask of one view as computed from its photo (step 1 of the header).
 void compute_mask(const project::Document& doc, std::size_t i, const head::HeadModel& head,
                   const project::Alignment& aligned, ViewCache& c) {
   c.computed = {};
+  c.head_depth.clear();
   c.method.clear();
   c.failure.clear();
   const project::View& view = doc.views[i];
@@ -295,6 +332,11 @@ void PhotoMasks::update(const project::Document& doc, const head::HeadModel& hea
     hv.name = view_name(doc, i);
     const sketch::ViewFrame frame = sketch::view_frame(doc.views[i]);
     set_projection(hv, frame, *aligned[i], c.distance.scale);
+    hv.to_depth = frame.toward;
+    if (c.head_depth.size() != std::size_t(hv.width) * std::size_t(hv.height))
+      c.head_depth = head_depth_map(project_head(head, frame, *aligned[i]), hv.width, hv.height,
+                                    c.distance.scale);
+    hv.head_depth = c.head_depth;
     st.used = true;
     // The mask's box in head-view cm, onto the world axes this view measures.
     glm::dvec2 ulo(INFINITY), uhi(-INFINITY);

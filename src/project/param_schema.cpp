@@ -373,7 +373,7 @@ std::vector<ParamGroup> make_groups() {
       "volume.hull", "Visual hull", "cells outside a photo's hair mask are walls", Stage::Sketch,
       {bind<&Hull::enabled>({.name = "enabled", .type = T::Bool, .default_value = true,
                              .help = "carve the volume by the photos' hair masks"}),
-       bind<&Hull::margin>({.name = "margin", .type = T::Float, .default_value = 2.0, .min = 0.0,
+       bind<&Hull::margin>({.name = "margin", .type = T::Float, .default_value = 0.7, .min = 0.0,
                             .max = 50.0, .unit = "cm",
                             .help = "the masks are dilated by this before carving",
                             .what = "a hull margin"})}};

@@ -17,7 +17,7 @@ namespace {
 // it (long hair cut by the frame keeps its lengths), but where the border is background the
 // hair ends within the margin of the frame (the volume's box reaches above a tightly framed
 // photo, and uncarved cells there let strands rise to the top of the box).
-bool outside(const HullView& v, const glm::dvec3& p, double margin_px) {
+bool outside(const HullView& v, const glm::dvec3& p, double margin_px, double hidden_tolerance_cm) {
   const double x = glm::dot(v.to_x, p) + v.offset.x;
   const double y = glm::dot(v.to_y, p) + v.offset.y;
   if (!(std::isfinite(x) && std::isfinite(y))) return false;
@@ -26,7 +26,17 @@ bool outside(const HullView& v, const glm::dvec3& p, double margin_px) {
   const double border = v.distance_px[std::size_t(yi) * std::size_t(v.width) + std::size_t(xi)];
   // How far beyond the frame, px (0 inside it).
   const double dx = x - std::clamp(x, 0.0, double(v.width)), dy = y - std::clamp(y, 0.0, double(v.height));
-  if (dx == 0.0 && dy == 0.0) return border > margin_px;
+  if (dx == 0.0 && dy == 0.0) {
+    if (border <= margin_px) return false;
+    // Not hair here: the photo shows background or skin. Skin in front of the cell hides it,
+    // and a view says nothing about what it cannot see.
+    if (!v.head_depth.empty()) {
+      const float skin = v.head_depth[std::size_t(yi) * std::size_t(v.width) + std::size_t(xi)];
+      if (std::isfinite(skin) && glm::dot(v.to_depth, p) < double(skin) - hidden_tolerance_cm)
+        return false;
+    }
+    return true;
+  }
   if (border <= 0.0) return false;   // the hair reaches the frame here: it may go on past it
   // The border pixel's distance to the hair and the way out of the frame, as the two legs of a
   // right angle: hair a little below the frame's edge still bounds the cells far above it.
@@ -34,8 +44,9 @@ bool outside(const HullView& v, const glm::dvec3& p, double margin_px) {
 }
 
 bool usable(const HullView& v) {
-  return v.width > 0 && v.height > 0 && v.cm_per_pixel > 0 &&
-         v.distance_px.size() == std::size_t(v.width) * std::size_t(v.height);
+  const std::size_t pixels = std::size_t(v.width) * std::size_t(v.height);
+  return v.width > 0 && v.height > 0 && v.cm_per_pixel > 0 && v.distance_px.size() == pixels &&
+         (v.head_depth.empty() || v.head_depth.size() == pixels);
 }
 
 }  // namespace
@@ -52,6 +63,9 @@ HullResult carve_photo_hull(Volume& volume, std::span<const HullView> views, dou
   const std::int64_t n = g.count();
   std::vector<std::uint8_t> out(static_cast<std::size_t>(n), 0);
   std::vector<double> margin_px(views.size());
+  // A cell counts as hidden behind the skin only when its centre lies more than half a cell
+  // behind it: a cell the skin cuts is partly in front, where the photo would show its hair.
+  const double hidden_tolerance = 0.5 * g.cell;
   for (std::size_t k = 0; k < views.size(); ++k)
     margin_px[k] = views[k].cm_per_pixel > 0 ? std::max(0.0, margin_cm) / views[k].cm_per_pixel : 0;
 
@@ -67,7 +81,7 @@ HullResult carve_photo_hull(Volume& volume, std::span<const HullView> views, dou
         const glm::dvec3 p = g.center({i, j, int(kz)});
         bool any = false;
         for (std::size_t k = 0; k < views.size(); ++k) {
-          if (!usable(views[k]) || !outside(views[k], p, margin_px[k])) continue;
+          if (!usable(views[k]) || !outside(views[k], p, margin_px[k], hidden_tolerance)) continue;
           any = true;
           ++local_view[k];
         }

@@ -86,6 +86,20 @@ Portrait make_portrait(int size, std::uint64_t seed) {
   return out;
 }
 
+// The front of a face as the head's silhouette draws it: an ellipse fan at depth 10 cm.
+void add_face(HeadSilhouette& head, glm::dvec2 c, glm::dvec2 r) {
+  const int first = int(head.points.size());
+  head.points.push_back(c);
+  head.depth.push_back(10.0);
+  for (int k = 0; k < 64; ++k) {
+    const double a = 2.0 * 3.14159265358979 * k / 64;
+    head.points.push_back(c + r * glm::dvec2(std::cos(a), std::sin(a)));
+    head.depth.push_back(10.0);
+    head.triangles.push_back({first, first + 1 + k, first + 1 + (k + 1) % 64});
+    head.part.push_back(HeadPart::Face);
+  }
+}
+
 TEST(HairMask, AlphaMaskIsExactlyAlphaAtLeastHalf) {
   Image img = make_image(37, 23, 4);
   std::mt19937 rng(7);
@@ -190,16 +204,7 @@ TEST(HairMask, AVeilOverTheFrontOfTheFaceIsNotHair) {
       for (int c = 0; c < 3; ++c) p.photo.at(x, y, c) = 0.6f * p.photo.at(x, y, c) + 0.3f * v;
     }
   HeadSilhouette head;
-  const int first = 0;
-  head.points.push_back(face_c);
-  head.depth.push_back(10.0);
-  for (int k = 0; k < 64; ++k) {
-    const double a = 2.0 * 3.14159265358979 * k / 64;
-    head.points.push_back(face_c + face_r * glm::dvec2(std::cos(a), std::sin(a)));
-    head.depth.push_back(10.0);
-    head.triangles.push_back({first, first + 1 + k, first + 1 + (k + 1) % 64});
-    head.part.push_back(HeadPart::Face);
-  }
+  add_face(head, face_c, face_r);
   SegmentSeeds seeds;
   seeds.strokes = p.strokes;
   seeds.head = &head;
@@ -214,6 +219,75 @@ TEST(HairMask, AVeilOverTheFrontOfTheFaceIsNotHair) {
   ASSERT_GT(face_px, 10000);
   EXPECT_LT(double(face_hair) / double(face_px), 0.1);
   EXPECT_GT(iou(*m, p.truth), 0.85);
+}
+
+TEST(HairMask, SmoothSkinOfTheHairsColourIsNotHairButHairOverSkinIs) {
+  // Red hair and fair skin: the face is painted smooth in the hair's own mean colour, so
+  // grabCut's colour model cannot tell them apart. The head's silhouette puts skin under the
+  // face and under the lengths beside it (a body part, not scalp): over skin only textured
+  // hair stays, so the face goes and the strands lying over the skin stay.
+  Portrait p = make_portrait(400, 5);
+  const glm::dvec2 face_c(200, 208), face_r(68, 96);
+  std::vector<std::uint8_t> face(400 * 400, 0);
+  glm::dvec3 mean(0.0);
+  std::int64_t hair_px = 0;
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x)
+      if (p.truth[std::size_t(y) * 400 + x]) {
+        mean += glm::dvec3(p.photo.at(x, y, 0), p.photo.at(x, y, 1), p.photo.at(x, y, 2));
+        ++hair_px;
+      }
+  mean /= double(hair_px);
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 400; ++x) {
+      const glm::dvec2 f = (glm::dvec2(x + 0.5, y + 0.5) - face_c) / face_r;
+      if (p.truth[std::size_t(y) * 400 + x] || glm::dot(f, f) > 1.0) continue;
+      face[std::size_t(y) * 400 + x] = 1;
+      const double shade = 1.05 - 0.1 * glm::dot(f, f);
+      for (int c = 0; c < 3; ++c) p.photo.at(x, y, c) = float(mean[c] * shade);
+    }
+  HeadSilhouette head;
+  auto quad = [&](glm::dvec2 lo, glm::dvec2 hi, double depth, HeadPart part) {
+    const int first = int(head.points.size());
+    for (glm::dvec2 c : {lo, glm::dvec2(hi.x, lo.y), hi, glm::dvec2(lo.x, hi.y)}) {
+      head.points.push_back(c);
+      head.depth.push_back(depth);
+    }
+    head.triangles.push_back({first, first + 1, first + 2});
+    head.triangles.push_back({first, first + 2, first + 3});
+    head.part.push_back(part);
+    head.part.push_back(part);
+  };
+  quad({90, 230}, {310, 400}, 0.0, HeadPart::Body);  // neck and shoulders behind the lengths
+  add_face(head, face_c, face_r);
+  SegmentSeeds seeds;
+  seeds.strokes = p.strokes;
+  seeds.head = &head;
+  const auto face_share = [&](const HairMask& m) {
+    std::int64_t n = 0, in = 0;
+    for (std::size_t i = 0; i < face.size(); ++i) n += face[i], in += face[i] && m.pixels[i];
+    return double(in) / double(n);
+  };
+  auto m = segment_hair(p.photo, seeds);
+  ASSERT_TRUE(m) << m.error().message;
+  dump("red_hair_fair_skin", p.photo, *m);
+  // What stays of the face is the band within reach of the hair's texture along its edge
+  // (3 px at the segmented size, then upsampled), not the face: without the rule all of it.
+  EXPECT_LT(face_share(*m), 0.2);
+  EXPECT_GT(iou(*m, p.truth), 0.8);
+  // The lengths lying over the body's skin are kept: most of the hair below the face's top.
+  std::int64_t lengths = 0, kept = 0;
+  for (int y = 240; y < 340; ++y)
+    for (int x = 0; x < 400; ++x)
+      if (p.truth[std::size_t(y) * 400 + x]) ++lengths, kept += m->pixels[std::size_t(y) * 400 + x];
+  ASSERT_GT(lengths, 5000);
+  EXPECT_GT(double(kept) / double(lengths), 0.85);
+  // Without the rule the colour model takes the face for hair (the test is not vacuous).
+  SegmentParams no_rule;
+  no_rule.skin_texture_reach = -1;
+  auto loose = segment_hair(p.photo, seeds, no_rule);
+  ASSERT_TRUE(loose) << loose.error().message;
+  EXPECT_GT(face_share(*loose), 0.3);
 }
 
 TEST(HairMask, NothingToSeedFailsWithAReason) {

@@ -75,8 +75,15 @@ TEST(PhotoHullPipeline, CarvesTheCellsOutsideTheMatteAndSparesSurfaces) {
       ASSERT_TRUE(is_carved) << "a cell beyond a background border was kept";
       continue;
     }
-    // A pixel is 0.5 cm: away from the dilated outline by more than that, the answer is sure.
-    if (d > margin + 0.75) ASSERT_TRUE(is_carved) << "distance " << d;
+    // A pixel is 0.5 cm: away from the dilated outline by more than that, the answer is sure,
+    // except behind the head, which the front camera cannot see (it shows skin there, and a
+    // view does not carve what it cannot see: volume/photo_hull.h).
+    // (Rays from the cell and half a pixel aside: the depth map is drawn in pixels.)
+    bool hidden = false;
+    for (glm::dvec3 o : {glm::dvec3(0.0), glm::dvec3(0.5, 0, 0), glm::dvec3(-0.5, 0, 0),
+                         glm::dvec3(0, 0.5, 0), glm::dvec3(0, -0.5, 0)})
+      hidden = hidden || p.head().segment_hits(x + o, x + o + glm::dvec3(0, 0, 200));
+    if (d > margin + 0.75 && !hidden) ASSERT_TRUE(is_carved) << "distance " << d;
     if (d < margin - 0.75) {
       ASSERT_FALSE(is_carved) << "distance " << d;
       ++kept_inside;

@@ -349,7 +349,9 @@ TEST(ProjectIo, MaskAndHullKeys) {
   EXPECT_EQ(d->views[0].mask.source, MaskSource::Auto);
   EXPECT_TRUE(d->views[0].mask.edits.empty());
   EXPECT_TRUE(d->volume.hull.enabled);
-  EXPECT_EQ(d->volume.hull.margin, 2.0);
+  // 0.7 cm since the fidelity suite's diagnosis (issue #12): 2 cm let the hull stand 2 cm
+  // outside the photos' outline.
+  EXPECT_EQ(d->volume.hull.margin, 0.7);
   // A stroke's mode and radius default; its points are required.
   auto e = parse_project(R"({"format": "coif-project", "version": "1.0",
       "views": [{"photo": "f.png", "side": "front",

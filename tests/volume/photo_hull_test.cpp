@@ -141,6 +141,37 @@ TEST(PhotoHull, BeyondThePhotoItsBorderDecides) {
         << c;
 }
 
+TEST(PhotoHull, AViewDoesNotCarveWhatTheBodyHidesFromIt) {
+  // The front view (looking down -z) shows a small disc of hair; the rest of its photo is skin
+  // of a body whose visible surface lies at depth z = 2 over the left half of the photo (x < 0)
+  // and background elsewhere. Cells behind that skin (z < 2 - half a cell) are hidden from the
+  // camera: the view must leave them (hair behind the head is on no front photo); cells in
+  // front of the skin, and cells where the photo shows background, are carved as before.
+  Volume v = empty_volume({20, 20, 20}, 1.0, glm::dvec3(-10.0));
+  HullView view = disc_view({1, 0, 0}, {5.0, 5.0}, 2.0, 0.5, 40);
+  view.to_depth = {0, 0, 1};
+  view.head_depth.assign(view.distance_px.size(), -INFINITY);
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 20; ++x) view.head_depth[std::size_t(y) * 40 + x] = 2.0f;
+  ASSERT_TRUE(carve_photo_hull(v, std::span(&view, 1), 0.0).applied);
+  std::int64_t hidden_kept = 0;
+  for (std::int64_t c = 0; c < v.grid.count(); ++c) {
+    const glm::dvec3 p = v.grid.center(v.grid.coords(c));
+    const bool hair = view_rejects(view, p, 0.0) == false;
+    const bool hidden = p.x < 0.0 && p.z < 2.0 - 0.5;
+    EXPECT_EQ((v.marks[c] & kCarved) != 0, !hair && !hidden) << p.x << "," << p.y << "," << p.z;
+    hidden_kept += hidden && !hair;
+  }
+  EXPECT_GT(hidden_kept, 1000);  // not vacuous
+  // Without the depth map the same view carves every cell off its hair.
+  HullView flat = view;
+  flat.head_depth.clear();
+  Volume w = empty_volume({20, 20, 20}, 1.0, glm::dvec3(-10.0));
+  ASSERT_TRUE(carve_photo_hull(w, std::span(&flat, 1), 0.0).applied);
+  for (std::int64_t c = 0; c < w.grid.count(); ++c)
+    EXPECT_EQ((w.marks[c] & kCarved) != 0, view_rejects(flat, w.grid.center(w.grid.coords(c)), 0.0));
+}
+
 TEST(PhotoHull, ACarveThatLeavesNoHairIsRefusedAndRerunsClearTheOldOne) {
   Volume v = empty_volume({10, 10, 10}, 1.0, glm::dvec3(-5.0));
   HullView far = disc_view({1, 0, 0}, {40.0, 40.0}, 1.0, 1.0, 200);  // hair off the grid

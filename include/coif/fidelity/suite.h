@@ -17,6 +17,7 @@
 
 #include "coif/core/progress.h"
 #include "coif/core/result.h"
+#include "coif/fidelity/diagnose.h"
 #include "coif/fidelity/lift_error.h"
 #include "coif/fidelity/metrics.h"
 #include "coif/fidelity/photos.h"
@@ -43,6 +44,9 @@ struct SuiteOptions {
   /// strokes by default; `coif fidelity --mode all` adds photos only and suggested strokes.
   std::vector<StrokeMode> modes = {StrokeMode::Traced};
   int suggested_strokes = 20;  ///< in the whole project (over the views), StrokeMode::Suggested
+  /// Also score each stage's output against the truth (fidelity/diagnose.h: masks, hull,
+  /// growth's reach, the field at the truth's cells); `coif fidelity --diagnose`.
+  bool diagnose = false;
 };
 
 struct GroomResult {
@@ -62,6 +66,7 @@ struct GroomResult {
   double truth_length_cm = 0;     ///< median
   double build_seconds = 0;       ///< the pipeline's update
   std::filesystem::path picture;  ///< the side-by-side PNG, or empty
+  std::optional<Diagnosis> diagnosis;  ///< with SuiteOptions::diagnose
   /// When a stage failed for this groom (the others still run): what failed, with its message.
   std::string error;
 };

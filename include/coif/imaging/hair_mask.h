@@ -114,6 +114,11 @@ struct SegmentParams {
   TextureRegionParams texture{0.3f, 0.006f, 1.0f, 1.5f, 2, 3, 0.05f};
   /// Orientation field parameters at the segmented size (for the confidence seed).
   OrientationParams orientation{5, 5, 1.0f, GradientFilter::DerivativeOfGaussian, {1.0f, 2.0f}};
+  /// Over the head's skin (its projected face, neck and body; not the scalp) grabCut's hair is
+  /// kept only within this many px (segmented size) of the texture region or a stroke: hair
+  /// lying over skin shows its strands, and lit skin of a colour near the hair's (red hair,
+  /// fair skin) is otherwise taken for hair. Negative: no such rule.
+  int skin_texture_reach = 3;
   /// Morphological close of grabCut's result (strand gaps), px at the segmented size.
   int close_radius = 2;
   float min_part_fraction = 0.05f;  ///< as TextureRegionParams::min_part_fraction

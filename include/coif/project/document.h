@@ -35,7 +35,7 @@
 //                     "rotate": [0,0,0], "scale": [1,1,1]}, "params": {}} ],
 //     "volume": {"cell_size": 1.0, "bounds": {"mode": "auto", "margin": 2.0} |
 //                {"mode": "explicit", "min": [x,y,z], "max": [x,y,z]},
-//                "hull": {"enabled": true, "margin": 2.0}, "edits": [...]},
+//                "hull": {"enabled": true, "margin": 0.7}, "edits": [...]},
 //     "parameters": {"imaging": {...}, "field": {...}, "growth": {...}, "render": {...}},
 //     "seeds": {"project": 1, "growth": n (optional)},
 //     "styling": [ {"tool": "cut" (req), "params": {}, "seed": n (optional),
@@ -299,10 +299,12 @@ struct VolumeEdit {
 /// view with a usable mask are walls (volume::kCarved), before the pruning edits.
 struct Hull {
   bool enabled = true;   ///< "enabled"
-  /// "margin": cm the masks are dilated by before carving, [0, 50]. Two cells at 1 cm: a cell
-  /// is judged by its centre, and an estimated mask's outline is a few pixels off; less carves
-  /// into the hair's own outline (on the example, tufts at the crown where strands meet it).
-  double margin = 2.0;
+  /// "margin": cm the masks are dilated by before carving, [0, 50]. A cell is judged by its
+  /// centre: 0.7 keeps a 1 cm cell whose projected square (half-diagonal 0.71) still touches
+  /// the mask. 2 cm (the default until the fidelity suite's diagnosis) let the hull and the
+  /// hair grown in it stand 2 cm outside the photos' outline all round (silhouette IoU
+  /// 0.61-0.72 against 0.71-0.83 at 0.7).
+  double margin = 0.7;
   Extras extras;
   bool operator==(const Hull&) const = default;
 };

@@ -12,6 +12,9 @@
 //   - guide-surface cells (CellKind::Surface, from the artist's strokes) are never carved: the
 //     strokes are the strongest evidence of where hair is;
 //   - body cells are already removed and are left alone;
+//   - a view judges only what it can see: a cell behind the head or body at a pixel the photo
+//     shows as skin (HullView::head_depth) is hidden from that view, which leaves it to the
+//     others (a ponytail behind the head is on no front photo's hair region, but it is there);
 //   - a carve that would leave no hair cell (every cell that is not body, surface or already
 //     deleted carved) is not applied, and says so (HullResult::applied false), so a bad mask or
 //     a wrong alignment cannot empty the volume.
@@ -42,6 +45,13 @@ struct HullView {
   double cm_per_pixel = 1.0;        ///< head-view cm per map pixel (> 0)
   std::vector<float> distance_px;   ///< width * height: map pixels to the nearest hair, 0 on hair
   std::string name;                 ///< for messages, e.g. "views[0] (front.png)"
+  /// Depth toward the camera of a world point p, cm: dot(to_depth, p) (larger is nearer).
+  glm::dvec3 to_depth{0.0, 0.0, 1.0};
+  /// Empty, or width * height: the depth (as to_depth measures it) of the nearest head or body
+  /// surface the map pixel shows, -infinity where it shows none. A view says nothing about
+  /// what its camera cannot see: a cell behind the body at a pixel where the photo shows skin
+  /// is hidden from it (hair behind the head or the shoulders), so that view does not carve it.
+  std::vector<float> head_depth;
 };
 
 struct HullResult {
