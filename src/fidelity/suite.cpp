@@ -113,13 +113,13 @@ Status run_groom(const GroomInfo& groom, const head::HeadModel& head, SuiteRende
     auto doc = mode_doc ? Result<project::Document>(*mode_doc)
                         : trace_project(*strands, head, o.framing, setup, o.trace, &traced_strands);
     if (!doc) return doc.error();
+    if (!mode_doc) add_artist_touches(*doc, groom.name);
     if (mode != StrokeMode::Traced && !mode_doc) {
       doc->base_dir = dir;
       COIF_TRY(apply_stroke_mode(*doc, mode, head, o.suggested_strokes));
       mode_doc = *doc;
       traced_strands.clear();
     }
-    add_artist_touches(*doc, groom.name);
     COIF_TRY(project::save_project(*doc, project_path));
     fs::remove(fs::path(project_path.string() + ".bak"), ec);
     r.surfaces = static_cast<int>(doc->surfaces.size());
