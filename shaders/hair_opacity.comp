@@ -3,8 +3,9 @@
 // (opacity_map.glsl), one invocation per texel. A first sweep over the tile's segments finds the
 // first fibre along the texel's ray; a second sums, per depth interval behind it, the fibres'
 // coverage (times the fibres each drawn strand stands for), their depths and squared depths,
-// from which the texel keeps each interval's count, mean depth and spread. Sums in registers, one
-// invocation per texel: no atomics, and the same map whatever the order of the tile's list.
+// from which the texel keeps each interval's count, mean depth and spread. Integer sums in
+// registers, one invocation per texel: no atomics, and the same map whatever the order of the
+// tile's list.
 #extension GL_GOOGLE_include_directive : require
 #define COIF_OPACITY_WRITER
 #include "tile_batch.glsl"
@@ -36,11 +37,17 @@ void main() {
       first = hit ? min(first, z) : first;
     }
   }
-  float count[COIF_OPACITY_LAYERS], sum_d[COIF_OPACITY_LAYERS], sum_d2[COIF_OPACITY_LAYERS];
+  // Sums in 64-bit fixed point (two uints with carry), not floats: the tile's list is filled in
+  // the order the binning atomics give, and float sums in that order differ from run to run in
+  // their last bits (two renders of one scene were not bit-identical). Integer sums do not depend
+  // on the order. Coverage in 1/256 of a fibre; the depth as its place in its interval (interval
+  // k >= 1 is [w, 2w) with w = 0.04 * 2^(k-1), interval 0 is [0, 0.04); the last runs on, to 16 w)
+  // in 1/1024 of the interval's width.
+  uvec2 sum_c[COIF_OPACITY_LAYERS], sum_cu[COIF_OPACITY_LAYERS], sum_cu2[COIF_OPACITY_LAYERS];
   for (uint l = 0u; l < uint(COIF_OPACITY_LAYERS); ++l) {
-    count[l] = 0.0;
-    sum_d[l] = 0.0;
-    sum_d2[l] = 0.0;
+    sum_c[l] = uvec2(0u);
+    sum_cu[l] = uvec2(0u);
+    sum_cu2[l] = uvec2(0u);
   }
   for (uint base = begin; base < end; base += kBatch) {
     load_batch(base, end);
@@ -50,32 +57,36 @@ void main() {
       bool hit = batch_fragment(k, p, t, z, cov) && cov >= 1.0 / 1024.0;
       float d = max(z - first, 0.0) * range;
       uint layer = opacity_layer(d);
-      float c = hit ? cov * density : 0.0;
+      uint cq = hit ? uint(round(cov * density * 256.0)) : 0u;
+      uint uq = uint(round(clamp((d - opacity_layer_start(layer)) / opacity_layer_width(layer), 0.0,
+                                 16.0) * 1024.0));
       // Constant indices only (the loop unrolls): the sums stay in registers.
       for (uint l = 0u; l < uint(COIF_OPACITY_LAYERS); ++l) {
-        float m = l == layer ? c : 0.0;
-        count[l] += m;
-        sum_d[l] += m * d;
-        sum_d2[l] += m * d * d;
+        uint m = l == layer ? cq : 0u;
+        add_fixed(sum_c[l], 1u, m);
+        add_fixed(sum_cu[l], m, uq);
+        add_fixed(sum_cu2[l], m, uq * uq);
       }
     }
+  }
+  float count[COIF_OPACITY_LAYERS], mean_d[COIF_OPACITY_LAYERS], spread_d[COIF_OPACITY_LAYERS];
+  for (uint l = 0u; l < uint(COIF_OPACITY_LAYERS); ++l) {
+    float c = fixed_to_float(sum_c[l]);
+    float w = opacity_layer_width(l);
+    float mu = c > 0.0 ? fixed_to_float(sum_cu[l]) / (c * 1024.0) : 0.0;
+    float mu2 = c > 0.0 ? fixed_to_float(sum_cu2[l]) / (c * 1048576.0) : 0.0;
+    count[l] = c / 256.0;
+    mean_d[l] = c > 0.0 ? opacity_layer_start(l) + w * mu : 0.0;
+    spread_d[l] = c > 0.0 ? w * sqrt(max(mu2 - mu * mu, 0.0)) : 0.0;
   }
   if (!inside) return;
   uint texel = uint(px.y * size.x + px.x) * kOpacityStride;
   opacity[texel] = floatBitsToUint(first <= 1.0 ? first * range : uintBitsToFloat(0x7f800000u));
-  for (uint l = 0u; l < uint(COIF_OPACITY_LAYERS); ++l) {
-    float mean = count[l] > 0.0 ? sum_d[l] / count[l] : 0.0;
-    opacity[texel + 1u + l] = packHalf2x16(vec2(count[l], mean));
-  }
-  for (uint l = 0u; l < uint(COIF_OPACITY_LAYERS); l += 2u) {
-    float s[2];
-    for (uint i = 0u; i < 2u; ++i) {
-      float c = count[l + i];
-      float mean = c > 0.0 ? sum_d[l + i] / c : 0.0;
-      s[i] = c > 0.0 ? sqrt(max(sum_d2[l + i] / c - mean * mean, 0.0)) : 0.0;
-    }
-    opacity[texel + 1u + uint(COIF_OPACITY_LAYERS) + l / 2u] = packHalf2x16(vec2(s[0], s[1]));
-  }
+  for (uint l = 0u; l < uint(COIF_OPACITY_LAYERS); ++l)
+    opacity[texel + 1u + l] = packHalf2x16(vec2(count[l], mean_d[l]));
+  for (uint l = 0u; l < uint(COIF_OPACITY_LAYERS); l += 2u)
+    opacity[texel + 1u + uint(COIF_OPACITY_LAYERS) + l / 2u] =
+        packHalf2x16(vec2(spread_d[l], spread_d[l + 1u]));
   for (uint i = 1u + uint(COIF_OPACITY_LAYERS) + uint(COIF_OPACITY_LAYERS) / 2u; i < kOpacityStride; ++i)
     opacity[texel + i] = 0u;
 }

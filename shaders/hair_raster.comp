@@ -80,8 +80,12 @@ void main() {
         if (density != 1.0) alpha = 1.0 - pow(max(1.0 - alpha, 0.0), density);
         uint d = floatBitsToUint(z), id = s_id[k], ta = packHalf2x16(vec2(t, alpha));
         if (!before(d, id, best_depth[K - 1u], best_id[K - 1u])) {
-          // Behind the K nearest: straight to the tail (the common case once the slots fill).
-          add_tail(s_color[k] + t * s_dcolor[k], alpha);
+          // Behind the K nearest: straight to the tail (the common case once the slots fill),
+          // with the colour and alpha it would have if it were evicted from the slots later (its
+          // packed t and alpha): which way a fragment reaches the tail depends on the list's order,
+          // which the binning atomics change from run to run.
+          vec2 q = unpackHalf2x16(ta);
+          add_tail(segment_color(id, q.x), q.y);
           continue;
         }
         // Insertion by a pass of compare-and-swap over the sorted slots: what is left in

@@ -34,7 +34,10 @@ void add_tail(vec3 color, float alpha) {
   tail_rgb[1] += uint(c.g * a * kTailColorScale + 0.5);
   tail_rgb[2] += uint(c.b * a * kTailColorScale + 0.5);
   tail_alpha += uint(a * kTailAlphaScale + 0.5);
-  if (tail_log < kTailLogLimit) tail_log += uint(-log(max(1.0 - a, 1e-4)) * kTailLogScale + 0.5);
+  // Saturating, not skipping once past the limit: min(total, limit) whatever the order (a sum
+  // that stops adding at the limit keeps whichever fragments came first, and the atomics of the
+  // compute rasteriser's binning change that order from run to run).
+  tail_log = min(tail_log + uint(-log(max(1.0 - a, 1e-4)) * kTailLogScale + 0.5), kTailLogLimit);
 }
 
 // `color` and `transmittance`: the K nearest blended front to back; `nearest`: the first point

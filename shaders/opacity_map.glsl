@@ -45,4 +45,19 @@ uint opacity_layer(float d) {
   return min(uint(floor(log2(d / 0.04))) + 1u, uint(COIF_OPACITY_LAYERS) - 1u);
 }
 
+// Where interval `l` starts and how wide it is (the last one runs on past its width).
+float opacity_layer_start(uint l) { return l == 0u ? 0.0 : 0.04 * exp2(float(l) - 1.0); }
+float opacity_layer_width(uint l) { return l == 0u ? 0.04 : 0.04 * exp2(float(l) - 1.0); }
+
+#ifdef COIF_OPACITY_WRITER
+// acc += a * b in 64-bit fixed point (acc.x the low word, acc.y the high word).
+void add_fixed(inout uvec2 acc, uint a, uint b) {
+  uint hi, lo, carry;
+  umulExtended(a, b, hi, lo);
+  acc.x = uaddCarry(acc.x, lo, carry);
+  acc.y += hi + carry;
+}
+float fixed_to_float(uvec2 acc) { return float(acc.y) * 4294967296.0 + float(acc.x); }
+#endif
+
 #endif
