@@ -162,12 +162,20 @@ project::View App::slot_view(Slot slot) const {
 
 std::optional<std::pair<glm::dvec2, glm::dvec2>> App::head_box(Slot slot) {
   const project::View view = slot_view(slot);
+  // The silhouette is the whole bust (head, neck, shoulders, chest): frame the head and the
+  // hair's reach below it, the top of the head down to the shoulders (kReach below the crown),
+  // not the chest (framing the whole bust left the head a quarter of the view).
+  constexpr double kReach = 40.0;  // cm below the top of the head: an adult's shoulders and more
+  double top = -1e30;
+  for (const auto& loop : silhouette(view.side, view.yaw))
+    for (const auto& p : loop) top = std::max(top, p.y);
   glm::dvec2 lo(1e30), hi(-1e30);
   for (const auto& loop : silhouette(view.side, view.yaw))
-    for (const auto& p : loop) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    for (const auto& p : loop)
+      if (p.y >= top - kReach * 0.5) lo = glm::min(lo, p), hi = glm::max(hi, p);
   if (!(lo.x < hi.x)) return std::nullopt;
-  // The hair reaches below the head: show down to the shoulders.
-  return std::make_pair(lo - glm::dvec2(8, 25), hi + glm::dvec2(8, 6));
+  lo.y = top - kReach;
+  return std::make_pair(lo - glm::dvec2(8, 0), hi + glm::dvec2(8, 4));
 }
 
 void App::fit_photo_view(Slot slot, const Rect& r) {

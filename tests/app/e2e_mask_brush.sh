@@ -75,7 +75,7 @@ drag 40 30 60            # add, the default radius
 drag 55 35 65 shift      # remove
 xdotool key ctrl+z; sleep 0.5
 xdotool key bracketright; sleep 0.3
-drag 70 25 55            # add, radius x1.25
+drag 63 38 58            # add, radius x1.25 (over the neck, outside the hair's mask)
 # The cursor over the view: the brush circle (for a person to look at).
 xdotool mousemove --sync $((fx + fw / 2)) $((fy + fh / 2)); sleep 1
 import -window root "$work/brush.png"
@@ -112,8 +112,9 @@ for e in edits:
     assert max(xs) - min(xs) > 50 and max(ys) - min(ys) < 40, f"the stroke does not follow the drag: {e['points']}"
 assert edits[0]["points"][0][1] < edits[1]["points"][0][1], "strokes out of order"
 
-# The overlay, before against after, in a band along each drag (8 px either side of its row,
-# inside its x range): painted bands turn green, the undone remove stroke leaves no red.
+# The overlay, before against after, in a band along each drag (5 px either side of its row,
+# inside its x range: the views frame head and shoulders at about 8 px/cm, where the default
+# brush of 15 photo px is about 7 screen px in radius and the drag wobbles 3 px): painted bands turn green, the undone remove stroke leaves no red.
 def crop(path):
     raw = subprocess.run(["convert", path, "-crop", f"{fw}x{fh}+{fx}+{fy}", "rgb:-"],
                          check=True, capture_output=True).stdout
@@ -121,7 +122,7 @@ def crop(path):
 pb, pa = crop(before), crop(after)
 def band(ypct, x0pct, x1pct):
     y = fh * ypct // 100
-    return [(x, yy) for yy in range(y - 8, y + 9) for x in range(fw * x0pct // 100 + 10, fw * x1pct // 100 - 10)]
+    return [(x, yy) for yy in range(y - 5, y + 6) for x in range(fw * x0pct // 100 + 10, fw * x1pct // 100 - 10)]
 def fraction(px, test):
     return sum(1 for x, y in px if test(pb(x, y), pa(x, y))) / len(px)
 # The tints (add (70, 220, 110), remove (235, 70, 60), 45% over the photo) raise g - r, or r - g,
@@ -129,7 +130,7 @@ def fraction(px, test):
 # while the hair over the photo (brown, re-grown after the edit) moves them far less.
 greener = lambda o, n: (n[1] - n[0]) - (o[1] - o[0]) > 40
 redder = lambda o, n: (n[0] - n[1]) - (o[0] - o[1]) > 40
-g1, g3 = fraction(band(40, 30, 60), greener), fraction(band(70, 25, 55), greener)
+g1, g3 = fraction(band(40, 30, 60), greener), fraction(band(63, 38, 58), greener)
 r2, g2 = fraction(band(55, 35, 65), redder), fraction(band(55, 35, 65), greener)
 print(f"overlay: stroke 1 band {100 * g1:.0f}% greener, stroke 3 {100 * g3:.0f}%; "
       f"undone stroke 2 band {100 * r2:.0f}% redder, {100 * g2:.0f}% greener")
