@@ -18,6 +18,10 @@ app_start "$work/app.log" open "$project" --validation --preview-strands 3000 --
 wait_title ' - ready$' 300
 wid=$(xdotool search --name '^Coif - ' | head -1)
 xdotool windowactivate --sync "$wid" 2>/dev/null || xdotool windowfocus --sync "$wid" || true
+# Compare full-quality frames with full-quality frames (a preview of 1-px lines shows far fewer
+# hair pixels than the shaded frame): wait for the first one before the "before" screenshot.
+log_mark=0
+wait_log 'first full-quality 3D frame' 300
 sleep 1
 import -window root "$work/before.png"
 
@@ -72,7 +76,8 @@ wait_log 'selection: 0 strands' 30
 mark; xdotool key ctrl+s
 wait_log 'saved ' 30
 wait_title '^Coif - long_straight.coif - ready$' 60   # no "*": saved
-sleep 1
+# The full-quality frame of the last state (it renders in about 4-7 s on lavapipe, 2 cores).
+sleep 20
 import -window root "$work/after.png"
 xdotool key ctrl+q
 status=0
