@@ -12,31 +12,9 @@ rm -rf "$work" && mkdir -p "$work"
 cp -r "$src/assets/examples/long_straight" "$work/project"
 project="$work/project/long_straight.coif"
 log="$work/app.log"
-export XDG_RUNTIME_DIR="$work/xdg" XDG_STATE_HOME="$work/state"
-mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
-export VK_ICD_FILENAMES=${VK_ICD_FILENAMES:-/usr/share/vulkan/icd.d/lvp_icd.x86_64.json}
-export OMP_WAIT_POLICY=passive
-
-# A private X server on a free display number.
-exec 3<> "$work/displayfd"
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-xvfb=$!
-trap 'kill $xvfb 2>/dev/null || true; [ -n "${app:-}" ] && kill $app 2>/dev/null || true' EXIT
-for _ in $(seq 50); do [ -s "$work/displayfd" ] && break; sleep 0.1; done
-export DISPLAY=":$(head -1 "$work/displayfd")"
-
-"$coif" open "$project" --validation --preview-strands 1500 --width 1280 --height 800 >"$log" 2>&1 &
-app=$!
-
-title() { xdotool search --name '^Coif - ' getwindowname 2>/dev/null | head -1 || true; }
-wait_title() {  # wait_title REGEX SECONDS
-  for _ in $(seq $(($2 * 4))); do
-    if title | grep -Eq "$1"; then return 0; fi
-    kill -0 $app 2>/dev/null || { echo "the app exited early:"; cat "$log"; exit 1; }
-    sleep 0.25
-  done
-  echo "timed out waiting for the title to match '$1' (now: '$(title)')"; cat "$log"; exit 1
-}
+source "$src/tests/app/xvfb_app.sh"
+xvfb_start "$work"
+app_start "$log" open "$project" --validation --preview-strands 1500 --width 1280 --height 800
 wait_title ' - ready$' 240
 wid=$(xdotool search --name '^Coif - ' | head -1)
 xdotool windowactivate --sync "$wid" 2>/dev/null || xdotool windowfocus --sync "$wid" || true
@@ -46,7 +24,6 @@ read -r fx fy fw fh px py pw ph < <(grep 'layout:' "$log" | tail -1 |
   sed -E 's/.*Front ([0-9]+) ([0-9]+) ([0-9]+) ([0-9]+).*3D ([0-9]+) ([0-9]+) ([0-9]+) ([0-9]+).*/\1 \2 \3 \4 \5 \6 \7 \8/')
 echo "front view at $fx,$fy ${fw}x$fh; 3D view at $px,$py ${pw}x$ph"
 
-click() { xdotool mousemove --sync "$1" "$2" click 1; sleep 0.4; }
 # Two strokes down the left of the hair in the front view, a hand's width apart.
 x1=$((fx + fw * 30 / 100)) x2=$((fx + fw * 36 / 100))
 ys=($((fy + fh * 30 / 100)) $((fy + fh * 50 / 100)) $((fy + fh * 70 / 100)))
